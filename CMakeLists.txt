@@ -1,0 +1,116 @@
+cmake_minimum_required(VERSION 3.16)
+
+# One source of truth for the version: the three lines in include/epipolar.h.
+file(STRINGS include/epipolar.h _epi_version_lines REGEX "^#define EPI_VERSION_(MAJOR|MINOR|PATCH) ")
+foreach(_line IN LISTS _epi_version_lines)
+  if(_line MATCHES "^#define EPI_VERSION_(MAJOR|MINOR|PATCH) +([0-9]+)")
+    set(EPI_VERSION_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+  endif()
+endforeach()
+
+project(libepipolar
+  VERSION ${EPI_VERSION_MAJOR}.${EPI_VERSION_MINOR}.${EPI_VERSION_PATCH}
+  DESCRIPTION "Statistically optimal fundamental matrix and two-view reconstruction"
+  LANGUAGES C)
+
+# The ABI version is kept apart from the API version: SOVERSION changes only
+# when the ABI breaks (a symbol removed or changed), never for additions.
+set(EPI_SOVERSION 1)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+
+option(EPI_BUILD_TESTS "Build the tests" ON)
+option(EPI_BUILD_TOOLS "Build the epipolar command-line tool" ON)
+option(EPI_BUILD_BENCH "Build the benchmarks" ON)
+option(EPI_BUILD_FUZZ "Build the fuzz targets (libFuzzer with clang, replay driver otherwise)" ON)
+option(EPI_BUILD_PYTHON "Test the Python binding (needs python3 with venv)" ON)
+option(EPI_BUILD_JAVA "Build the Java binding (needs SWIG and a JDK)" ON)
+option(EPI_WERROR "Treat warnings as errors" OFF)
+option(EPI_TESTING "Build test hooks into the library (failing allocator); never for release" OFF)
+set(EPI_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(EPI_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+if(EPI_WERROR)
+  list(APPEND EPI_WARNINGS -Werror)
+endif()
+if(EPI_SANITIZE)
+  add_compile_options(-fsanitize=${EPI_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${EPI_SANITIZE})
+endif()
+
+# ---------------------------------------------------------------- library
+file(GLOB_RECURSE EPI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c)
+set(EPI_MAP ${PROJECT_SOURCE_DIR}/src/libepipolar.map)
+
+# The newest node of the version script must match MAJOR.MINOR.
+file(STRINGS ${EPI_MAP} _epi_map_nodes REGEX "^LIBEPIPOLAR_[0-9]+\\.[0-9]+")
+list(GET _epi_map_nodes -1 _epi_last_node)
+if(NOT _epi_last_node MATCHES "^LIBEPIPOLAR_${PROJECT_VERSION_MAJOR}\\.${PROJECT_VERSION_MINOR} ")
+  message(FATAL_ERROR "src/libepipolar.map: newest node '${_epi_last_node}' does not match version ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
+endif()
+
+function(epi_configure_library target)
+  target_include_directories(${target}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(${target} PRIVATE ${EPI_WARNINGS})
+  target_link_libraries(${target} PRIVATE PkgConfig::LAPACKE m)
+  if(EPI_TESTING)
+    target_compile_definitions(${target} PRIVATE EPI_TESTING=1)
+  endif()
+  set_target_properties(${target} PROPERTIES C_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+add_library(epipolar SHARED ${EPI_SOURCES})
+epi_configure_library(epipolar)
+target_compile_definitions(epipolar PRIVATE EPI_BUILDING_DLL)
+target_link_options(epipolar PRIVATE "LINKER:--version-script=${EPI_MAP}" "LINKER:--no-undefined")
+set_target_properties(epipolar PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${EPI_SOVERSION}
+  LINK_DEPENDS ${EPI_MAP}
+  EXPORT_NAME epipolar)
+
+add_library(epipolar_static STATIC ${EPI_SOURCES})
+epi_configure_library(epipolar_static)
+target_compile_definitions(epipolar_static PUBLIC EPI_STATIC)
+set_target_properties(epipolar_static PROPERTIES OUTPUT_NAME epipolar EXPORT_NAME epipolar_static)
+
+add_library(epipolar::epipolar ALIAS epipolar)
+add_library(epipolar::epipolar_static ALIAS epipolar_static)
+
+# ---------------------------------------------------------------- install
+install(TARGETS epipolar epipolar_static EXPORT epipolarTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES include/epipolar.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT epipolarTargets NAMESPACE epipolar:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/epipolar)
+configure_package_config_file(cmake/epipolarConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/epipolarConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/epipolar)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/epipolarConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/epipolarConfig.cmake ${PROJECT_BINARY_DIR}/epipolarConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/epipolar)
+configure_file(pkgconfig/libepipolar.pc.in ${PROJECT_BINARY_DIR}/libepipolar.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/libepipolar.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# ---------------------------------------------------------------- the rest
+if(EPI_BUILD_TESTS)
+  enable_testing()
+endif()
+foreach(_dir tools tests bench fuzz bindings/python bindings/swig)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${_dir}/CMakeLists.txt)
+    add_subdirectory(${_dir})
+  endif()
+endforeach()

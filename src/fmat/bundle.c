@@ -1,0 +1,66 @@
+/* EFNS-based bundle adjustment, the Gold Standard (000 section 7 and its
+ * "Procedure"; 001 section 4.3.4). The reprojection error (eq. 71) is
+ * minimised by alternating: F for the current corrected points (EFNS on the
+ * carriers xi^ of eq. 94), then the corrections x~ (eq. 99 / 001 eq. 4.14).
+ * When EFNS does not converge the paper's fallback is used: projective
+ * Gauss-Newton, then optimal correction, then 7-parameter LM. */
+#include "methods.h"
+
+/* Update x~ for u (eq. 99) and return E = sum |x~|^2 (001 eq. 4.16). */
+static double epi__gs_update_tilde(const epi__data *d, const double u[9], double *tilde)
+{
+    double xi[9], a[3], b[3], E = 0.0;
+    size_t i;
+    for (i = 0; i < d->n; i++) {
+        double q, s, *t = tilde + 4 * i;
+        epi__carrier(d, i, xi, a, b); /* at x^ = x - x~ (old x~) */
+        q = epi__v0_quad(u, a, b);
+        s = (q > 0.0) ? epi__dot9(u, xi) / q : 0.0;
+        t[0] = s * (u[0] * b[0] + u[1] * b[1] + u[2] * b[2]);
+        t[1] = s * (u[3] * b[0] + u[4] * b[1] + u[5] * b[2]);
+        t[2] = s * (u[0] * a[0] + u[3] * a[1] + u[6] * a[2]);
+        t[3] = s * (u[1] * a[0] + u[4] * a[1] + u[7] * a[2]);
+        E += t[0] * t[0] + t[1] * t[1] + t[2] * t[2] + t[3] * t[3];
+    }
+    return E;
+}
+
+epi_status epi__fmat_gold_standard(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o,
+                                   epi__iterinfo *it, double *tilde, double *E_out, int *method_out)
+{
+    epi__data dh = *d;
+    epi__iterinfo sub;
+    double u0[9], E = 0.0;
+    int k, all_converged = 1;
+    *method_out = EPI_FMAT_METHOD_GOLD_STANDARD;
+    memset(tilde, 0, 4 * d->n * sizeof(double)); /* step 2: x^ = x, x~ = 0 */
+    dh.tilde = tilde;
+    it->converged = 0;
+    for (k = 1; k <= o->max_iter; k++) {
+        it->iterations = k;
+        memcpy(u0, u, sizeof u0);
+        /* step 4: minimise eq. (98) subject to det F = 0, from the last u */
+        EPI_TRY(epi__fmat_efns(msg, &dh, u, o, &sub));
+        if (!sub.converged) {
+            epi__opts po = *o;
+            memcpy(u, u0, sizeof u0);
+            po.solver = EPI_FMAT_SOLVER_PGN;
+            EPI_TRY(epi__fmat_pgn(msg, &dh, u, &po, &sub));
+            EPI_TRY(epi__fmat_optimal_correct(msg, &dh, u, o, &sub));
+            EPI_TRY(epi__fmat_svd_correct(msg, u));
+            EPI_TRY(epi__fmat_lm7(msg, &dh, u, o, &sub));
+            *method_out = EPI_FMAT_METHOD_LM7;
+            all_converged &= sub.converged;
+        }
+        epi__u_align(u, u0);
+        /* step 5: update x~ (eq. 99); step 6: x^ = x - x~ (eq. 100) */
+        E = epi__gs_update_tilde(&dh, u, tilde);
+        EPI_FAIL_IF(!isfinite(E), msg, EPI_E_NUMERICAL, "Gold Standard: the reprojection error is not finite");
+        if (k > 1 && epi__u_distance(u, u0) < o->tol) {
+            it->converged = all_converged;
+            break;
+        }
+    }
+    *E_out = E;
+    return EPI_OK;
+}

@@ -1,0 +1,26 @@
+/* FNS of Chojnacki et al. (000 eqs. 19-25), with the smallest eigenvalue. */
+#include "methods.h"
+
+epi_status epi__fmat_fns(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o, epi__iterinfo *it)
+{
+    double M[81], L[81], X[81], eval[9], evec[81], un[9];
+    int k, i;
+    it->converged = 0;
+    for (k = 1; k <= o->max_iter; k++) {
+        it->iterations = k;
+        EPI_FAIL_IF(epi__accum_ml(d, u, M, L, NULL) < 0, msg, EPI_E_NUMERICAL,
+                    "FNS: a weight (u, V0 u) vanished");
+        for (i = 0; i < 81; i++)
+            X[i] = M[i] - L[i]; /* eq. (20) */
+        EPI_FAIL_IF(epi__la_sym_eig(9, X, eval, evec) < 0, msg, EPI_E_NUMERICAL, "FNS: eigen-decomposition failed");
+        memcpy(un, evec, sizeof un); /* eq. (23): smallest eigenvalue */
+        epi__u_align(un, u);
+        if (epi__u_distance(un, u) < o->tol) {
+            memcpy(u, un, sizeof un);
+            it->converged = 1;
+            break;
+        }
+        memcpy(u, un, sizeof un);
+    }
+    return EPI_OK;
+}

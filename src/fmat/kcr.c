@@ -1,0 +1,64 @@
+/* Handle-free utilities: the KCR lower bound (000 eq. 12) and Sampson errors. */
+#include "methods.h"
+
+epi_status epi_kcr_bound(const double *x1, const double *x2, size_t n, const double F[9], double sigma,
+                         double cov_out[81])
+{
+    epi__data d;
+    double u[9], Vu[81], VF[81];
+    EPI_TRY(epi__check_points(NULL, x1, x2, n));
+    if (F == NULL || cov_out == NULL || !(sigma >= 0.0))
+        return EPI_E_INVALID_ARG;
+    if (!epi__all_finite(F, 9) || !isfinite(sigma))
+        return EPI_E_NONFINITE;
+    d.n = n;
+    d.x1 = x1;
+    d.x2 = x2;
+    d.tilde = NULL;
+    EPI_TRY(epi__frame_init(NULL, &d.fr, x1, x2, n, 0, 0.0, 0.0, 0.0));
+    epi__frame_F_to_u(&d.fr, F, u);
+    if (!(epi__norm9(u) > 0.5))
+        return EPI_E_DEGENERATE;
+    if (epi__cov_u(&d, u, sigma * sigma, Vu) < 0)
+        return EPI_E_DEGENERATE;
+    epi__frame_cov_to_F(&d.fr, u, Vu, VF);
+    if (!epi__all_finite(VF, 81))
+        return EPI_E_NUMERICAL;
+    memcpy(cov_out, VF, sizeof VF);
+    return EPI_OK;
+}
+
+epi_status epi_sampson_errors(const double F[9], const double *x1, const double *x2, size_t n, double *err_out)
+{
+    size_t i;
+    if (F == NULL || x1 == NULL || x2 == NULL || err_out == NULL)
+        return EPI_E_INVALID_ARG;
+    if (n > ((size_t)-1) / (8 * sizeof(double)))
+        return EPI_E_OVERFLOW;
+    if (!epi__all_finite(F, 9) || !epi__all_finite(x1, 2 * n) || !epi__all_finite(x2, 2 * n))
+        return EPI_E_NONFINITE;
+    if (epi__overlaps(err_out, n * sizeof(double), x1, 2 * n * sizeof(double)) ||
+        epi__overlaps(err_out, n * sizeof(double), x2, 2 * n * sizeof(double)) ||
+        epi__overlaps(err_out, n * sizeof(double), F, 9 * sizeof(double)))
+        return EPI_E_ALIASING;
+    for (i = 0; i < n; i++) {
+        /* eq. (80) in pixels: (p2^T F p1)^2 / (|(F p1)_12|^2 + |(F^T p2)_12|^2) */
+        double p1[3] = { x1[2 * i], x1[2 * i + 1], 1.0 }, p2[3] = { x2[2 * i], x2[2 * i + 1], 1.0 };
+        double l2[3], l1[3], e, den, tmp;
+        epi__matvec(3, F, p1, l2);
+        l1[0] = F[0] * p2[0] + F[3] * p2[1] + F[6];
+        l1[1] = F[1] * p2[0] + F[4] * p2[1] + F[7];
+        e = epi__dot3(p2, l2);
+        den = l2[0] * l2[0] + l2[1] * l2[1] + l1[0] * l1[0] + l1[1] * l1[1];
+        if (den > 0.0)
+            tmp = e * e / den;
+        else if (e == 0.0)
+            tmp = 0.0;
+        else /* F p1 and F^T p2 have no image component: F is not a fundamental matrix */
+            return EPI_E_DEGENERATE;
+        if (!isfinite(tmp))
+            return EPI_E_NUMERICAL;
+        err_out[i] = tmp;
+    }
+    return EPI_OK;
+}

@@ -1,0 +1,58 @@
+/* Least squares (000 eqs. 39-40) and the rank test of the data. */
+#include "methods.h"
+
+double epi__u_distance(const double a[9], const double b[9])
+{
+    double dp = 0.0, dm = 0.0;
+    int i;
+    for (i = 0; i < 9; i++) {
+        dp += (a[i] - b[i]) * (a[i] - b[i]);
+        dm += (a[i] + b[i]) * (a[i] + b[i]);
+    }
+    return sqrt(dp < dm ? dp : dm);
+}
+
+void epi__u_align(double u[9], const double ref[9])
+{
+    int i;
+    if (epi__dot9(u, ref) < 0.0)
+        for (i = 0; i < 9; i++)
+            u[i] = -u[i];
+}
+
+/* Eigen-decomposition of M_LS scaled to O(1): divided by n f0^4. */
+static epi_status epi__ls_eig(const epi__data *d, double eval[9], double evec[81])
+{
+    double M[81], s = 1.0 / ((double)d->n * d->fr.f0 * d->fr.f0 * d->fr.f0 * d->fr.f0);
+    int i;
+    epi__accum_ls(d, M);
+    for (i = 0; i < 81; i++)
+        M[i] *= s;
+    return epi__la_sym_eig(9, M, eval, evec);
+}
+
+epi_status epi__fmat_check_rank(epi__msg *msg, const epi__data *d)
+{
+    double eval[9], evec[81];
+    int nullity = 0, i;
+    EPI_FAIL_IF(epi__ls_eig(d, eval, evec) < 0, msg, EPI_E_NUMERICAL, "eigen-decomposition of the data failed");
+    /* exact data of a general scene have one null vector (F); more means
+     * that a family of matrices fits equally well. Noise of even 1e-4 px
+     * lifts the eigenvalues far above this threshold. */
+    for (i = 0; i < 9; i++)
+        if (eval[i] <= 1e-12 * eval[8])
+            nullity++;
+    EPI_FAIL_IF(nullity >= 2, msg, EPI_E_DEGENERATE,
+                "the correspondences leave a %d-dimensional family of solutions "
+                "(points identical, collinear, or related by a homography: planar scene or pure rotation)",
+                nullity);
+    return EPI_OK;
+}
+
+epi_status epi__fmat_ls(epi__msg *msg, const epi__data *d, double u[9])
+{
+    double eval[9], evec[81];
+    EPI_FAIL_IF(epi__ls_eig(d, eval, evec) < 0, msg, EPI_E_NUMERICAL, "eigen-decomposition of M_LS failed");
+    memcpy(u, evec, 9 * sizeof(double)); /* smallest eigenvalue */
+    return EPI_OK;
+}

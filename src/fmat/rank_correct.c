@@ -1,0 +1,67 @@
+/* A posteriori rank correction (000 section 3.1): SVD correction and the
+ * optimal correction of eqs. (15)-(18). */
+#include "methods.h"
+
+epi_status epi__fmat_svd_correct(epi__msg *msg, double u[9])
+{
+    double U[9], s[3], V[9], F[9];
+    int i, j;
+    EPI_FAIL_IF(epi__la_svd3(u, U, s, V) < 0, msg, EPI_E_NUMERICAL, "SVD of F failed");
+    for (i = 0; i < 3; i++) /* U diag(s1, s2, 0) V^T */
+        for (j = 0; j < 3; j++)
+            F[3 * i + j] = U[3 * i] * s[0] * V[3 * j] + U[3 * i + 1] * s[1] * V[3 * j + 1];
+    EPI_FAIL_IF(!(epi__normalize9(F) > 0.0), msg, EPI_E_DEGENERATE, "F has rank below 2");
+    epi__u_align(F, u);
+    memcpy(u, F, sizeof F);
+    return EPI_OK;
+}
+
+epi_status epi__fmat_optimal_correct(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o,
+                                     epi__iterinfo *it)
+{
+    double M[81], V0u[81], c[9], Vc[9], P[81], PV[81], un[9];
+    int k, i, j, l;
+    EPI_FAIL_IF(epi__accum_ml(d, u, M, NULL, NULL) < 0, msg, EPI_E_NUMERICAL,
+                "optimal correction: a weight (u, V0 u) vanished");
+    /* eq. (16): V0[u] = M^-_8 */
+    EPI_FAIL_IF(epi__la_sym_pinv(9, M, 8, V0u) < 0, msg, EPI_E_NUMERICAL, "optimal correction: pseudo-inverse failed");
+    it->converged = 0;
+    for (k = 1; k <= o->max_iter; k++) {
+        double uc, cVc;
+        it->iterations = k;
+        epi__cofactor(u, c);
+        epi__normalize9(c);
+        uc = epi__dot9(u, c);
+        epi__matvec(9, V0u, c, Vc);
+        cVc = epi__dot9(c, Vc);
+        EPI_FAIL_IF(!(cVc > 0.0), msg, EPI_E_NUMERICAL, "optimal correction: (u+, V0 u+) vanished");
+        for (i = 0; i < 9; i++) /* eq. (17) */
+            un[i] = u[i] - uc * Vc[i] / (3.0 * cVc);
+        epi__normalize9(un);
+        memcpy(u, un, sizeof un);
+        epi__cofactor(u, c);
+        epi__normalize9(c);
+        if (fabs(epi__dot9(u, c)) < o->tol) { /* step 4: (u, u+) ~ 0 */
+            it->converged = 1;
+            break;
+        }
+        for (i = 0; i < 9; i++) /* eq. (18) */
+            for (j = 0; j < 9; j++)
+                P[9 * i + j] = (i == j ? 1.0 : 0.0) - u[i] * u[j];
+        for (i = 0; i < 9; i++)
+            for (j = 0; j < 9; j++) {
+                double s = 0.0;
+                for (l = 0; l < 9; l++)
+                    s += P[9 * i + l] * V0u[9 * l + j];
+                PV[9 * i + j] = s;
+            }
+        for (i = 0; i < 9; i++)
+            for (j = 0; j <= i; j++) {
+                double s = 0.0;
+                for (l = 0; l < 9; l++)
+                    s += PV[9 * i + l] * P[9 * l + j];
+                V0u[9 * i + j] = V0u[9 * j + i] = s;
+            }
+    }
+    return EPI_OK;
+}

@@ -1,0 +1,70 @@
+/*
+ * Internal declarations shared between the library's source files.
+ * Never installed. Everything here is hidden by -fvisibility=hidden; names
+ * are epi__<module>_<verb> (double underscore: not public API).
+ */
+#ifndef EPI_INTERNAL_H
+#define EPI_INTERNAL_H
+
+#include <stddef.h>
+#include "epipolar.h"
+
+#if defined(__GNUC__)
+#  define EPI__PRINTF(fmt, args) __attribute__((format(printf, fmt, args)))
+#  define EPI__UNUSED __attribute__((unused))
+#else
+#  define EPI__PRINTF(fmt, args)
+#  define EPI__UNUSED
+#endif
+
+/* ---------------------------------------------------------------------
+ * Messages: a fixed buffer inside each handle, so that reporting
+ * out-of-memory can never itself fail.
+ * --------------------------------------------------------------------- */
+
+#define EPI__MSG_SIZE 256
+typedef struct epi__msg {
+    char text[EPI__MSG_SIZE];
+} epi__msg;
+
+/** Write a formatted message (NULL msg allowed) and return @p code. */
+epi_status epi__fail(epi__msg *msg, epi_status code, const char *fmt, ...) EPI__PRINTF(3, 4);
+/** Clear the message. */
+void epi__msg_clear(epi__msg *msg);
+
+#define EPI_FAIL_IF(cond, msg, code, ...) \
+    do { if (cond) return epi__fail((msg), (code), __VA_ARGS__); } while (0)
+#define EPI_TRY(expr) \
+    do { epi_status epi__s_ = (expr); if (epi__s_ < 0) return epi__s_; } while (0)
+
+/* ---------------------------------------------------------------------
+ * Allocation: every allocation of the library goes through these, with the
+ * allocator of the handle that asks. Test builds swap in a failing one.
+ * --------------------------------------------------------------------- */
+
+typedef struct epi__allocator {
+    void *(*alloc)(void *ctx, size_t size);
+    void (*release)(void *ctx, void *ptr);
+    void *ctx;
+} epi__allocator;
+
+/** The allocator that uses malloc/free. */
+extern const epi__allocator epi__default_allocator;
+/** Allocate count * size bytes; NULL on overflow or failure. */
+void *epi__alloc_array(const epi__allocator *a, size_t count, size_t size);
+void epi__release(const epi__allocator *a, void *ptr);
+
+/* ---------------------------------------------------------------------
+ * Argument checks shared by the public entry points.
+ * --------------------------------------------------------------------- */
+
+/** 1 if all @p count values are finite. */
+int epi__all_finite(const double *v, size_t count);
+/** 1 if the byte ranges [a, a+na) and [b, b+nb) overlap. */
+int epi__overlaps(const void *a, size_t na, const void *b, size_t nb);
+/** Checks x1, x2 (2n doubles each) and n: NULL, n < 8, overflow, NaN/Inf. */
+epi_status epi__check_points(epi__msg *msg, const double *x1, const double *x2, size_t n);
+/** 1 if v is an integer value. */
+int epi__is_integer(double v);
+
+#endif /* EPI_INTERNAL_H */

@@ -1,0 +1,100 @@
+/*
+ * Numerical kernels in the papers' representation.
+ *
+ * The papers write the epipolar equation as (x, F x') = 0 with x the point of
+ * image 1 and x' the point of image 2, both centred and divided by f0
+ * (000 eq. 1-2). They identify F with u = (F11, F12, ..., F33) (eq. 3) and a
+ * correspondence with the carrier xi (eq. 4):
+ *     xi = (x x', x y', f0 x, y x', y y', f0 y, f0 x', f0 y', f0^2)
+ * in centred pixels. V0[xi] (001 eq. 4.67) is the sum of g g^T over the four
+ * gradients g of xi with respect to x, y, x', y'. Each gradient has three
+ * non-zeros taken from a = (x, y, f0) or b = (x', y', f0), so
+ *     (u, V0 u) = (F_1. b)^2 + (F_2. b)^2 + (F_.1 a)^2 + (F_.2 a)^2
+ * and any sum of c V0[xi] is fixed by two 3x3 sums of c a a^T and c b b^T:
+ * no 9x9 matrix is ever formed per point.
+ *
+ * The one place where user pixels and user F (x2^T F x1 = 0) meet this
+ * representation is convert.c.
+ */
+#ifndef EPI_KERNELS_H
+#define EPI_KERNELS_H
+
+#include "../linalg/linalg.h"
+
+/** Origin and scale of the internal coordinates. */
+typedef struct epi__frame {
+    double c1x, c1y; /* origin of image 1, px */
+    double c2x, c2y; /* origin of image 2, px */
+    double f0;       /* scale, px */
+} epi__frame;
+
+/** The correspondences as the kernels see them. */
+typedef struct epi__data {
+    size_t n;
+    const double *x1, *x2; /* caller's pixel arrays, 2n each (never kept) */
+    epi__frame fr;
+    /* NULL, or 4n corrections (x~, y~, x~', y~') in px for the Gold Standard:
+     * the carrier is then xi^ of 000 eq. (94) at x^ = x - x~ */
+    const double *tilde;
+} epi__data;
+
+/* --- frames and conversion (convert.c) -------------------------------- */
+
+/** Choose the frame: centroids (or the given centre) and f0 (0 = RMS
+ *  distance of the points from the origin). @return EPI_E_DEGENERATE when
+ *  all points coincide, EPI_E_NUMERICAL when coordinates overflow. */
+epi_status epi__frame_init(epi__msg *msg, epi__frame *fr, const double *x1, const double *x2, size_t n,
+                           int centre_given, double cx, double cy, double f0);
+/** User F (row-major, x2^T F x1 = 0) from paper u: normalised, sign fixed. */
+void epi__frame_u_to_F(const epi__frame *fr, const double u[9], double F_out[9]);
+/** Paper u (unit norm) from a user F. */
+void epi__frame_F_to_u(const epi__frame *fr, const double F[9], double u_out[9]);
+/** Covariance of the user F from the covariance of u (first order). */
+void epi__frame_cov_to_F(const epi__frame *fr, const double u[9], const double Vu[81], double VF_out[81]);
+/** Make the entry of largest magnitude positive. */
+void epi__sign_fix9(double v[9]);
+
+/* --- carriers (carrier.c) -------------------------------------------- */
+
+/** Carrier of point i and its gradient bases a = (x^, y^, f0), b = (x^', y^', f0). */
+void epi__carrier(const epi__data *d, size_t i, double xi[9], double a[3], double b[3]);
+/** (u, V0[xi] u) from the bases. */
+static inline double epi__v0_quad(const double u[9], const double a[3], const double b[3])
+{
+    double r0 = u[0] * b[0] + u[1] * b[1] + u[2] * b[2];
+    double r1 = u[3] * b[0] + u[4] * b[1] + u[5] * b[2];
+    double c0 = u[0] * a[0] + u[3] * a[1] + u[6] * a[2];
+    double c1 = u[1] * a[0] + u[4] * a[1] + u[7] * a[2];
+    return r0 * r0 + r1 * r1 + c0 * c0 + c1 * c1;
+}
+/** out = V0[xi] u. */
+void epi__v0_apply(const double u[9], const double a[3], const double b[3], double out[9]);
+/** L += the 9x9 matrix sum c V0[xi] given Sa = sum c a a^T, Sb = sum c b b^T. */
+void epi__v0_assemble(const double Sa[9], const double Sb[9], double L[81]);
+/** Mirror the upper triangle of a symmetric n x n matrix into the lower. */
+void epi__symmetrize_upper(int n, double *A);
+
+/** M_LS = sum xi xi^T (000 eq. 40). */
+void epi__accum_ls(const epi__data *d, double M[81]);
+/** Taubin's 8x8 M_TB = sum z~ z~^T, N_TB = sum V0[z] and z bar (000 eqs. 44-45). */
+void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double zbar[8]);
+/** M and L of 000 eq. (21) at u, and J of eq. (14). Any of M, L, J may be NULL.
+ *  @return EPI_E_NUMERICAL if some (u, V0 u) vanishes. */
+epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], double L[81], double *J);
+/** J of eq. (14) at u (in px^2); a huge value if some (u, V0 u) vanishes. */
+double epi__residual(const epi__data *d, const double u[9]);
+
+/* --- constraint geometry and covariances (cov.c) ---------------------- */
+
+/** Cofactor vector of u, eq. (9) before normalisation (= grad det). */
+void epi__cofactor(const double u[9], double c_out[9]);
+/** det of the 3x3 matrix u. */
+double epi__det9(const double u[9]);
+/** P_U = I - u u^T - u+ u+^T (eq. 11), u+ the unit cofactor vector. */
+void epi__tangent_projector(const double u[9], double P_out[81]);
+/** sigma2 (P_U M P_U)^-_7 with M = sum xi xi^T / (u, V0 u) (eq. 12). */
+epi_status epi__cov_u(const epi__data *d, const double u[9], double sigma2, double V_out[81]);
+/** The same from M = sum xi xi^T / (u, V0 u) already accumulated at u. */
+epi_status epi__cov_u_from_M(const double u[9], const double M[81], double sigma2, double V_out[81]);
+
+#endif /* EPI_KERNELS_H */

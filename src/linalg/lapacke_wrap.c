@@ -1,0 +1,136 @@
+/*
+ * The only file that includes <lapacke.h>. Every call uses the *_work entry
+ * point in column-major layout with workspace on our stack: in that mode
+ * LAPACKE neither allocates nor transposes, and because the arguments are
+ * validated here first, LAPACK's xerbla (which prints) is never reached.
+ */
+#include <lapacke.h>
+
+#include "linalg.h"
+
+/* dsyev/dsygv need lwork >= 3n - 1; (block size 32 + 2) * n is optimal. */
+#define EPI__LA_LWORK (34 * EPI__LA_MAX_N)
+
+static int epi__la_valid_order(int n) { return n >= 1 && n <= EPI__LA_MAX_N; }
+
+epi_status epi__la_sym_eig(int n, const double *A, double *eval_out, double *evec_out)
+{
+    double a[EPI__LA_MAX_N * EPI__LA_MAX_N], w[EPI__LA_MAX_N], work[EPI__LA_LWORK];
+    lapack_int info;
+    if (!epi__la_valid_order(n) || !epi__all_finite(A, (size_t)(n * n)))
+        return EPI_E_NUMERICAL;
+    memcpy(a, A, sizeof(double) * (size_t)(n * n));
+    /* symmetric: row-major A is its own column-major image; the eigenvectors
+     * come back as columns, i.e. as contiguous rows of our output */
+    info = LAPACKE_dsyev_work(LAPACK_COL_MAJOR, 'V', 'U', n, a, n, w, work, EPI__LA_LWORK);
+    if (info != 0)
+        return EPI_E_NUMERICAL;
+    memcpy(eval_out, w, sizeof(double) * (size_t)n);
+    memcpy(evec_out, a, sizeof(double) * (size_t)(n * n));
+    return EPI_OK;
+}
+
+epi_status epi__la_sym_geneig(int n, const double *A, const double *B, double *eval_out, double *evec_out)
+{
+    double a[EPI__LA_MAX_N * EPI__LA_MAX_N], b[EPI__LA_MAX_N * EPI__LA_MAX_N];
+    double w[EPI__LA_MAX_N], work[EPI__LA_LWORK];
+    lapack_int info;
+    int j, i;
+    if (!epi__la_valid_order(n) || !epi__all_finite(A, (size_t)(n * n)) ||
+        !epi__all_finite(B, (size_t)(n * n)))
+        return EPI_E_NUMERICAL;
+    memcpy(a, A, sizeof(double) * (size_t)(n * n));
+    memcpy(b, B, sizeof(double) * (size_t)(n * n));
+    info = LAPACKE_dsygv_work(LAPACK_COL_MAJOR, 1, 'V', 'U', n, a, n, b, n, w, work, EPI__LA_LWORK);
+    if (info != 0) /* info > n: B not positive definite */
+        return EPI_E_NUMERICAL;
+    for (j = 0; j < n; j++) { /* LAPACK scales v^T B v = 1; we want |v| = 1 */
+        double s = 0.0;
+        for (i = 0; i < n; i++)
+            s += a[j * n + i] * a[j * n + i];
+        s = sqrt(s);
+        if (!(s > 0.0))
+            return EPI_E_NUMERICAL;
+        for (i = 0; i < n; i++)
+            a[j * n + i] /= s;
+    }
+    memcpy(eval_out, w, sizeof(double) * (size_t)n);
+    memcpy(evec_out, a, sizeof(double) * (size_t)(n * n));
+    return EPI_OK;
+}
+
+epi_status epi__la_svd3(const double A[9], double U_out[9], double s_out[3], double V_out[9])
+{
+    double a[9], s[3], u[9], vt[9], work[128];
+    lapack_int info;
+    int i, j;
+    if (!epi__all_finite(A, 9))
+        return EPI_E_NUMERICAL;
+    /* row-major A seen column-major is A^T = U' S V'^T, so A = V' S U'^T */
+    memcpy(a, A, sizeof a);
+    info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'A', 'A', 3, 3, a, 3, s, u, 3, vt, 3, work, 128);
+    if (info != 0)
+        return EPI_E_NUMERICAL;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++) {
+            U_out[3 * i + j] = vt[3 * i + j]; /* V'(i,j) = vt stored column-major as V'^T */
+            V_out[3 * i + j] = u[i + 3 * j];  /* U'(i,j) */
+        }
+    memcpy(s_out, s, sizeof s);
+    return EPI_OK;
+}
+
+epi_status epi__la_sym_pinv(int n, const double *A, int r, double *out)
+{
+    double eval[EPI__LA_MAX_N], evec[EPI__LA_MAX_N * EPI__LA_MAX_N];
+    int keep[EPI__LA_MAX_N];
+    int i, j, k;
+    if (r < 0 || r > n)
+        return EPI_E_NUMERICAL;
+    EPI_TRY(epi__la_sym_eig(n, A, eval, evec));
+    /* keep the r eigenvalues largest in absolute value */
+    for (i = 0; i < n; i++)
+        keep[i] = 0;
+    for (k = 0; k < r; k++) {
+        int best = -1;
+        for (i = 0; i < n; i++)
+            if (!keep[i] && (best < 0 || fabs(eval[i]) > fabs(eval[best])))
+                best = i;
+        keep[best] = 1;
+    }
+    memset(out, 0, sizeof(double) * (size_t)(n * n));
+    for (k = 0; k < n; k++) {
+        const double *v = evec + k * n;
+        double inv;
+        if (!keep[k])
+            continue;
+        if (eval[k] == 0.0)
+            return EPI_E_NUMERICAL;
+        inv = 1.0 / eval[k];
+        for (i = 0; i < n; i++)
+            for (j = 0; j < n; j++)
+                out[i * n + j] += inv * v[i] * v[j];
+    }
+    return EPI_OK;
+}
+
+epi_status epi__la_solve(int n, const double *A, const double *b, double *x_out)
+{
+    double a[EPI__LA_MAX_N * EPI__LA_MAX_N], x[EPI__LA_MAX_N];
+    lapack_int ipiv[EPI__LA_MAX_N];
+    lapack_int info;
+    int i, j;
+    if (!epi__la_valid_order(n) || !epi__all_finite(A, (size_t)(n * n)) || !epi__all_finite(b, (size_t)n))
+        return EPI_E_NUMERICAL;
+    for (i = 0; i < n; i++) /* to column-major */
+        for (j = 0; j < n; j++)
+            a[j * n + i] = A[i * n + j];
+    memcpy(x, b, sizeof(double) * (size_t)n);
+    info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, n, 1, a, n, ipiv, x, n);
+    if (info != 0)
+        return EPI_E_NUMERICAL;
+    if (!epi__all_finite(x, (size_t)n))
+        return EPI_E_NUMERICAL;
+    memcpy(x_out, x, sizeof(double) * (size_t)n);
+    return EPI_OK;
+}

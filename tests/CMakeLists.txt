@@ -1,0 +1,35 @@
+# C tests: one Check suite per module (check_<module>.c), linked against the
+# shared library through its public header only. Tests that need
+# ../shared/data exit 77 when it is absent (ctest reports them as skipped).
+pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
+
+set(EPI_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "VGG data used by the tests")
+
+add_library(epi_test_support STATIC
+  support/synth.c
+  ${PROJECT_SOURCE_DIR}/tools/io/vgg.c)
+target_include_directories(epi_test_support PUBLIC support ${PROJECT_SOURCE_DIR}/tools/io)
+target_compile_options(epi_test_support PRIVATE ${EPI_WARNINGS})
+target_link_libraries(epi_test_support PUBLIC m)
+
+file(GLOB EPI_CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/check_*.c)
+foreach(src IN LISTS EPI_CHECK_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${EPI_WARNINGS})
+  target_compile_definitions(${name} PRIVATE EPI_SHARED_DATA="${EPI_SHARED_DATA}")
+  target_link_libraries(${name} PRIVATE epipolar epi_test_support PkgConfig::CHECK m)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endforeach()
+
+# exported symbols = version script = EPI_API declarations
+add_test(NAME symbols
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/symbols/check_symbols.sh
+          $<TARGET_FILE:epipolar> ${PROJECT_SOURCE_DIR}/src/libepipolar.map ${PROJECT_SOURCE_DIR}/include/epipolar.h)
+
+# a consumer built against an installed copy, with pkg-config and with find_package
+add_test(NAME consumer
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          ${CMAKE_CURRENT_BINARY_DIR}/consumer-work ${CMAKE_COMMAND})
+set_tests_properties(consumer PROPERTIES TIMEOUT 300)

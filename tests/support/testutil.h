@@ -1,0 +1,54 @@
+/* Small helpers shared by the Check suites (public API only). */
+#ifndef EPI_TESTUTIL_H
+#define EPI_TESTUTIL_H
+
+#include <math.h>
+#include <string.h>
+
+#include "epipolar.h"
+
+/* distance between unit-norm 9-vectors up to sign */
+static inline double epi_t_fdist(const double *a, const double *b)
+{
+    double p = 0, m = 0;
+    int i;
+    for (i = 0; i < 9; i++) {
+        p += (a[i] - b[i]) * (a[i] - b[i]);
+        m += (a[i] + b[i]) * (a[i] + b[i]);
+    }
+    return sqrt(p < m ? p : m);
+}
+
+/* estimate with one method (and optional extra parameter), returns status */
+static inline epi_status epi_t_estimate(int method, const double *x1, const double *x2, size_t n, double *F,
+                                        double *J_out)
+{
+    epi_fmat *e = epi_fmat_create();
+    epi_status st;
+    if (e == NULL)
+        return EPI_E_NO_MEMORY;
+    epi_fmat_set_param(e, EPI_FMAT_METHOD, method);
+    st = epi_fmat_estimate(e, x1, x2, n, F);
+    if (J_out != NULL && st >= 0)
+        epi_fmat_get_info(e, EPI_FMAT_INFO_RESIDUAL, J_out);
+    epi_fmat_free(e);
+    return st;
+}
+
+static inline void epi_t_fill(double *v, size_t n, double x)
+{
+    size_t i;
+    for (i = 0; i < n; i++)
+        v[i] = x;
+}
+
+static inline int epi_t_all_equal(const double *v, size_t n, double x)
+{
+    size_t i;
+    for (i = 0; i < n; i++)
+        if (memcmp(&v[i], &x, sizeof x) != 0)
+            return 0;
+    return 1;
+}
+
+#endif
