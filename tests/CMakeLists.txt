@@ -33,3 +33,8 @@ add_test(NAME consumer
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
           ${CMAKE_CURRENT_BINARY_DIR}/consumer-work ${CMAKE_COMMAND})
 set_tests_properties(consumer PROPERTIES TIMEOUT 300)
+
+# reliability gates (bad-input matrix, allocation failure, threads, silence)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt)
+  add_subdirectory(reliability)
+endif()
