@@ -214,7 +214,10 @@ typedef enum epi_fmat_info {
     EPI_FMAT_INFO_N = 206,                  /* number of correspondences */
     EPI_FMAT_INFO_F0 = 207,                 /* f0 actually used, px */
     EPI_FMAT_INFO_RANK_RATIO = 208,         /* sigma3 / sigma1 of the returned F */
-    EPI_FMAT_INFO_HOMOGRAPHY_RESIDUAL = 209 /* residual of the best homography, px^2 (0 if not computed) */
+    EPI_FMAT_INFO_HOMOGRAPHY_RESIDUAL = 209, /* Sampson residual of the fitted homography, px^2 (0 when the
+                                                spectrum of the data rules a homography out and no fit is made) */
+    EPI_FMAT_INFO_HOMOGRAPHY_PREFERRED = 210 /* 1 if the geometric AIC prefers a homography (the reason for
+                                                EPI_W_HOMOGRAPHY; also set when another warning is returned) */
 } epi_fmat_info;
 
 /** Create an estimator with default parameters.

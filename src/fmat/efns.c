@@ -1,16 +1,40 @@
 /* EFNS (000 section 5, eqs. 58-66; 001 section 4.3.5): iterations in the
  * 9-D u-space whose fixed points satisfy both the stationarity condition and
  * det F = 0. The two eigenvectors are those of the two smallest eigenvalues
- * (001), not the smallest in absolute value. */
+ * (001), not the smallest in absolute value.
+ *
+ * Step 6 relaxation. The paper moves to the midpoint N[u + u'] because the
+ * plain update u <- u' falls into 2-cycles. Near the solution the EFNS map
+ * u -> u' multiplies the error along the cofactor direction u+ by about -2
+ * and nearly annihilates it elsewhere, so the midpoint halves the error per
+ * step (some 30 iterations for a tolerance of 1e-10). We relax the two parts
+ * separately: u <- N[u + (I - (2/3) u+ u+^T)(u' - u)], which cancels the -2
+ * along u+ and takes the full step elsewhere (typically 6-13 iterations).
+ * The relaxation operator is invertible, so the fixed points are exactly
+ * those of EFNS (u' = u). If the step stops shrinking we revert to the
+ * paper's midpoint for the rest of the call. */
 #include "methods.h"
+
+/* Y = P X P with P = I - c c^T (|c| = 1), in O(81): X - c w^T - w c^T + (c.w) c c^T, w = X c */
+static void epi__efns_project(const double X[81], const double c[9], double Y[81])
+{
+    double w[9], cw;
+    int i, j;
+    epi__matvec(9, X, c, w);
+    cw = epi__dot9(c, w);
+    for (i = 0; i < 9; i++)
+        for (j = 0; j <= i; j++)
+            Y[9 * i + j] = Y[9 * j + i] = X[9 * i + j] - c[i] * w[j] - w[i] * c[j] + cw * c[i] * c[j];
+}
 
 epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o, epi__iterinfo *it)
 {
-    double M[81], L[81], X[81], P[81], PX[81], Y[81], eval[9], evec[81], c[9], uh[9], un[9];
-    int k, i, j, l;
+    double M[81], L[81], X[81], Y[81], eval[9], evec[81], c[9], uh[9], un[9], dlt[9];
+    double prev_step = HUGE_VAL;
+    int k, i, growing = 0, midpoint = 0;
     it->converged = 0;
     for (k = 1; k <= o->max_iter; k++) {
-        double p1, p2;
+        double p1, p2, step, dc;
         const double *v1 = evec, *v2 = evec + 9;
         it->iterations = k;
         /* step 2: X (eq. 20), P_u+ (eq. 58), Y = P X P (eq. 61) */
@@ -19,23 +43,7 @@ epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const 
             X[i] = M[i] - L[i];
         epi__cofactor(u, c);
         EPI_FAIL_IF(!(epi__normalize9(c) > 0.0), msg, EPI_E_DEGENERATE, "EFNS: F has rank below 2");
-        for (i = 0; i < 9; i++)
-            for (j = 0; j < 9; j++)
-                P[9 * i + j] = (i == j ? 1.0 : 0.0) - c[i] * c[j];
-        for (i = 0; i < 9; i++)
-            for (j = 0; j < 9; j++) {
-                double s = 0.0;
-                for (l = 0; l < 9; l++)
-                    s += P[9 * i + l] * X[9 * l + j];
-                PX[9 * i + j] = s;
-            }
-        for (i = 0; i < 9; i++)
-            for (j = 0; j <= i; j++) {
-                double s = 0.0;
-                for (l = 0; l < 9; l++)
-                    s += PX[9 * i + l] * P[9 * l + j];
-                Y[9 * i + j] = Y[9 * j + i] = s;
-            }
+        epi__efns_project(X, c, Y);
         /* step 3: eq. (64), the two smallest eigenvalues */
         EPI_FAIL_IF(epi__la_sym_eig(9, Y, eval, evec) < 0, msg, EPI_E_NUMERICAL, "EFNS: eigen-decomposition failed");
         /* step 4: eq. (65) */
@@ -43,18 +51,33 @@ epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const 
         p2 = epi__dot9(u, v2);
         for (i = 0; i < 9; i++)
             uh[i] = p1 * v1[i] + p2 * v2[i];
-        /* step 5: eq. (66) */
-        epi__matvec(9, P, uh, un);
+        /* step 5: eq. (66), u' = N[P u^] */
+        dc = epi__dot9(c, uh);
+        for (i = 0; i < 9; i++)
+            un[i] = uh[i] - dc * c[i];
         EPI_FAIL_IF(!(epi__normalize9(un) > 0.0), msg, EPI_E_NUMERICAL, "EFNS: the projected vector vanished");
         epi__u_align(un, u);
-        /* step 6: stop, or move to the midpoint N[u + u'] */
-        if (epi__u_distance(un, u) < o->tol) {
+        /* step 6: stop, or relax towards u' */
+        step = epi__u_distance(un, u);
+        if (step < o->tol) {
             memcpy(u, un, sizeof un);
             it->converged = 1;
             break;
         }
-        for (i = 0; i < 9; i++)
-            u[i] += un[i];
+        growing = (step >= prev_step) ? growing + 1 : 0;
+        if (growing >= 2)
+            midpoint = 1;
+        prev_step = step;
+        if (midpoint) {
+            for (i = 0; i < 9; i++)
+                u[i] += un[i];
+        } else {
+            for (i = 0; i < 9; i++)
+                dlt[i] = un[i] - u[i];
+            dc = epi__dot9(dlt, c);
+            for (i = 0; i < 9; i++)
+                u[i] += dlt[i] - (2.0 / 3.0) * dc * c[i];
+        }
         epi__normalize9(u);
     }
     return EPI_OK;

@@ -15,7 +15,7 @@ struct epi_fmat {
     double u[9];           /* paper representation of the result */
     double M[81];          /* sum xi xi^T / (u, V0 u) at u, for the covariance */
     epi__frame fr;
-    double info[10];       /* indexed by key - EPI_FMAT_INFO_RESIDUAL */
+    double info[11];       /* indexed by key - EPI_FMAT_INFO_RESIDUAL */
     int has_reprojection;
 };
 
@@ -112,12 +112,14 @@ const char *epi_fmat_last_message(const epi_fmat *est)
 #define EPI__INFO(est, key) ((est)->info[(key) - EPI_FMAT_INFO_RESIDUAL])
 
 /* The unconstrained or constrained start chosen by EPI_FMAT_INIT. */
-static epi_status epi__fmat_start(epi_fmat *est, const epi__data *d, int init, const epi__opts *o, double u[9],
-                                  int *converged)
+static epi_status epi__fmat_start(epi_fmat *est, const epi__data *d, int init, const epi__opts *o,
+                                  const double u_ls[9], double u[9], int *converged)
 {
     epi__iterinfo it;
-    if (init == EPI_FMAT_INIT_LS)
-        return epi__fmat_ls(&est->msg, d, u);
+    if (init == EPI_FMAT_INIT_LS) {
+        memcpy(u, u_ls, 9 * sizeof(double));
+        return EPI_OK;
+    }
     EPI_TRY(epi__fmat_taubin(&est->msg, d, u));
     if (init == EPI_FMAT_INIT_ML_OPTIMAL) {
         EPI_TRY(epi__fmat_ml(&est->msg, d, u, o, &it));
@@ -130,8 +132,8 @@ static epi_status epi__fmat_start(epi_fmat *est, const epi__data *d, int init, c
 }
 
 /* Run the configured method on d; u receives the (rank-2) result. */
-static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, double u[9], double *tilde, int *iterations,
-                                int *converged, int *method_used, double *reproj)
+static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, const double u_ls[9], double u[9], double *tilde,
+                                int *iterations, int *converged, int *method_used, double *reproj)
 {
     const int method = (int)EPI__P(est, EPI_FMAT_METHOD);
     const int init = (int)EPI__P(est, EPI_FMAT_INIT);
@@ -144,7 +146,7 @@ static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, double u[9], 
     *converged = 1;
     switch (method) {
     case EPI_FMAT_METHOD_LS:
-        EPI_TRY(epi__fmat_ls(&est->msg, d, u));
+        memcpy(u, u_ls, 9 * sizeof(double));
         break;
     case EPI_FMAT_METHOD_TAUBIN:
         EPI_TRY(epi__fmat_taubin(&est->msg, d, u));
@@ -153,7 +155,7 @@ static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, double u[9], 
     case EPI_FMAT_METHOD_ML_OPTIMAL:
         EPI_FAIL_IF(init == EPI_FMAT_INIT_ML_OPTIMAL, &est->msg, EPI_E_INVALID_ARG,
                     "EPI_FMAT_INIT_ML_OPTIMAL is not an initial value for the ML methods");
-        EPI_TRY(epi__fmat_start(est, d, init, &o, u, converged));
+        EPI_TRY(epi__fmat_start(est, d, init, &o, u_ls, u, converged));
         EPI_TRY(epi__fmat_ml(&est->msg, d, u, &o, &it));
         *converged &= it.converged;
         if (method == EPI_FMAT_METHOD_ML_OPTIMAL) {
@@ -164,17 +166,17 @@ static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, double u[9], 
         }
         break;
     case EPI_FMAT_METHOD_LM7:
-        EPI_TRY(epi__fmat_start(est, d, init, &o, u, converged));
+        EPI_TRY(epi__fmat_start(est, d, init, &o, u_ls, u, converged));
         EPI_TRY(epi__fmat_lm7(&est->msg, d, u, &o, &it));
         *converged &= it.converged;
         break;
     case EPI_FMAT_METHOD_CFNS:
-        EPI_TRY(epi__fmat_start(est, d, init, &o, u, converged));
+        EPI_TRY(epi__fmat_start(est, d, init, &o, u_ls, u, converged));
         EPI_TRY(epi__fmat_cfns(&est->msg, d, u, &o, &it));
         *converged &= it.converged;
         break;
     case EPI_FMAT_METHOD_EFNS:
-        EPI_TRY(epi__fmat_start(est, d, init, &o, u, converged));
+        EPI_TRY(epi__fmat_start(est, d, init, &o, u_ls, u, converged));
         EPI_TRY(epi__fmat_efns(&est->msg, d, u, &o, &it));
         *converged &= it.converged;
         break;
@@ -183,10 +185,10 @@ static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, double u[9], 
         double ua[9], ub[9];
         int ca = 1, cb = 1;
         epi__iterinfo ita, itb;
-        EPI_TRY(epi__fmat_start(est, d, EPI_FMAT_INIT_ML_OPTIMAL, &o, ua, &ca));
+        EPI_TRY(epi__fmat_start(est, d, EPI_FMAT_INIT_ML_OPTIMAL, &o, u_ls, ua, &ca));
         EPI_TRY(epi__fmat_lm7(&est->msg, d, ua, &o, &ita));
         ca &= ita.converged;
-        EPI_TRY(epi__fmat_start(est, d, init, &o, ub, &cb));
+        EPI_TRY(epi__fmat_start(est, d, init, &o, u_ls, ub, &cb));
         EPI_TRY(epi__fmat_efns(&est->msg, d, ub, &o, &itb));
         cb &= itb.converged;
         EPI_TRY(epi__fmat_svd_correct(&est->msg, ua));
@@ -205,7 +207,7 @@ static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, double u[9], 
         break;
     }
     case EPI_FMAT_METHOD_GOLD_STANDARD:
-        EPI_TRY(epi__fmat_start(est, d, init, &o, u, converged));
+        EPI_TRY(epi__fmat_start(est, d, init, &o, u_ls, u, converged));
         EPI_TRY(epi__fmat_gold_standard(&est->msg, d, u, &o, &it, tilde, reproj, method_used));
         *converged &= it.converged;
         break;
@@ -222,8 +224,9 @@ static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, double u[9], 
 epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, size_t n, double F_out[9])
 {
     epi__data d;
-    double u[9], M[81], F[9], U[9], s[3], V[9], J = 0.0, reproj = 0.0, *tilde = NULL;
-    int iterations = 0, converged = 1, method_used = 0, method;
+    double u[9], u_ls[9], ls_eval[9], M[81], F[9], U[9], s[3], V[9], J = 0.0, reproj = 0.0, J_H = 0.0;
+    double *tilde = NULL;
+    int iterations = 0, converged = 1, method_used = 0, method, homography = 0;
     epi_status st;
 
     if (est == NULL)
@@ -244,13 +247,15 @@ epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, 
     EPI_TRY(epi__frame_init(&est->msg, &d.fr, x1, x2, n, EPI__P(est, EPI_FMAT_CENTERING) == EPI_FMAT_CENTER_GIVEN,
                             EPI__P(est, EPI_FMAT_CENTER_X), EPI__P(est, EPI_FMAT_CENTER_Y),
                             EPI__P(est, EPI_FMAT_F0)));
-    EPI_TRY(epi__fmat_check_rank(&est->msg, &d));
+    /* least squares first: it tests the rank of the data, and is the LS
+     * method's result and the LS initial value */
+    EPI_TRY(epi__fmat_ls_checked(&est->msg, &d, u_ls, ls_eval));
 
     if (method == EPI_FMAT_METHOD_GOLD_STANDARD) {
         tilde = (double *)epi__alloc_array(&est->alloc, 4 * n, sizeof(double));
         EPI_FAIL_IF(tilde == NULL, &est->msg, EPI_E_NO_MEMORY, "cannot allocate %zu corrections", 4 * n);
     }
-    st = epi__fmat_run(est, &d, u, tilde, &iterations, &converged, &method_used, &reproj);
+    st = epi__fmat_run(est, &d, u_ls, u, tilde, &iterations, &converged, &method_used, &reproj);
     epi__release(&est->alloc, tilde);
     if (st < 0)
         return st;
@@ -258,6 +263,11 @@ epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, 
     /* results: residual J (eq. 14 in px^2) and M for the covariance */
     if (epi__accum_ml(&d, u, M, NULL, &J) < 0 || !isfinite(J))
         return epi__fail(&est->msg, EPI_E_NUMERICAL, "the residual of the result is not finite");
+    if (EPI__P(est, EPI_FMAT_HOMOGRAPHY_CHECK) != 0.0 && epi__fmat_homography_screen(ls_eval)) {
+        EPI_FAIL_IF(epi__fmat_homography_residual(&d, &J_H) < 0, &est->msg, EPI_E_NUMERICAL,
+                    "the homography test failed numerically");
+        homography = epi__fmat_prefers_homography(J, J_H, n);
+    }
     epi__frame_u_to_F(&d.fr, u, F);
     EPI_FAIL_IF(!epi__all_finite(F, 9) || epi__la_svd3(F, U, s, V) < 0, &est->msg, EPI_E_NUMERICAL,
                 "the result is not finite");
@@ -275,20 +285,26 @@ epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, 
     EPI__INFO(est, EPI_FMAT_INFO_N) = (double)n;
     EPI__INFO(est, EPI_FMAT_INFO_F0) = d.fr.f0;
     EPI__INFO(est, EPI_FMAT_INFO_RANK_RATIO) = s[2] / s[0];
-    EPI__INFO(est, EPI_FMAT_INFO_HOMOGRAPHY_RESIDUAL) = 0.0;
+    EPI__INFO(est, EPI_FMAT_INFO_HOMOGRAPHY_RESIDUAL) = J_H;
+    EPI__INFO(est, EPI_FMAT_INFO_HOMOGRAPHY_PREFERRED) = homography;
     est->has_result = 1;
     memcpy(F_out, F, sizeof F);
     if (!converged)
         return epi__fail(&est->msg, EPI_W_NOT_CONVERGED,
                          "method %d did not converge within %d iterations; the last iterate is returned",
                          method, (int)EPI__P(est, EPI_FMAT_MAX_ITER));
+    if (homography)
+        return epi__fail(&est->msg, EPI_W_HOMOGRAPHY,
+                         "a homography explains the correspondences as well as F (residual %.6g vs %.6g px^2, "
+                         "geometric AIC): planar scene or pure rotation; F is not reliable",
+                         J_H, J);
     return EPI_OK;
 }
 
 epi_status epi_fmat_get_info(const epi_fmat *est, epi_fmat_info key, double *value_out)
 {
     int k = (int)key - (int)EPI_FMAT_INFO_RESIDUAL;
-    if (est == NULL || value_out == NULL || k < 0 || k > (int)(EPI_FMAT_INFO_HOMOGRAPHY_RESIDUAL - EPI_FMAT_INFO_RESIDUAL))
+    if (est == NULL || value_out == NULL || k < 0 || k > (int)(EPI_FMAT_INFO_HOMOGRAPHY_PREFERRED - EPI_FMAT_INFO_RESIDUAL))
         return EPI_E_INVALID_ARG;
     if (!est->has_result || (key == EPI_FMAT_INFO_REPROJECTION_ERROR && !est->has_reprojection))
         return EPI_E_NO_RESULT;

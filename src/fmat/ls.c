@@ -31,7 +31,7 @@ static epi_status epi__ls_eig(const epi__data *d, double eval[9], double evec[81
     return epi__la_sym_eig(9, M, eval, evec);
 }
 
-epi_status epi__fmat_check_rank(epi__msg *msg, const epi__data *d)
+epi_status epi__fmat_ls_checked(epi__msg *msg, const epi__data *d, double u[9], double ls_eval_out[9])
 {
     double eval[9], evec[81];
     int nullity = 0, i;
@@ -46,13 +46,8 @@ epi_status epi__fmat_check_rank(epi__msg *msg, const epi__data *d)
                 "the correspondences leave a %d-dimensional family of solutions "
                 "(points identical, collinear, or related by a homography: planar scene or pure rotation)",
                 nullity);
-    return EPI_OK;
-}
-
-epi_status epi__fmat_ls(epi__msg *msg, const epi__data *d, double u[9])
-{
-    double eval[9], evec[81];
-    EPI_FAIL_IF(epi__ls_eig(d, eval, evec) < 0, msg, EPI_E_NUMERICAL, "eigen-decomposition of M_LS failed");
     memcpy(u, evec, 9 * sizeof(double)); /* smallest eigenvalue */
+    if (ls_eval_out != NULL)
+        memcpy(ls_eval_out, eval, sizeof eval);
     return EPI_OK;
 }

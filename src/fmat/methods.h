@@ -20,11 +20,17 @@ typedef struct epi__iterinfo {
     int converged;  /* 1 or 0 */
 } epi__iterinfo;
 
-/* Closed-form initial values (unconstrained). */
-epi_status epi__fmat_ls(epi__msg *msg, const epi__data *d, double u[9]);      /* eqs. (39)-(40) */
+/* Closed-form initial values (unconstrained): LS, eqs. (39)-(40), and Taubin. */
 epi_status epi__fmat_taubin(epi__msg *msg, const epi__data *d, double u[9]);  /* eqs. (41)-(46) */
-/** Fails with EPI_E_DEGENERATE when the data leave F undetermined. */
-epi_status epi__fmat_check_rank(epi__msg *msg, const epi__data *d);
+/** LS also tests the rank of the data: EPI_E_DEGENERATE when they leave F
+ *  undetermined. ls_eval_out (may be NULL) receives the 9 eigenvalues of
+ *  M_LS / (n f0^4), ascending. */
+epi_status epi__fmat_ls_checked(epi__msg *msg, const epi__data *d, double u[9], double ls_eval_out[9]);
+
+/* Homography test (homography.c): planar scene or pure rotation. */
+int epi__fmat_homography_screen(const double ls_eval[9]);
+epi_status epi__fmat_homography_residual(const epi__data *d, double *J_H);
+int epi__fmat_prefers_homography(double J_F, double J_H, size_t n);
 
 /* Unconstrained ML (section 3.2). */
 epi_status epi__fmat_fns(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o, epi__iterinfo *it);

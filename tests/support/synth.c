@@ -113,8 +113,8 @@ void epi_synth_make(epi_synth_scene *s, int kind, double f)
                 double *X = s->X + 3 * n;
                 if (i == 5 && (j % 2))
                     continue;
-                if (u < 0) { X[0] = u * 0.8; X[2] = 10.0 + u * 0.6; }
-                else { X[0] = u * 0.8; X[2] = 10.0 - u * 0.6; }
+                if (u < 0) { X[0] = u * 0.8; X[2] = 10.0 + u * 1.0; }
+                else { X[0] = u * 0.8; X[2] = 10.0 - u * 1.0; }
                 X[1] = v;
                 n++;
             }

@@ -1,0 +1,129 @@
+/*
+ * Is the scene planar (or the motion a pure rotation)? Then a homography
+ * x2 ~ H x1 explains the correspondences and F is not determined by them
+ * (001 section 4.6). We decide between the two models by Kanatani's
+ * geometric AIC: with residuals J (px^2) and noise variance sigma^2,
+ *     G-AIC = J + 2 (d N + p) sigma^2,
+ * d the dimension of the model's manifold in the 4-D joint image space and
+ * p its degrees of freedom: F has d = 3, p = 7; H has d = 2, p = 8. So H is
+ * preferred when J_H - J_F < 2 (N - 1) sigma^2, with sigma^2 = J_F / (N - 7)
+ * estimated from the more general model. Under H the expected difference is
+ * (N - 1) sigma^2, so the margin is wide.
+ *
+ * H is fitted in the kernels' frame (centred pixels, third coordinate f0) by
+ * Sampson-weighted linear least squares on the two independent rows of
+ * x2 x (H x1) = 0, starting from the unweighted DLT; J_H is the sum of the
+ * homography's Sampson errors. The fit costs a few 9x9 eigenproblems, so it
+ * runs only when the spectrum of M_LS shows three small eigenvalues (a
+ * homography leaves a 3-D family of F, F = H^-T [a]x, in the papers'
+ * transposed convention).
+ */
+#include "methods.h"
+
+/* rows r1, r2 of x2 x (H x1) as linear forms in h, their values at h, and
+ * the 2x2 S = J J^T of their gradients in (x1, y1, x2, y2) */
+static void epi__homog_rows(const double a[3], const double b[3], const double h[9], double A[2][9],
+                            double r[2], double S[3])
+{
+    double hx1 = h[0] * a[0] + h[1] * a[1] + h[2] * a[2];
+    double hx2 = h[3] * a[0] + h[4] * a[1] + h[5] * a[2];
+    double hx3 = h[6] * a[0] + h[7] * a[1] + h[8] * a[2];
+    double j1[4], j2[4];
+    int k;
+    /* r1 = -f0 (h2.x1) + y2 (h3.x1),  r2 = f0 (h1.x1) - x2 (h3.x1) */
+    for (k = 0; k < 3; k++) {
+        A[0][k] = 0.0;
+        A[0][3 + k] = -b[2] * a[k];
+        A[0][6 + k] = b[1] * a[k];
+        A[1][k] = b[2] * a[k];
+        A[1][3 + k] = 0.0;
+        A[1][6 + k] = -b[0] * a[k];
+    }
+    r[0] = -b[2] * hx2 + b[1] * hx3;
+    r[1] = b[2] * hx1 - b[0] * hx3;
+    j1[0] = -b[2] * h[3] + b[1] * h[6];
+    j1[1] = -b[2] * h[4] + b[1] * h[7];
+    j1[2] = 0.0;
+    j1[3] = hx3;
+    j2[0] = b[2] * h[0] - b[0] * h[6];
+    j2[1] = b[2] * h[1] - b[0] * h[7];
+    j2[2] = -hx3;
+    j2[3] = 0.0;
+    S[0] = S[1] = S[2] = 0.0;
+    for (k = 0; k < 4; k++) {
+        S[0] += j1[k] * j1[k];
+        S[1] += j1[k] * j2[k];
+        S[2] += j2[k] * j2[k];
+    }
+}
+
+/* Weighted normal matrix (weights from h; unweighted if h == NULL) and the
+ * Sampson residual of h (if h != NULL). */
+static void epi__homog_accum(const epi__data *d, const double *h, double N[81], double *J)
+{
+    double xi[9], a[3], b[3], A[2][9], r[2], S[3], zero[9] = { 0 };
+    double sumJ = 0.0;
+    size_t i;
+    int p, q;
+    memset(N, 0, 81 * sizeof(double));
+    for (i = 0; i < d->n; i++) {
+        double W[3], det;
+        epi__carrier(d, i, xi, a, b);
+        epi__homog_rows(a, b, h ? h : zero, A, r, S);
+        det = S[0] * S[2] - S[1] * S[1];
+        if (h != NULL && det > 0.0) { /* W = S^-1 */
+            W[0] = S[2] / det;
+            W[1] = -S[1] / det;
+            W[2] = S[0] / det;
+            sumJ += W[0] * r[0] * r[0] + 2.0 * W[1] * r[0] * r[1] + W[2] * r[1] * r[1];
+        } else {
+            double s = 1.0 / (b[2] * b[2] * a[2] * a[2]); /* constant scale */
+            W[0] = W[2] = s;
+            W[1] = 0.0;
+            if (h != NULL)
+                sumJ = HUGE_VAL;
+        }
+        for (p = 0; p < 9; p++)
+            for (q = p; q < 9; q++)
+                N[9 * p + q] += W[0] * A[0][p] * A[0][q] + W[1] * (A[0][p] * A[1][q] + A[1][p] * A[0][q]) +
+                                W[2] * A[1][p] * A[1][q];
+    }
+    epi__symmetrize_upper(9, N);
+    if (J != NULL)
+        *J = sumJ;
+}
+
+int epi__fmat_homography_screen(const double ls_eval[9])
+{
+    /* Three eigenvalues at the noise level: a homography may explain the
+     * data. On noisy planar scenes lambda3 / lambda1 stayed below 3 in our
+     * trials; general scenes go down to about 2.5 only at large noise. The
+     * factor 30 keeps the screen well clear of the planar cases, and the
+     * geometric AIC below makes the decision. */
+    return ls_eval[2] <= 30.0 * (ls_eval[0] > 0.0 ? ls_eval[0] : 0.0) + 1e-300;
+}
+
+epi_status epi__fmat_homography_residual(const epi__data *d, double *J_H)
+{
+    double N[81], eval[9], evec[81], h[9], J = HUGE_VAL;
+    int k;
+    epi__homog_accum(d, NULL, N, NULL);
+    EPI_TRY(epi__la_sym_eig(9, N, eval, evec));
+    memcpy(h, evec, sizeof h);
+    for (k = 0; k < 4; k++) { /* Sampson-weighted refits */
+        double Jk;
+        epi__homog_accum(d, h, N, &Jk);
+        J = Jk;
+        EPI_TRY(epi__la_sym_eig(9, N, eval, evec));
+        memcpy(h, evec, sizeof h);
+    }
+    epi__homog_accum(d, h, N, &J);
+    *J_H = J;
+    return EPI_OK;
+}
+
+int epi__fmat_prefers_homography(double J_F, double J_H, size_t n)
+{
+    double s2 = J_F / (double)(n - 7);
+    return J_H - J_F < 2.0 * (double)(n - 1) * s2; /* geometric AIC */
+}
