@@ -109,8 +109,12 @@ install(FILES ${PROJECT_BINARY_DIR}/libepipolar.pc DESTINATION ${CMAKE_INSTALL_L
 if(EPI_BUILD_TESTS)
   enable_testing()
 endif()
-foreach(_dir tools tests bench fuzz bindings/python bindings/swig)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/${_dir}/CMakeLists.txt)
+# each part is optional: option name, directory
+set(_epi_parts EPI_BUILD_TOOLS tools EPI_BUILD_TESTS tests EPI_BUILD_BENCH bench EPI_BUILD_FUZZ fuzz
+               EPI_BUILD_PYTHON bindings/python EPI_BUILD_JAVA bindings/swig)
+while(_epi_parts)
+  list(POP_FRONT _epi_parts _opt _dir)
+  if(${_opt} AND EXISTS ${PROJECT_SOURCE_DIR}/${_dir}/CMakeLists.txt)
     add_subdirectory(${_dir})
   endif()
-endforeach()
+endwhile()
