@@ -110,7 +110,8 @@ if(EPI_BUILD_TESTS)
   enable_testing()
 endif()
 # each part is optional: option name, directory
-set(_epi_parts EPI_BUILD_TOOLS tools EPI_BUILD_TESTS tests EPI_BUILD_BENCH bench EPI_BUILD_FUZZ fuzz
+set(_epi_parts EPI_BUILD_TOOLS tools EPI_BUILD_TESTS tests EPI_BUILD_BENCH bench EPI_BUILD_BENCH bench/robust
+               EPI_BUILD_FUZZ fuzz
                EPI_BUILD_PYTHON bindings/python EPI_BUILD_JAVA bindings/swig)
 while(_epi_parts)
   list(POP_FRONT _epi_parts _opt _dir)
