@@ -172,3 +172,31 @@ double epi__residual(const epi__data *d, const double u[9])
         return HUGE_VAL;
     return J;
 }
+
+epi_status epi__accum_hessian(const epi__data *d, const double u[9], double M[81], double L[81], double H[81])
+{
+    /* eq. (107): grad^2 J = 2 (M - L) - 8 (S - T), S and T of eq. (108) */
+    double S[81] = { 0 }, T[81] = { 0 }, xi[9], a[3], b[3], Vu[9];
+    size_t n;
+    int i, j;
+    EPI_TRY(epi__accum_ml(d, u, M, L, NULL));
+    for (n = 0; n < d->n; n++) {
+        double q, e, ws, wt;
+        epi__carrier(d, n, xi, a, b);
+        q = epi__v0_quad(u, a, b);
+        e = epi__dot9(u, xi);
+        epi__v0_apply(u, a, b, Vu);
+        ws = 0.5 * e / (q * q);
+        wt = e * e / (q * q * q);
+        for (i = 0; i < 9; i++)
+            for (j = i; j < 9; j++) {
+                S[9 * i + j] += ws * (xi[i] * Vu[j] + Vu[i] * xi[j]);
+                T[9 * i + j] += wt * Vu[i] * Vu[j];
+            }
+    }
+    epi__symmetrize_upper(9, S);
+    epi__symmetrize_upper(9, T);
+    for (i = 0; i < 81; i++)
+        H[i] = 2.0 * (M[i] - L[i]) - 8.0 * (S[i] - T[i]);
+    return epi__all_finite(H, 81) ? EPI_OK : EPI_E_NUMERICAL;
+}

@@ -81,6 +81,8 @@ void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double 
 /** M and L of 000 eq. (21) at u, and J of eq. (14). Any of M, L, J may be NULL.
  *  @return EPI_E_NUMERICAL if some (u, V0 u) vanishes. */
 epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], double L[81], double *J);
+/** M, L of eq. (21) and the exact Hessian of J, eqs. (107)-(108) (CFNS, LM7). */
+epi_status epi__accum_hessian(const epi__data *d, const double u[9], double M[81], double L[81], double H[81]);
 /** J of eq. (14) at u (in px^2); a huge value if some (u, V0 u) vanishes. */
 double epi__residual(const epi__data *d, const double u[9]);
 
@@ -96,5 +98,35 @@ void epi__tangent_projector(const double u[9], double P_out[81]);
 epi_status epi__cov_u(const epi__data *d, const double u[9], double sigma2, double V_out[81]);
 /** The same from M = sum xi xi^T / (u, V0 u) already accumulated at u. */
 epi_status epi__cov_u_from_M(const double u[9], const double M[81], double sigma2, double V_out[81]);
+
+/* ======================================================================
+ * Optimal triangulation for a fixed F (triangulate.c) -- owned by the
+ * reconstruction (issue 3); shared with the F estimators, which use it to
+ * report the reprojection error of any method.
+ *
+ * 001 eqs. (4.43)-(4.52), i.e. 000 section 7 "Procedure" with F held fixed:
+ * each correspondence is corrected to x^ = x - x~ by iterating the
+ * first-order correction (4.49) about the current x^, with the carrier xi^
+ * of (4.47) (000 eq. 94), until E_alpha = |x~|^2 (4.51) stops changing.
+ * The result satisfies (x^, F x^') = 0 and minimises (4.43). Works in the
+ * frame of d (any origin and f0: the correction is geometric, so only the
+ * conditioning depends on them); d->tilde is ignored. No allocation.
+ * ====================================================================== */
+
+/** Correct correspondence @p i of @p d for the paper F @p u (any scale).
+ *  @param max_iter   iteration limit (>= 1)
+ *  @param tilde_out  4 doubles, px: (x~, y~, x~', y~') with x^ = x - x~
+ *  @param converged_out  set to 1, or 0 when max_iter was reached (may be NULL)
+ *  @return E_alpha of eq. (4.51) in px^2 (not finite only for non-finite input). */
+double epi__triangulate_one(const epi__data *d, const double u[9], size_t i, int max_iter, double tilde_out[4],
+                            int *converged_out);
+
+/** Correct every correspondence of @p d for @p u. Each output may be NULL:
+ *  tilde_out (4n, px), err_out (n, E_alpha in px^2), *E_out (eq. 4.52, px^2).
+ *  @return EPI_OK, EPI_W_NOT_CONVERGED (some point reached max_iter; its
+ *  last iterate is kept), or EPI_E_NUMERICAL (a non-finite correction; the
+ *  outputs may then be partly written: callers pass scratch). */
+epi_status epi__triangulate(const epi__data *d, const double u[9], int max_iter, double *tilde_out,
+                            double *err_out, double *E_out);
 
 #endif /* EPI_KERNELS_H */
