@@ -102,6 +102,10 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/epipolarConfigVersion.cma
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/epipolarConfig.cmake ${PROJECT_BINARY_DIR}/epipolarConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/epipolar)
+# the .pc file finds its prefix from its own location, so an installed tree
+# can be moved (and `cmake --install --prefix P` works without reconfiguring)
+file(RELATIVE_PATH EPI_PC_TO_PREFIX "/_/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/_")
+string(REGEX REPLACE "/$" "" EPI_PC_TO_PREFIX "${EPI_PC_TO_PREFIX}")
 configure_file(pkgconfig/libepipolar.pc.in ${PROJECT_BINARY_DIR}/libepipolar.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/libepipolar.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
