@@ -83,7 +83,8 @@ enum epi_status_code {
     /** An iteration reached its limit; the last iterate is returned. */
     EPI_W_NOT_CONVERGED = 1,
     /** A homography explains the data about as well as F does (planar
-     *  scene or pure rotation, geometric AIC): F is not well determined. */
+     *  scene or pure rotation; the two models' noise estimates are compared): F
+     *  is not well determined. */
     EPI_W_HOMOGRAPHY = 2,
     /** A focal length has a relative standard deviation above
      *  EPI_RECON_FOCAL_SD_WARN: the reconstruction is unreliable. */
@@ -122,16 +123,19 @@ enum epi_status_code {
     /** Fixating configuration ((k, F k) ~ 0): the free method cannot
      *  separate f and f'. */
     EPI_E_FIXATING = -42,
-    /** Symmetric configuration: no focal length can be computed. */
+    /** Symmetric configuration (fixating, the optical axes and the baseline
+     *  an isosceles triangle, or parallel axes): no focal length can be
+     *  computed even if f1 = f2. */
     EPI_E_SYMMETRIC = -43,
     /** Pure rotation or a scene too far away: no parallax. */
     EPI_E_PURE_ROTATION = -44,
     /** Planar scene: a homography explains the data, F is not unique. */
     EPI_E_PLANAR_SCENE = -45,
-    /** Pure translation with parallel optical axes. */
+    /** Pure translation with parallel optical axes (F skew-symmetric): no
+     *  focal length can be computed even if f1 = f2. */
     EPI_E_PURE_TRANSLATION = -46,
-    /** Camera advancing along its optical axis (fixating at the second
-     *  viewpoint). */
+    /** Camera advancing along its optical axis (one viewpoint on the other
+     *  camera's optical axis): the free method fails, the fixed one works. */
     EPI_E_ADVANCING_CAMERA = -47
 };
 
@@ -185,6 +189,22 @@ enum epi_fmat_centering {
     EPI_FMAT_CENTER_GIVEN = 1     /* both images centred at (EPI_FMAT_CENTER_X, EPI_FMAT_CENTER_Y) */
 };
 
+/** Robust estimation (values of EPI_FMAT_ROBUST), docs/robust.md: 7-point
+ *  samples are scored by the Sampson distance d of every correspondence
+ *  (the square root of epi_sampson_errors), the inliers of the best one are
+ *  refitted with EPI_FMAT_METHOD, and the inliers recomputed for that F. */
+enum epi_fmat_robust {
+    EPI_FMAT_ROBUST_NONE = 0,     /* every correspondence is an inlier (default) */
+    EPI_FMAT_ROBUST_RANSAC = 1,   /* the sample with the most inliers d <= EPI_FMAT_ROBUST_THRESHOLD wins */
+    EPI_FMAT_ROBUST_MSAC = 2,     /* ... the least sum of min(d^2, threshold^2) */
+    EPI_FMAT_ROBUST_LMEDS = 3,    /* ... the least median of d^2 (the h-th smallest, h = floor((n + 8) / 2));
+                                     inliers d <= 2.5 s, s = 1.4826 (1 + 5 / (n - 7)) sqrt(median) (needs fewer
+                                     than 50% outliers; the threshold serves only the stopping rule and the
+                                     degeneracy check) */
+    EPI_FMAT_ROBUST_LO_RANSAC = 4 /* MSAC, promising samples refined by EPI_FMAT_METHOD on their inliers
+                                     (local optimisation; recommended) */
+};
+
 /** Parameters. Each is a double; epi_fmat_param_bounds gives its range.
  *  Integer-valued parameters must hold an integer. */
 typedef enum epi_fmat_param {
@@ -197,15 +217,28 @@ typedef enum epi_fmat_param {
     EPI_FMAT_CENTERING = 106,  /* enum epi_fmat_centering, default CENTROID */
     EPI_FMAT_CENTER_X = 107,   /* px, used with EPI_FMAT_CENTER_GIVEN, default 0 */
     EPI_FMAT_CENTER_Y = 108,   /* px, used with EPI_FMAT_CENTER_GIVEN, default 0 */
-    EPI_FMAT_HOMOGRAPHY_CHECK = 109 /* 1 = warn with EPI_W_HOMOGRAPHY (default), 0 = off */
-    /* 120..149 reserved for robust estimation; 1000..1999 for experiments */
+    EPI_FMAT_HOMOGRAPHY_CHECK = 109, /* 1 = warn with EPI_W_HOMOGRAPHY (default), 0 = off */
+    /* robust estimation (docs/robust.md) */
+    EPI_FMAT_ROBUST = 120,            /* enum epi_fmat_robust, default NONE */
+    EPI_FMAT_ROBUST_THRESHOLD = 121,  /* inlier threshold on the Sampson distance, px, default 3 (keeps 99.7% of
+                                         the inliers at a noise of 1 px per coordinate); [1e-12, 1e12] */
+    EPI_FMAT_ROBUST_CONFIDENCE = 122, /* probability of drawing one outlier-free sample, default 0.999; [0, 1] */
+    EPI_FMAT_ROBUST_MAX_TRIALS = 123, /* samples of 7 at most, default 100000; [1, 1e9] */
+    EPI_FMAT_ROBUST_ADAPTIVE = 124,   /* 1 = stop once the confidence is reached (default), 0 = draw MAX_TRIALS */
+    EPI_FMAT_SEED = 125,              /* seed of the handle's random generator, reset at every estimate (same
+                                         seed and data, same result on any thread), default 0; [0, 2^53 - 1] */
+    EPI_FMAT_ROBUST_DEGENERACY_CHECK = 126 /* 1 = test each new best sample for five or more points on one
+                                              plane and then search F by plane and parallax (DEGENSAC,
+                                              default), 0 = off */
+    /* 127..149 reserved for robust estimation; 1000..1999 for experiments */
 } epi_fmat_param;
 
 /** Results of the last successful epi_fmat_estimate (epi_fmat_get_info). */
 typedef enum epi_fmat_info {
     EPI_FMAT_INFO_RESIDUAL = 200,           /* Sampson error sum J of eq. (14) for the returned F, px^2 */
-    EPI_FMAT_INFO_REPROJECTION_ERROR = 201, /* eq. (71) in px^2: Gold Standard's final E; for other
-                                               methods the optimal triangulation error of the returned F */
+    EPI_FMAT_INFO_REPROJECTION_ERROR = 201, /* eq. (71) in px^2: Gold Standard's final E (GOLD_STANDARD
+                                               only, EPI_E_NO_RESULT otherwise; for any F,
+                                               epi_triangulate_optimal gives it) */
     EPI_FMAT_INFO_SIGMA = 202,              /* noise estimate sqrt(J / (N - 7)), px */
     EPI_FMAT_INFO_ITERATIONS = 203,         /* iterations of the main loop */
     EPI_FMAT_INFO_CONVERGED = 204,          /* 1 or 0 */
@@ -216,8 +249,19 @@ typedef enum epi_fmat_info {
     EPI_FMAT_INFO_RANK_RATIO = 208,         /* sigma3 / sigma1 of the returned F */
     EPI_FMAT_INFO_HOMOGRAPHY_RESIDUAL = 209, /* Sampson residual of the fitted homography, px^2 (0 when the
                                                 spectrum of the data rules a homography out and no fit is made) */
-    EPI_FMAT_INFO_HOMOGRAPHY_PREFERRED = 210 /* 1 if the geometric AIC prefers a homography (the reason for
+    EPI_FMAT_INFO_HOMOGRAPHY_PREFERRED = 210, /* 1 if a homography explains the data (the reason for
                                                 EPI_W_HOMOGRAPHY; also set when another warning is returned) */
+    /* robust estimation; with EPI_FMAT_ROBUST on, RESIDUAL, REPROJECTION_ERROR, SIGMA, ITERATIONS, the
+       homography test and epi_fmat_covariance refer to the final fit on the inliers, N to all points */
+    EPI_FMAT_INFO_INLIERS = 211,            /* inliers of the returned F (n when EPI_FMAT_ROBUST is NONE) */
+    EPI_FMAT_INFO_TRIALS = 212,             /* samples of 7 drawn (0 when NONE) */
+    EPI_FMAT_INFO_ROBUST_SCORE = 213,       /* score of the returned F over all n points: RANSAC its inlier count;
+                                               MSAC, LO_RANSAC sum min(d^2, t^2) px^2; LMedS its median d^2, px^2
+                                               (EPI_E_NO_RESULT when NONE) */
+    EPI_FMAT_INFO_ROBUST_THRESHOLD = 214,   /* inlier threshold used, px: EPI_FMAT_ROBUST_THRESHOLD, or LMedS's
+                                               2.5 s (EPI_E_NO_RESULT when NONE) */
+    EPI_FMAT_INFO_DEGENERATE_SAMPLES = 215  /* best-so-far samples found to have >= 5 points on one plane (0 when
+                                               NONE or with the check off) */
 } epi_fmat_info;
 
 /** Create an estimator with default parameters.
@@ -245,11 +289,15 @@ EPI_API epi_status epi_fmat_param_bounds(epi_fmat_param p, double *lo_out, doubl
  *  @param x1     n interleaved (x, y) pixel pairs of image 1 (2n doubles)
  *  @param x2     the corresponding points of image 2 (2n doubles)
  *  @param F_out  9 doubles, row-major, x2^T F x1 = 0, unit norm, rank 2
- *  @return EPI_OK; EPI_W_NOT_CONVERGED or EPI_W_HOMOGRAPHY (F written);
+ *  @return EPI_OK; EPI_W_HOMOGRAPHY (reported first) or EPI_W_NOT_CONVERGED (F written);
  *          EPI_E_INVALID_ARG (NULL), EPI_E_TOO_FEW_POINTS (n < 8),
  *          EPI_E_OVERFLOW, EPI_E_NONFINITE, EPI_E_ALIASING (F_out overlaps
  *          x1 or x2), EPI_E_DEGENERATE, EPI_E_NUMERICAL, EPI_E_NO_MEMORY.
- *          On failure F_out is untouched and the handle holds no result. */
+ *          On failure F_out is untouched and the handle holds no result.
+ *  With EPI_FMAT_ROBUST on (docs/robust.md), F is the configured method on
+ *  the inliers found among the n >= 8 correspondences (epi_fmat_inliers);
+ *  EPI_E_DEGENERATE also when fewer than 8 of them are inliers. Results
+ *  depend only on the data, the parameters and EPI_FMAT_SEED. */
 EPI_API epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, size_t n,
                                      double F_out[9]);
 
@@ -263,6 +311,17 @@ EPI_API epi_status epi_fmat_get_info(const epi_fmat *est, epi_fmat_info key, dou
  *  and the direction normal to det F = 0.
  *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. */
 EPI_API epi_status epi_fmat_covariance(const epi_fmat *est, double cov_out[81]);
+
+/** Inlier mask of the last successful epi_fmat_estimate: mask_out[i] = 1 if
+ *  correspondence i is an inlier of the returned F, else 0 (all 1 when
+ *  EPI_FMAT_ROBUST is NONE). Every inlier has a Sampson distance <=
+ *  EPI_FMAT_INFO_ROBUST_THRESHOLD t from F and every correspondence beyond t
+ *  is an outlier; a few within t are outliers too, when their distance from
+ *  the F fitted without them exceeds t or their leverage marks them as
+ *  mismatches (docs/robust.md). F is the configured method on the inliers.
+ *  @param n  must be the n of that estimate (mask_out holds n bytes).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, n differs), EPI_E_NO_RESULT. */
+EPI_API epi_status epi_fmat_inliers(const epi_fmat *est, unsigned char *mask_out, size_t n);
 
 /** Message of the last call on @p est: why it failed or warned, "" if it
  *  succeeded plainly. Borrowed: valid until the next call on @p est. Never
@@ -292,8 +351,36 @@ EPI_API epi_status epi_kcr_bound(const double *x1, const double *x2, size_t n, c
 EPI_API epi_status epi_sampson_errors(const double F[9], const double *x1, const double *x2, size_t n,
                                       double *err_out);
 
+/** The 7-point minimal solver: the fundamental matrices through exactly 7
+ *  correspondences (x2^T F x1 = 0 for each, det F = 0), the roots of a cubic
+ *  in the pencil of the two null vectors of the 7 epipolar equations,
+ *  solved in normalised coordinates (centroid, RMS scale).
+ *  @param x1, x2     7 interleaved pixel pairs each (14 doubles)
+ *  @param F_out      27 doubles: *count_out matrices of 9 (row-major, unit
+ *                    norm, sign fixed); the entries after them are untouched
+ *  @param count_out  1 or 3 (2 only when both null vectors are singular)
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL), EPI_E_NONFINITE, EPI_E_ALIASING,
+ *          EPI_E_DEGENERATE (the 7 equations are dependent: coincident or
+ *          collinear points, ...), EPI_E_NUMERICAL. */
+EPI_API epi_status epi_seven_point(const double *x1, const double *x2, double F_out[27], int *count_out);
+
 /* ======================================================================
  * Two-view reconstruction: epi_recon   (see docs/reconstruction.md)
+ *
+ * From n >= 8 correspondences to the focal lengths, the relative pose and
+ * the 3-D points (Kanatani, Sugaya & Kanazawa, "Latest Algorithms for 3-D
+ * Reconstruction from Two Views", sections 4.2-4.6). The handle runs the
+ * whole pipeline: F (epi_fmat, default Gold Standard), focal lengths, motion,
+ * optimal triangulation, 3-D points, cheirality, scale. Each step is also a
+ * plain function below, usable alone.
+ *
+ * Conventions: pixels x right, y down; camera frame x right, y down,
+ * z forward; the pose maps camera-1 to camera-2 coordinates X2 = R X1 + t,
+ * R row-major; x2^T F x1 = 0. Cameras are ideal pinholes: square pixels, no
+ * skew, known principal point (required), focal lengths f1, f2 in px.
+ *
+ * Every failure mode of section 4.6 has its own status (-40 .. -59) and a
+ * message telling the user what to do; docs/reconstruction.md has the table.
  * ====================================================================== */
 
 typedef struct epi_recon epi_recon;
@@ -301,33 +388,240 @@ typedef struct epi_recon epi_recon;
 /** How focal lengths are obtained (values of EPI_RECON_FOCAL_METHOD). */
 enum epi_focal_method {
     EPI_FOCAL_AUTO = 0,      /* EQUALISED and FIXED, the smaller reprojection error wins (4.5.2); default */
-    EPI_FOCAL_FREE = 1,      /* modified Bougnoux formula, eqs. (4.29)-(4.30) */
-    EPI_FOCAL_EQUALISED = 2, /* FREE, then f = f' minimising the increase of K, eqs. (4.31)-(4.33) */
-    EPI_FOCAL_FIXED = 3,     /* fixed focal length method, eqs. (4.36)-(4.38) */
-    EPI_FOCAL_KNOWN = 4      /* the user gives f1, f2 (EPI_RECON_F1, EPI_RECON_F2) */
+    EPI_FOCAL_FREE = 1,      /* modified Bougnoux formula, eqs. (4.29)-(4.30): f1 != f2 allowed */
+    EPI_FOCAL_EQUALISED = 2, /* FREE, then f1 = f2 minimising the increase of K, eqs. (4.31)-(4.33) */
+    EPI_FOCAL_FIXED = 3,     /* fixed focal length method f1 = f2, eqs. (4.34)-(4.39) */
+    EPI_FOCAL_KNOWN = 4      /* the user gives f1, f2 (EPI_RECON_F1, EPI_RECON_F2): the calibrated case */
 };
 
-/** Scale of the output (values of EPI_RECON_SCALE). */
+/** Scale of the output (values of EPI_RECON_SCALE), section 4.5.3. */
 enum epi_recon_scale {
     EPI_SCALE_UNIT = 0,     /* |t| = 1 (default) */
     EPI_SCALE_BASELINE = 1, /* |t| = EPI_RECON_BASELINE */
     EPI_SCALE_DISTANCE = 2  /* |X_i - X_j| = EPI_RECON_DISTANCE for points i = EPI_RECON_POINT_I, j = EPI_RECON_POINT_J */
 };
 
+/** Parameters. Each is a double; epi_recon_param_bounds gives its range.
+ *  Integer-valued parameters must hold an integer. Parameters are sticky. */
 typedef enum epi_recon_param {
-    EPI_RECON_FOCAL_METHOD = 300,   /* enum epi_focal_method */
-    EPI_RECON_F1 = 301,             /* known focal length of camera 1, px (EPI_FOCAL_KNOWN) */
-    EPI_RECON_F2 = 302,             /* known focal length of camera 2, px */
+    EPI_RECON_FOCAL_METHOD = 300,   /* enum epi_focal_method, default AUTO */
+    EPI_RECON_F1 = 301,             /* known focal length of camera 1, px (EPI_FOCAL_KNOWN); 0 = unset (default) */
+    EPI_RECON_F2 = 302,             /* known focal length of camera 2, px; 0 = unset (default) */
     EPI_RECON_FMAT_METHOD = 303,    /* enum epi_fmat_method for the F step, default GOLD_STANDARD */
-    EPI_RECON_MAX_ITER = 304,       /* iteration limit, default 100 */
-    EPI_RECON_TOL = 305,            /* convergence tolerance, default 1e-10 */
-    EPI_RECON_SCALE = 306,          /* enum epi_recon_scale */
-    EPI_RECON_BASELINE = 307,       /* |t| for EPI_SCALE_BASELINE */
-    EPI_RECON_POINT_I = 308,        /* index i for EPI_SCALE_DISTANCE */
-    EPI_RECON_POINT_J = 309,        /* index j for EPI_SCALE_DISTANCE */
-    EPI_RECON_DISTANCE = 310,       /* |X_i - X_j| for EPI_SCALE_DISTANCE */
-    EPI_RECON_FOCAL_SD_WARN = 311   /* relative focal sd above which EPI_W_FOCAL_UNCERTAIN, default 0.1 */
+    EPI_RECON_MAX_ITER = 304,       /* iteration limit (F step and triangulation), default 100 */
+    EPI_RECON_TOL = 305,            /* convergence tolerance of the F step, default 1e-10 */
+    EPI_RECON_SCALE = 306,          /* enum epi_recon_scale, default UNIT */
+    EPI_RECON_BASELINE = 307,       /* |t| for EPI_SCALE_BASELINE, default 1 */
+    EPI_RECON_POINT_I = 308,        /* index i for EPI_SCALE_DISTANCE (0-based, < n), default 0 */
+    EPI_RECON_POINT_J = 309,        /* index j for EPI_SCALE_DISTANCE (0-based, < n, != i), default 1 */
+    EPI_RECON_DISTANCE = 310,       /* |X_i - X_j| for EPI_SCALE_DISTANCE, default 1 */
+    EPI_RECON_FOCAL_SD_WARN = 311,  /* relative focal sd above which EPI_W_FOCAL_UNCERTAIN, default 0.1 */
+    EPI_RECON_HOMOGRAPHY_TEST = 312, /* 1 = diagnose planar scenes and pure rotation by fitting a
+                                        homography and a rotation homography (default), 0 = off;
+                                        the criteria are in docs/reconstruction.md */
+    EPI_RECON_DEGENERACY_Z = 313,   /* a configuration quantity within Z standard deviations of its
+                                       degenerate value counts as degenerate (fixating, symmetric,
+                                       pure translation, advancing camera), default 3 */
+    EPI_RECON_DEGENERACY_TOL = 314, /* ... or within this absolute tolerance (unit-norm F in the
+                                       principal-point frame), default 1e-9 */
+    EPI_RECON_REFINE_POSE = 315     /* 1 = with fixed focal lengths (all methods but FREE), refine the
+                                       closed-form pose of (4.40)-(4.42) to the minimum of the
+                                       reprojection error (4.52) (default); 0 = the chapter's pose */
+    /* 350..399 reserved; 1000..1999 for experiments */
 } epi_recon_param;
+
+/** Results of the last successful epi_recon_run (epi_recon_get_info). */
+typedef enum epi_recon_info {
+    EPI_RECON_INFO_F1 = 400,                  /* focal length of camera 1, px */
+    EPI_RECON_INFO_F2 = 401,                  /* focal length of camera 2, px */
+    EPI_RECON_INFO_F1_SD = 402,               /* its standard deviation, px (first order from the covariance
+                                                 of F; 0 for EPI_FOCAL_KNOWN; HUGE_VAL where the formula is
+                                                 not differentiable or F has no covariance) */
+    EPI_RECON_INFO_F2_SD = 403,               /* the same for f2 */
+    EPI_RECON_INFO_FOCAL_METHOD_USED = 404,   /* enum epi_focal_method actually used (AUTO: the winner) */
+    EPI_RECON_INFO_REPROJECTION_ERROR = 405,  /* total reprojection error E of eq. (4.52), px^2 */
+    EPI_RECON_INFO_N = 406,                   /* number of correspondences */
+    EPI_RECON_INFO_N_IN_FRONT = 407,          /* points in front of both cameras */
+    EPI_RECON_INFO_SCALE = 408,               /* |t| of the output */
+    EPI_RECON_INFO_FMAT_STATUS = 409,         /* status of the F step */
+    EPI_RECON_INFO_SIGMA = 410,               /* noise estimate of the F step, px */
+    EPI_RECON_INFO_WARNINGS = 411,            /* bit (w - 1) set for every warning w raised */
+    EPI_RECON_INFO_HOMOGRAPHY_RESIDUAL = 412, /* residual of the fitted homography, px^2 (0 if not fitted) */
+    EPI_RECON_INFO_FMAT_RESIDUAL = 413        /* Sampson residual J of the F step, px^2 */
+} epi_recon_info;
+
+/** Create a reconstruction handle with default parameters and no principal
+ *  points. @return the handle, or NULL only when out of memory. */
+EPI_API epi_recon *epi_recon_create(void);
+
+/** Free a handle. NULL is a no-op. */
+EPI_API void epi_recon_free(epi_recon *rec);
+
+/** Set parameter @p p to @p value.
+ *  @return EPI_OK, or EPI_E_INVALID_ARG (NULL handle, unknown key, NaN, value
+ *  outside epi_recon_param_bounds, non-integer for an integer parameter);
+ *  on failure the old value is kept. */
+EPI_API epi_status epi_recon_set_param(epi_recon *rec, epi_recon_param p, double value);
+
+/** Read parameter @p p. @return EPI_OK or EPI_E_INVALID_ARG. */
+EPI_API epi_status epi_recon_get_param(const epi_recon *rec, epi_recon_param p, double *value_out);
+
+/** Inclusive bounds of parameter @p p. @return EPI_OK or EPI_E_INVALID_ARG. */
+EPI_API epi_status epi_recon_param_bounds(epi_recon_param p, double *lo_out, double *hi_out);
+
+/** Set the principal points (px) of image 1 and image 2. Both NULL unsets
+ *  them (the state after create), which makes epi_recon_run fail with
+ *  EPI_E_NO_PRINCIPAL_POINT.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL handle, only one NULL),
+ *  EPI_E_NONFINITE; on failure the old values are kept. */
+EPI_API epi_status epi_recon_set_principal_points(epi_recon *rec, const double pp1[2], const double pp2[2]);
+
+/** Convenience: both principal points at the centre of a @p width x @p height
+ *  px image, ((width - 1) / 2, (height - 1) / 2) (pixel centres at integer
+ *  coordinates, (0, 0) the top-left pixel).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, size not positive or not finite). */
+EPI_API epi_status epi_recon_set_image_size(epi_recon *rec, double width, double height);
+
+/** Read the principal points. @return EPI_OK, EPI_E_INVALID_ARG,
+ *  EPI_E_NO_PRINCIPAL_POINT (unset; outputs untouched). */
+EPI_API epi_status epi_recon_get_principal_points(const epi_recon *rec, double pp1_out[2], double pp2_out[2]);
+
+/** Output the 3-D points in a world frame, eq. (4.60): X_world = Rc X1 + tc,
+ *  with X1 in camera-1 coordinates (Rc row-major, a rotation; tc in the
+ *  output's scale). Both NULL restores camera-1 coordinates (the default).
+ *  R and t of epi_recon_pose stay the relative pose.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL handle, only one NULL, Rc not a
+ *  rotation within 1e-6), EPI_E_NONFINITE. */
+EPI_API epi_status epi_recon_set_world_frame(epi_recon *rec, const double Rc[9], const double tc[3]);
+
+/** Run the pipeline on @p n correspondences (pixels, interleaved x, y; the
+ *  library keeps no pointer). Results are read with the getters below.
+ *  @return EPI_OK; warnings (results written): EPI_W_NOT_CONVERGED,
+ *          EPI_W_HOMOGRAPHY (only with EPI_RECON_HOMOGRAPHY_TEST off),
+ *          EPI_W_FOCAL_UNCERTAIN, EPI_W_POINTS_BEHIND (the most serious is
+ *          returned, EPI_RECON_INFO_WARNINGS has them all);
+ *          failures (the handle then holds no result): EPI_E_INVALID_ARG
+ *          (NULL; EPI_FOCAL_KNOWN without F1, F2; POINT_I/J out of range),
+ *          EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW, EPI_E_NONFINITE,
+ *          EPI_E_NO_MEMORY, EPI_E_NUMERICAL, EPI_E_DEGENERATE,
+ *          EPI_E_NO_PRINCIPAL_POINT, and the failure modes EPI_E_FOCAL_IMAGINARY,
+ *          EPI_E_FIXATING, EPI_E_SYMMETRIC, EPI_E_PURE_ROTATION,
+ *          EPI_E_PLANAR_SCENE, EPI_E_PURE_TRANSLATION, EPI_E_ADVANCING_CAMERA. */
+EPI_API epi_status epi_recon_run(epi_recon *rec, const double *x1, const double *x2, size_t n);
+
+/** Read a result of the last successful run.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, unknown key), EPI_E_NO_RESULT. */
+EPI_API epi_status epi_recon_get_info(const epi_recon *rec, epi_recon_info key, double *value_out);
+
+/** The F of the F step (9 doubles, row-major, x2^T F x1 = 0, unit norm).
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. */
+EPI_API epi_status epi_recon_fundamental(const epi_recon *rec, double F_out[9]);
+
+/** The relative pose: X2 = R X1 + t, R_out 9 doubles row-major, t_out 3
+ *  doubles with |t| = EPI_RECON_INFO_SCALE.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. */
+EPI_API epi_status epi_recon_pose(const epi_recon *rec, double R_out[9], double t_out[3]);
+
+/** The 3-D points: @p X_out holds 3n doubles (X, Y, Z per point) in camera-1
+ *  (or world) coordinates; @p n must be the n of the last run.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, n differs), EPI_E_NO_RESULT. */
+EPI_API epi_status epi_recon_points(const epi_recon *rec, double *X_out, size_t n);
+
+/** The optimally corrected image points (2n doubles each, px), whose lines
+ *  of sight meet exactly. @return as epi_recon_points. */
+EPI_API epi_status epi_recon_corrected_points(const epi_recon *rec, double *x1_out, double *x2_out, size_t n);
+
+/** The reprojection error of each point, eq. (4.51) in px^2 (n doubles).
+ *  @return as epi_recon_points. */
+EPI_API epi_status epi_recon_errors(const epi_recon *rec, double *err_out, size_t n);
+
+/** 1 if the point lies in front of both cameras, else 0 (n bytes).
+ *  @return as epi_recon_points. */
+EPI_API epi_status epi_recon_in_front(const epi_recon *rec, unsigned char *in_front_out, size_t n);
+
+/** Message of the last call on @p rec: why it failed or warned, "" if it
+ *  succeeded plainly. Borrowed until the next call on @p rec; never NULL. */
+EPI_API const char *epi_recon_last_message(const epi_recon *rec);
+
+/* ----------------------------------------------------------------------
+ * Reconstruction building blocks (no handle; they report by status only).
+ * F is always x2^T F x1 = 0 in pixels (any scale); pp1, pp2 are the
+ * principal points (px); cov_F is the 81-double covariance of the unit-norm
+ * F (epi_fmat_covariance), or NULL. Degeneracy tests use the defaults of
+ * EPI_RECON_DEGENERACY_Z and EPI_RECON_DEGENERACY_TOL (the z test only when
+ * cov_F is given).
+ * ---------------------------------------------------------------------- */
+
+/** Focal lengths f_out[0] = f1, f_out[1] = f2 (px) by the free method, the
+ *  modified Bougnoux formula, eqs. (4.29)-(4.30). @p sd_out (2 doubles, may
+ *  be NULL) receives their standard deviations when cov_F is given (first
+ *  order; not written otherwise).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, F = 0), EPI_E_NONFINITE,
+ *  EPI_E_ALIASING, EPI_E_NUMERICAL, EPI_E_FOCAL_IMAGINARY, EPI_E_FIXATING,
+ *  EPI_E_SYMMETRIC, EPI_E_PURE_TRANSLATION, EPI_E_ADVANCING_CAMERA. */
+EPI_API epi_status epi_focal_free(const double F[9], const double pp1[2], const double pp2[2], const double *cov_F,
+                                  double f_out[2], double sd_out[2]);
+
+/** One focal length f1 = f2 (px): the free solution corrected to xi = eta
+ *  with the least increase of K, eqs. (4.31)-(4.33). @p sd_out may be NULL.
+ *  @return as epi_focal_free. */
+EPI_API epi_status epi_focal_equalised(const double F[9], const double pp1[2], const double pp2[2],
+                                       const double *cov_F, double *f_out, double *sd_out);
+
+/** One focal length f1 = f2 (px) by the fixed focal length method: the
+ *  cubic (4.36) with the root choice (4.38), or (4.37) in a fixating
+ *  configuration. @p sd_out may be NULL.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, F = 0), EPI_E_NONFINITE,
+ *  EPI_E_ALIASING, EPI_E_NUMERICAL, EPI_E_FOCAL_IMAGINARY, EPI_E_SYMMETRIC,
+ *  EPI_E_PURE_TRANSLATION. */
+EPI_API epi_status epi_focal_fixed(const double F[9], const double pp1[2], const double pp2[2], const double *cov_F,
+                                   double *f_out, double *sd_out);
+
+/** Relative pose from F and the focal lengths f = {f1, f2} (px), eqs.
+ *  (4.40)-(4.42); the sign of t is fixed by (4.40) and then by the
+ *  cheirality vote (4.59) over the @p n >= 1 given correspondences.
+ *  R_out 9 doubles (a rotation), t_out 3 doubles, |t| = 1, X2 = R X1 + t.
+ *  This is the chapter's closed form (the handle refines it, see
+ *  EPI_RECON_REFINE_POSE).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, n = 0, F = 0, f not positive),
+ *  EPI_E_NONFINITE, EPI_E_OVERFLOW, EPI_E_NUMERICAL, EPI_E_ALIASING,
+ *  EPI_E_DEGENERATE (E of rank < 2). */
+EPI_API epi_status epi_motion_from_fmat(const double F[9], const double f[2], const double pp1[2],
+                                        const double pp2[2], const double *x1, const double *x2, size_t n,
+                                        double R_out[9], double t_out[3]);
+
+/** Optimal triangulation for a given F, eqs. (4.43)-(4.52): each
+ *  correspondence is moved by the least amount (px) that makes it satisfy
+ *  x2^T F x1 = 0 exactly. Any output may be NULL: x1_out, x2_out (2n each)
+ *  the corrected points, err_out (n) each E_alpha of eq. (4.51) in px^2,
+ *  *E_out the total (4.52). n >= 1. (For an essential matrix E and
+ *  intrinsics, pass F = K2^-T E K1^-1, see epi_fundamental_from_pose.)
+ *  @return EPI_OK, EPI_W_NOT_CONVERGED, EPI_E_INVALID_ARG (NULL input,
+ *  n = 0, F = 0), EPI_E_NONFINITE, EPI_E_OVERFLOW, EPI_E_ALIASING,
+ *  EPI_E_NUMERICAL. */
+EPI_API epi_status epi_triangulate_optimal(const double F[9], const double *x1, const double *x2, size_t n,
+                                           double *x1_out, double *x2_out, double *err_out, double *E_out);
+
+/** 3-D points (camera-1 coordinates, 3n doubles) from the pose (X2 = R X1 +
+ *  t), the focal lengths f = {f1, f2} and the principal points, by least
+ *  squares on eq. (4.58); pass optimally corrected points for the optimal
+ *  result. @p in_front_out (n bytes, may be NULL): 1 if the point is in
+ *  front of both cameras (cheirality, 4.59).
+ *  @return EPI_OK, EPI_W_POINTS_BEHIND (some point behind a camera or on the
+ *  baseline), EPI_E_INVALID_ARG (NULL, n = 0, R not a rotation within 1e-6,
+ *  f not positive), EPI_E_NONFINITE, EPI_E_OVERFLOW, EPI_E_ALIASING,
+ *  EPI_E_NUMERICAL. */
+EPI_API epi_status epi_triangulate_points(const double R[9], const double t[3], const double f[2],
+                                          const double pp1[2], const double pp2[2], const double *x1,
+                                          const double *x2, size_t n, double *X_out, unsigned char *in_front_out);
+
+/** F = K2^-T [t]x R K1^-1 (unit norm, sign fixed as everywhere) for the pose
+ *  X2 = R X1 + t (R used as given) and K_i = [f_i 0 pp_i.x; 0 f_i pp_i.y;
+ *  0 0 1]. With an essential matrix E = [t]x R this is F = K2^-T E K1^-1.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, f not positive, t = 0),
+ *  EPI_E_NONFINITE, EPI_E_ALIASING, EPI_E_NUMERICAL. */
+EPI_API epi_status epi_fundamental_from_pose(const double R[9], const double t[3], const double f[2],
+                                             const double pp1[2], const double pp2[2], double F_out[9]);
 
 #ifdef __cplusplus
 }

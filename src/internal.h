@@ -39,7 +39,7 @@ void epi__msg_clear(epi__msg *msg);
 
 /* ---------------------------------------------------------------------
  * Allocation: every allocation of the library goes through these, with the
- * allocator of the handle that asks. Test builds swap in a failing one.
+ * allocator of the handle that asks. Test builds inject failures here.
  * --------------------------------------------------------------------- */
 
 typedef struct epi__allocator {
@@ -53,6 +53,17 @@ extern const epi__allocator epi__default_allocator;
 /** Allocate count * size bytes; NULL on overflow or failure. */
 void *epi__alloc_array(const epi__allocator *a, size_t count, size_t size);
 void epi__release(const epi__allocator *a, void *ptr);
+
+#ifdef EPI_TESTING
+/* Test builds only (cmake -DEPI_TESTING=ON; tests link epipolar_static).
+ * State is per thread. arm(k, 0) makes the k-th allocation request from
+ * now fail, arm(k, 1) that one and every later one, arm(0, 0) none; each
+ * arm resets the call counter. live counts blocks not yet released. */
+void epi__test_alloc_arm(long k, int persistent);
+long epi__test_alloc_calls(void);
+long epi__test_alloc_failed(void);
+long epi__test_alloc_live(void);
+#endif
 
 /* ---------------------------------------------------------------------
  * Argument checks shared by the public entry points.

@@ -64,6 +64,15 @@ START_TEST(same_minimum)
     ck_assert_msg(fabs(J_gs - J_efns) <= 1e-5 * J_efns, "GS %.8g vs EFNS %.8g", J_gs, J_efns);
     ck_assert_msg(fabs(E_gs - J_efns) <= 1e-5 * J_efns, "E_GS %.8g vs Sampson %.8g", E_gs, J_efns);
     ck_assert_msg(J_ls > J_efns, "LS %.8g not above the optimum %.8g", J_ls, J_efns);
+    {
+        /* the Gold Standard error is below the Sampson reprojection error: the
+         * exact triangulation error of the Sampson (EFNS) solution (000 section 8) */
+        double Fe[9], E_tri = 0;
+        residual_of(EPI_FMAT_METHOD_EFNS, EPI_FMAT_INIT_TAUBIN, &p, NULL, Fe);
+        ck_assert_int_ge(epi_triangulate_optimal(Fe, p.x1, p.x2, p.n, NULL, NULL, NULL, &E_tri), 0);
+        ck_assert_msg(E_gs <= E_tri * (1 + 1e-12), "E_GS %.10g > Sampson reprojection error %.10g", E_gs, E_tri);
+        ck_assert(E_tri - E_gs <= 1e-5 * E_gs);
+    }
     epi_vgg_free(&p);
 }
 END_TEST

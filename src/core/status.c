@@ -32,14 +32,14 @@ const char *epi_status_message(epi_status s)
     case EPI_E_ALIASING: return "an output array overlaps an input array";
     case EPI_E_TOO_FEW_POINTS: return "at least 8 correspondences are needed";
     case EPI_E_DEGENERATE: return "the correspondences do not determine the fundamental matrix (degenerate configuration)";
-    case EPI_E_NO_PRINCIPAL_POINT: return "the principal points are not set; give them or the image size";
-    case EPI_E_FOCAL_IMAGINARY: return "the focal length cannot be computed (imaginary solution); give the focal lengths";
-    case EPI_E_FIXATING: return "fixating configuration: the focal lengths cannot be separated; use the fixed (equal) focal length method or give them";
-    case EPI_E_SYMMETRIC: return "symmetric configuration: the focal lengths cannot be computed even if equal; give the focal lengths";
-    case EPI_E_PURE_ROTATION: return "pure rotation or a scene too far away: there is no parallax, so no 3-D information";
-    case EPI_E_PLANAR_SCENE: return "planar scene: a homography explains the data, so F is not unique; use homography-based reconstruction";
-    case EPI_E_PURE_TRANSLATION: return "pure translation with parallel optical axes: the focal lengths cannot be computed; give the focal lengths";
-    case EPI_E_ADVANCING_CAMERA: return "advancing camera: the free focal length method fails; use the fixed focal length method or give the focal lengths";
+    case EPI_E_NO_PRINCIPAL_POINT: return "the principal points are not set; give them (epi_recon_set_principal_points) or the image size (epi_recon_set_image_size)";
+    case EPI_E_FOCAL_IMAGINARY: return "the focal length cannot be computed: the square root of eq. (4.30)/(4.39) has a non-positive argument (noise, or a wrong principal point); try another focal method or give the focal lengths";
+    case EPI_E_FIXATING: return "fixating configuration (the optical axes meet): f1 and f2 cannot be separated; use the fixed (equal) focal length method or give the focal lengths";
+    case EPI_E_SYMMETRIC: return "focal length cannot be computed for a fixating, symmetric configuration (isosceles or parallel optical axes), even if f1 = f2; give the focal lengths";
+    case EPI_E_PURE_ROTATION: return "pure rotation or a scene too far away: no parallax, so no 3-D information; translate the camera more, or compute the rotation from a homography";
+    case EPI_E_PLANAR_SCENE: return "planar scene: a homography explains the data, so F is not unique; add points off the plane, or use homography-based reconstruction";
+    case EPI_E_PURE_TRANSLATION: return "pure translation (parallel optical axes, no rotation): the focal lengths cannot be computed even if f1 = f2; give the focal lengths";
+    case EPI_E_ADVANCING_CAMERA: return "advancing camera (one camera on the other's optical axis): the free focal length method fails; use the fixed focal length method or give the focal lengths";
     default: return "unknown status";
     }
 }

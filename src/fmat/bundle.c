@@ -12,15 +12,10 @@ static double epi__gs_update_tilde(const epi__data *d, const double u[9], double
     double xi[9], a[3], b[3], E = 0.0;
     size_t i;
     for (i = 0; i < d->n; i++) {
-        double q, s, *t = tilde + 4 * i;
+        double Ei;
         epi__carrier(d, i, xi, a, b); /* at x^ = x - x~ (old x~) */
-        q = epi__v0_quad(u, a, b);
-        s = (q > 0.0) ? epi__dot9(u, xi) / q : 0.0;
-        t[0] = s * (u[0] * b[0] + u[1] * b[1] + u[2] * b[2]);
-        t[1] = s * (u[3] * b[0] + u[4] * b[1] + u[5] * b[2]);
-        t[2] = s * (u[0] * a[0] + u[3] * a[1] + u[6] * a[2]);
-        t[3] = s * (u[1] * a[0] + u[4] * a[1] + u[7] * a[2]);
-        E += t[0] * t[0] + t[1] * t[1] + t[2] * t[2] + t[3] * t[3];
+        Ei = epi__correction(u, xi, a, b, tilde + 4 * i);
+        E += Ei > 0.0 ? Ei : 0.0;
     }
     return E;
 }

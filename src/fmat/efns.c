@@ -11,9 +11,17 @@
  * separately: u <- N[u + (I - (2/3) u+ u+^T)(u' - u)], which cancels the -2
  * along u+ and takes the full step elsewhere (typically 6-13 iterations).
  * The relaxation operator is invertible, so the fixed points are exactly
- * those of EFNS (u' = u). If the step stops shrinking we revert to the
- * paper's midpoint for the rest of the call. */
+ * those of EFNS (u' = u). It is used only near convergence (steps below
+ * EPI__EFNS_LOCAL); farther out, and whenever the step stops shrinking, the
+ * paper's midpoint is used. */
 #include "methods.h"
+
+/* Far from convergence the paper's midpoint decides which stationary point
+ * the iteration settles on; the split relaxation takes over only once the
+ * steps are this small. Using it from the start reached a stationary point
+ * other than the minimum in 1% of trials at sigma = 3 px on the two-planes
+ * scene (J 20-40% above LM7's), against 0.1% for the midpoint alone. */
+#define EPI__EFNS_LOCAL 1e-3
 
 /* Y = P X P with P = I - c c^T (|c| = 1), in O(81): X - c w^T - w c^T + (c.w) c c^T, w = X c */
 static void epi__efns_project(const double X[81], const double c[9], double Y[81])
@@ -68,7 +76,7 @@ epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const 
         if (growing >= 2)
             midpoint = 1;
         prev_step = step;
-        if (midpoint) {
+        if (midpoint || step > EPI__EFNS_LOCAL) {
             for (i = 0; i < 9; i++)
                 u[i] += un[i];
         } else {

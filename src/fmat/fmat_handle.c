@@ -1,5 +1,5 @@
 /* The epi_fmat handle: parameters, argument checks, the choice of method,
- * and the results users read back. */
+ * robust estimation (robust.c) around it, and the results users read back. */
 #include <float.h>
 #include <stdlib.h>
 
@@ -8,15 +8,20 @@
 struct epi_fmat {
     epi__allocator alloc;
     epi__msg msg;
-    /* parameters, indexed by key - EPI_FMAT_METHOD */
-    double param[10];
+    /* parameters, indexed by epi__fmat_param_index */
+    double param[17];
     /* results of the last successful estimate */
     int has_result;
     double u[9];           /* paper representation of the result */
     double M[81];          /* sum xi xi^T / (u, V0 u) at u, for the covariance */
     epi__frame fr;
-    double info[11];       /* indexed by key - EPI_FMAT_INFO_RESIDUAL */
+    double info[16];       /* indexed by key - EPI_FMAT_INFO_RESIDUAL */
     int has_reprojection;
+    int has_robust;        /* the result came from robust estimation: mask and robust info are valid */
+    size_t n;              /* correspondences of the result */
+    unsigned char *mask;   /* inlier mask of a robust result (owned, mask_cap bytes) */
+    size_t mask_cap;
+    uint64_t rng;          /* robust sampling, seeded from EPI_FMAT_SEED at every estimate */
 };
 
 typedef struct epi__param_spec {
@@ -24,7 +29,9 @@ typedef struct epi__param_spec {
     int integer;
 } epi__param_spec;
 
-#define EPI__NPARAM 10
+/* 100..109, then the robust ones 120..126 */
+#define EPI__NPARAM_CORE 10
+#define EPI__NPARAM 17
 static const epi__param_spec epi__fmat_params[EPI__NPARAM] = {
     /* METHOD */ { 0, 8, EPI_FMAT_METHOD_EFNS, 1 },
     /* INIT */ { 0, 2, EPI_FMAT_INIT_TAUBIN, 1 },
@@ -36,12 +43,22 @@ static const epi__param_spec epi__fmat_params[EPI__NPARAM] = {
     /* CENTER_X */ { -1e15, 1e15, 0, 0 },
     /* CENTER_Y */ { -1e15, 1e15, 0, 0 },
     /* HOMOGRAPHY_CHECK */ { 0, 1, 1, 1 },
+    /* ROBUST */ { 0, 4, EPI_FMAT_ROBUST_NONE, 1 },
+    /* ROBUST_THRESHOLD */ { 1e-12, 1e12, 3.0, 0 },
+    /* ROBUST_CONFIDENCE */ { 0, 1, 0.999, 0 },
+    /* ROBUST_MAX_TRIALS */ { 1, 1e9, 100000, 1 },
+    /* ROBUST_ADAPTIVE */ { 0, 1, 1, 1 },
+    /* SEED: integers a double holds exactly */ { 0, 9007199254740991.0, 0, 1 },
+    /* ROBUST_DEGENERACY_CHECK */ { 0, 1, 1, 1 },
 };
 
 static int epi__fmat_param_index(epi_fmat_param p)
 {
     int k = (int)p - (int)EPI_FMAT_METHOD;
-    return (k >= 0 && k < EPI__NPARAM) ? k : -1;
+    if (k >= 0 && k < EPI__NPARAM_CORE)
+        return k;
+    k = (int)p - (int)EPI_FMAT_ROBUST;
+    return (k >= 0 && k < EPI__NPARAM - EPI__NPARAM_CORE) ? EPI__NPARAM_CORE + k : -1;
 }
 
 epi_fmat *epi_fmat_create(void)
@@ -63,6 +80,7 @@ void epi_fmat_free(epi_fmat *est)
     if (est == NULL)
         return;
     a = est->alloc;
+    epi__release(&a, est->mask);
     epi__release(&a, est);
 }
 
@@ -108,7 +126,7 @@ const char *epi_fmat_last_message(const epi_fmat *est)
     return est->msg.text;
 }
 
-#define EPI__P(est, key) ((est)->param[(key) - EPI_FMAT_METHOD])
+#define EPI__P(est, key) ((est)->param[epi__fmat_param_index(key)])
 #define EPI__INFO(est, key) ((est)->info[(key) - EPI_FMAT_INFO_RESIDUAL])
 
 /* The unconstrained or constrained start chosen by EPI_FMAT_INIT. */
@@ -131,16 +149,20 @@ static epi_status epi__fmat_start(epi_fmat *est, const epi__data *d, int init, c
     return EPI_OK;
 }
 
-/* Run the configured method on d; u receives the (rank-2) result. */
-static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, const double u_ls[9], double u[9], double *tilde,
-                                int *iterations, int *converged, int *method_used, double *reproj)
+/* Run the configured method on d; u receives the (rank-2) result. warm: the
+ * iterations start from u_ls, a vector close to the result (the local
+ * optimisation of robust estimation), instead of EPI_FMAT_INIT. */
+static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, const double u_ls[9], int warm, double u[9],
+                                double *tilde, int *iterations, int *converged, int *method_used, double *reproj)
 {
     const int method = (int)EPI__P(est, EPI_FMAT_METHOD);
-    const int init = (int)EPI__P(est, EPI_FMAT_INIT);
+    const int init = warm ? EPI_FMAT_INIT_LS : (int)EPI__P(est, EPI_FMAT_INIT);
     epi__opts o;
     epi__iterinfo it = { 0, 1 };
     o.max_iter = (int)EPI__P(est, EPI_FMAT_MAX_ITER);
     o.tol = EPI__P(est, EPI_FMAT_TOL);
+    if (warm) /* a trial fit only ranks and classifies points: one step from a close start */
+        o.max_iter = 1;
     o.solver = (int)EPI__P(est, EPI_FMAT_ML_SOLVER);
     *method_used = method;
     *converged = 1;
@@ -185,7 +207,7 @@ static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, const double 
         double ua[9], ub[9];
         int ca = 1, cb = 1;
         epi__iterinfo ita, itb;
-        EPI_TRY(epi__fmat_start(est, d, EPI_FMAT_INIT_ML_OPTIMAL, &o, u_ls, ua, &ca));
+        EPI_TRY(epi__fmat_start(est, d, warm ? init : EPI_FMAT_INIT_ML_OPTIMAL, &o, u_ls, ua, &ca));
         EPI_TRY(epi__fmat_lm7(&est->msg, d, ua, &o, &ita));
         ca &= ita.converged;
         EPI_TRY(epi__fmat_start(est, d, init, &o, u_ls, ub, &cb));
@@ -221,24 +243,29 @@ static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, const double 
     return epi__fmat_svd_correct(&est->msg, u);
 }
 
-epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, size_t n, double F_out[9])
+/* One fit of the configured method: what epi_fmat_estimate computes on the
+ * points it is given (all of them, or the inliers of a robust estimate). */
+typedef struct epi__fit {
+    double u[9];   /* paper representation of the result */
+    double M[81];  /* sum xi xi^T / (u, V0 u) at u, for the covariance */
+    double F[9];   /* the user's F */
+    double s[3];   /* its singular values */
+    epi__frame fr;
+    double J, J_H, reproj;
+    int iterations, converged, method_used, homography;
+} epi__fit;
+
+/* F_start != NULL: a trial fit of robust estimation, started from F_start
+ * (user F) when the method iterates; only r->F is computed. */
+static epi_status epi__fmat_fit(epi_fmat *est, const double *x1, const double *x2, size_t n, const double *F_start,
+                                epi__fit *r)
 {
     epi__data d;
-    double u[9], u_ls[9], ls_eval[9], M[81], F[9], U[9], s[3], V[9], J = 0.0, reproj = 0.0, J_H = 0.0;
+    double u_ls[9], ls_eval[9], U[9], V[9];
     double *tilde = NULL;
-    int iterations = 0, converged = 1, method_used = 0, method, homography = 0;
+    const int method = (int)EPI__P(est, EPI_FMAT_METHOD);
+    const int warm = F_start != NULL && method != EPI_FMAT_METHOD_LS && method != EPI_FMAT_METHOD_TAUBIN;
     epi_status st;
-
-    if (est == NULL)
-        return EPI_E_INVALID_ARG;
-    method = (int)EPI__P(est, EPI_FMAT_METHOD);
-    epi__msg_clear(&est->msg);
-    est->has_result = 0;
-    EPI_FAIL_IF(F_out == NULL, &est->msg, EPI_E_INVALID_ARG, "F_out must not be NULL");
-    EPI_TRY(epi__check_points(&est->msg, x1, x2, n));
-    EPI_FAIL_IF(epi__overlaps(F_out, 9 * sizeof(double), x1, 2 * n * sizeof(double)) ||
-                    epi__overlaps(F_out, 9 * sizeof(double), x2, 2 * n * sizeof(double)),
-                &est->msg, EPI_E_ALIASING, "F_out overlaps x1 or x2");
 
     d.n = n;
     d.x1 = x1;
@@ -249,64 +276,172 @@ epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, 
                             EPI__P(est, EPI_FMAT_F0)));
     /* least squares first: it tests the rank of the data, and is the LS
      * method's result and the LS initial value */
-    EPI_TRY(epi__fmat_ls_checked(&est->msg, &d, u_ls, ls_eval));
+    if (warm)
+        epi__frame_F_to_u(&d.fr, F_start, u_ls);
+    else
+        EPI_TRY(epi__fmat_ls_checked(&est->msg, &d, u_ls, ls_eval));
 
     if (method == EPI_FMAT_METHOD_GOLD_STANDARD) {
         tilde = (double *)epi__alloc_array(&est->alloc, 4 * n, sizeof(double));
         EPI_FAIL_IF(tilde == NULL, &est->msg, EPI_E_NO_MEMORY, "cannot allocate %zu corrections", 4 * n);
     }
-    st = epi__fmat_run(est, &d, u_ls, u, tilde, &iterations, &converged, &method_used, &reproj);
+    r->reproj = 0.0;
+    r->iterations = 0;
+    r->converged = 1;
+    r->method_used = 0;
+    st = epi__fmat_run(est, &d, u_ls, warm, r->u, tilde, &r->iterations, &r->converged, &r->method_used,
+                       &r->reproj);
     epi__release(&est->alloc, tilde);
     if (st < 0)
         return st;
+    if (F_start != NULL) {
+        epi__frame_u_to_F(&d.fr, r->u, r->F);
+        EPI_FAIL_IF(!epi__all_finite(r->F, 9), &est->msg, EPI_E_NUMERICAL, "the result is not finite");
+        return EPI_OK;
+    }
 
     /* results: residual J (eq. 14 in px^2) and M for the covariance */
-    if (epi__accum_ml(&d, u, M, NULL, &J) < 0 || !isfinite(J))
+    r->J = 0.0;
+    r->J_H = 0.0;
+    r->homography = 0;
+    if (epi__accum_ml(&d, r->u, r->M, NULL, &r->J) < 0 || !isfinite(r->J))
         return epi__fail(&est->msg, EPI_E_NUMERICAL, "the residual of the result is not finite");
     if (EPI__P(est, EPI_FMAT_HOMOGRAPHY_CHECK) != 0.0 && epi__fmat_homography_screen(ls_eval)) {
-        EPI_FAIL_IF(epi__fmat_homography_residual(&d, &J_H) < 0, &est->msg, EPI_E_NUMERICAL,
+        EPI_FAIL_IF(epi__fmat_homography_residual(&d, &r->J_H) < 0, &est->msg, EPI_E_NUMERICAL,
                     "the homography test failed numerically");
-        homography = epi__fmat_prefers_homography(J, J_H, n);
+        r->homography = epi__fmat_prefers_homography(r->J, r->J_H, n);
     }
-    epi__frame_u_to_F(&d.fr, u, F);
-    EPI_FAIL_IF(!epi__all_finite(F, 9) || epi__la_svd3(F, U, s, V) < 0, &est->msg, EPI_E_NUMERICAL,
+    epi__frame_u_to_F(&d.fr, r->u, r->F);
+    EPI_FAIL_IF(!epi__all_finite(r->F, 9) || epi__la_svd3(r->F, U, r->s, V) < 0, &est->msg, EPI_E_NUMERICAL,
                 "the result is not finite");
+    r->fr = d.fr;
+    return EPI_OK;
+}
 
-    memcpy(est->u, u, sizeof u);
-    memcpy(est->M, M, sizeof M);
-    est->fr = d.fr;
-    EPI__INFO(est, EPI_FMAT_INFO_RESIDUAL) = J;
-    EPI__INFO(est, EPI_FMAT_INFO_REPROJECTION_ERROR) = reproj;
+/* robust.c calls back here for its local optimisation and final refit */
+typedef struct epi__fit_ctx {
+    epi_fmat *est;
+    epi__fit *r;     /* the result of the last final fit (F_start == NULL) */
+    epi__fit trial;  /* scratch for the trial fits */
+} epi__fit_ctx;
+
+static epi_status epi__fmat_fit_cb(void *ctx, const double *F_start, const double *x1, const double *x2, size_t m,
+                                   double F_out[9])
+{
+    epi__fit_ctx *c = (epi__fit_ctx *)ctx;
+    epi__fit *r = F_start == NULL ? c->r : &c->trial;
+    EPI_TRY(epi__fmat_fit(c->est, x1, x2, m, F_start, r));
+    memcpy(F_out, r->F, sizeof r->F);
+    return EPI_OK;
+}
+
+/* Robust estimation: samples in the frame of all points, the configured
+ * method on the inliers (r holds that fit), the mask into est->mask. */
+static epi_status epi__fmat_robust(epi_fmat *est, const double *x1, const double *x2, size_t n, epi__fit *r,
+                                   epi__robust_info *info)
+{
+    epi__robust_opts o;
+    epi__frame fr;
+    epi__fit_ctx ctx;
+    double F[9];
+    o.kind = (int)EPI__P(est, EPI_FMAT_ROBUST);
+    o.threshold = EPI__P(est, EPI_FMAT_ROBUST_THRESHOLD);
+    o.confidence = EPI__P(est, EPI_FMAT_ROBUST_CONFIDENCE);
+    o.max_trials = (long)EPI__P(est, EPI_FMAT_ROBUST_MAX_TRIALS);
+    o.adaptive = EPI__P(est, EPI_FMAT_ROBUST_ADAPTIVE) != 0.0;
+    o.degeneracy_check = EPI__P(est, EPI_FMAT_ROBUST_DEGENERACY_CHECK) != 0.0;
+    o.seed = (uint64_t)EPI__P(est, EPI_FMAT_SEED);
+    if (est->mask_cap < n) { /* the mask is kept by the handle, grown when needed */
+        epi__release(&est->alloc, est->mask);
+        est->mask_cap = 0;
+        est->mask = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
+        EPI_FAIL_IF(est->mask == NULL, &est->msg, EPI_E_NO_MEMORY, "cannot allocate the inlier mask of %zu bytes",
+                    n);
+        est->mask_cap = n;
+    }
+    EPI_TRY(epi__frame_init(&est->msg, &fr, x1, x2, n, EPI__P(est, EPI_FMAT_CENTERING) == EPI_FMAT_CENTER_GIVEN,
+                            EPI__P(est, EPI_FMAT_CENTER_X), EPI__P(est, EPI_FMAT_CENTER_Y),
+                            EPI__P(est, EPI_FMAT_F0)));
+    ctx.est = est;
+    ctx.r = r;
+    return epi__robust_estimate(&est->msg, &est->alloc, &o, x1, x2, n, &fr, epi__fmat_fit_cb, &ctx, &est->rng,
+                                est->mask, F, info);
+}
+
+epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, size_t n, double F_out[9])
+{
+    epi__fit r;
+    epi__robust_info ri;
+    size_t n_fit = n;
+    int method, robust;
+
+    if (est == NULL)
+        return EPI_E_INVALID_ARG;
+    method = (int)EPI__P(est, EPI_FMAT_METHOD);
+    robust = (int)EPI__P(est, EPI_FMAT_ROBUST);
+    epi__msg_clear(&est->msg);
+    est->has_result = 0;
+    EPI_FAIL_IF(F_out == NULL, &est->msg, EPI_E_INVALID_ARG, "F_out must not be NULL");
+    EPI_TRY(epi__check_points(&est->msg, x1, x2, n));
+    EPI_FAIL_IF(epi__overlaps(F_out, 9 * sizeof(double), x1, 2 * n * sizeof(double)) ||
+                    epi__overlaps(F_out, 9 * sizeof(double), x2, 2 * n * sizeof(double)),
+                &est->msg, EPI_E_ALIASING, "F_out overlaps x1 or x2");
+
+    memset(&ri, 0, sizeof ri);
+    if (robust == EPI_FMAT_ROBUST_NONE) {
+        EPI_TRY(epi__fmat_fit(est, x1, x2, n, NULL, &r));
+    } else {
+        EPI_TRY(epi__fmat_robust(est, x1, x2, n, &r, &ri));
+        n_fit = ri.inliers;
+    }
+
+    memcpy(est->u, r.u, sizeof r.u);
+    memcpy(est->M, r.M, sizeof r.M);
+    est->fr = r.fr;
+    EPI__INFO(est, EPI_FMAT_INFO_RESIDUAL) = r.J;
+    EPI__INFO(est, EPI_FMAT_INFO_REPROJECTION_ERROR) = r.reproj;
     est->has_reprojection = (method == EPI_FMAT_METHOD_GOLD_STANDARD);
-    EPI__INFO(est, EPI_FMAT_INFO_SIGMA) = sqrt(J / (double)(n - 7));
-    EPI__INFO(est, EPI_FMAT_INFO_ITERATIONS) = iterations;
-    EPI__INFO(est, EPI_FMAT_INFO_CONVERGED) = converged;
-    EPI__INFO(est, EPI_FMAT_INFO_METHOD_USED) = method_used;
+    EPI__INFO(est, EPI_FMAT_INFO_SIGMA) = sqrt(r.J / (double)(n_fit - 7));
+    EPI__INFO(est, EPI_FMAT_INFO_ITERATIONS) = r.iterations;
+    EPI__INFO(est, EPI_FMAT_INFO_CONVERGED) = r.converged;
+    EPI__INFO(est, EPI_FMAT_INFO_METHOD_USED) = r.method_used;
     EPI__INFO(est, EPI_FMAT_INFO_N) = (double)n;
-    EPI__INFO(est, EPI_FMAT_INFO_F0) = d.fr.f0;
-    EPI__INFO(est, EPI_FMAT_INFO_RANK_RATIO) = s[2] / s[0];
-    EPI__INFO(est, EPI_FMAT_INFO_HOMOGRAPHY_RESIDUAL) = J_H;
-    EPI__INFO(est, EPI_FMAT_INFO_HOMOGRAPHY_PREFERRED) = homography;
+    EPI__INFO(est, EPI_FMAT_INFO_F0) = r.fr.f0;
+    EPI__INFO(est, EPI_FMAT_INFO_RANK_RATIO) = r.s[2] / r.s[0];
+    EPI__INFO(est, EPI_FMAT_INFO_HOMOGRAPHY_RESIDUAL) = r.J_H;
+    EPI__INFO(est, EPI_FMAT_INFO_HOMOGRAPHY_PREFERRED) = r.homography;
+    EPI__INFO(est, EPI_FMAT_INFO_INLIERS) = (double)n_fit;
+    EPI__INFO(est, EPI_FMAT_INFO_TRIALS) = (double)ri.trials;
+    EPI__INFO(est, EPI_FMAT_INFO_ROBUST_SCORE) = ri.score;
+    EPI__INFO(est, EPI_FMAT_INFO_ROBUST_THRESHOLD) = ri.threshold;
+    EPI__INFO(est, EPI_FMAT_INFO_DEGENERATE_SAMPLES) = (double)ri.degenerate;
+    est->has_robust = (robust != EPI_FMAT_ROBUST_NONE);
+    est->n = n;
     est->has_result = 1;
-    memcpy(F_out, F, sizeof F);
-    if (!converged)
+    memcpy(F_out, r.F, sizeof r.F);
+    /* the homography is the cause when both apply: a degenerate scene is
+     * also why the iterations wander */
+    if (r.homography)
+        return epi__fail(&est->msg, EPI_W_HOMOGRAPHY,
+                         "a homography explains the %s as well as F (residual %.6g vs %.6g px^2): "
+                         "planar scene or pure rotation; F is not reliable%s",
+                         robust == EPI_FMAT_ROBUST_NONE ? "correspondences" : "inliers", r.J_H, r.J,
+                         r.converged ? "" : " (the iterations did not converge either)");
+    if (!r.converged)
         return epi__fail(&est->msg, EPI_W_NOT_CONVERGED,
                          "method %d did not converge within %d iterations; the last iterate is returned",
                          method, (int)EPI__P(est, EPI_FMAT_MAX_ITER));
-    if (homography)
-        return epi__fail(&est->msg, EPI_W_HOMOGRAPHY,
-                         "a homography explains the correspondences as well as F (residual %.6g vs %.6g px^2, "
-                         "geometric AIC): planar scene or pure rotation; F is not reliable",
-                         J_H, J);
     return EPI_OK;
 }
 
 epi_status epi_fmat_get_info(const epi_fmat *est, epi_fmat_info key, double *value_out)
 {
     int k = (int)key - (int)EPI_FMAT_INFO_RESIDUAL;
-    if (est == NULL || value_out == NULL || k < 0 || k > (int)(EPI_FMAT_INFO_HOMOGRAPHY_PREFERRED - EPI_FMAT_INFO_RESIDUAL))
+    if (est == NULL || value_out == NULL || k < 0 ||
+        k > (int)(EPI_FMAT_INFO_DEGENERATE_SAMPLES - EPI_FMAT_INFO_RESIDUAL))
         return EPI_E_INVALID_ARG;
-    if (!est->has_result || (key == EPI_FMAT_INFO_REPROJECTION_ERROR && !est->has_reprojection))
+    if (!est->has_result || (key == EPI_FMAT_INFO_REPROJECTION_ERROR && !est->has_reprojection) ||
+        ((key == EPI_FMAT_INFO_ROBUST_SCORE || key == EPI_FMAT_INFO_ROBUST_THRESHOLD) && !est->has_robust))
         return EPI_E_NO_RESULT;
     *value_out = est->info[k];
     return EPI_OK;
@@ -326,5 +461,20 @@ epi_status epi_fmat_covariance(const epi_fmat *est, double cov_out[81])
     if (!epi__all_finite(VF, 81))
         return EPI_E_NUMERICAL;
     memcpy(cov_out, VF, sizeof VF);
+    return EPI_OK;
+}
+
+epi_status epi_fmat_inliers(const epi_fmat *est, unsigned char *mask_out, size_t n)
+{
+    if (est == NULL || mask_out == NULL)
+        return EPI_E_INVALID_ARG;
+    if (!est->has_result)
+        return EPI_E_NO_RESULT;
+    if (n != est->n)
+        return EPI_E_INVALID_ARG;
+    if (est->has_robust)
+        memcpy(mask_out, est->mask, n);
+    else
+        memset(mask_out, 1, n);
     return EPI_OK;
 }

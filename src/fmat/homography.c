@@ -1,14 +1,17 @@
 /*
  * Is the scene planar (or the motion a pure rotation)? Then a homography
  * x2 ~ H x1 explains the correspondences and F is not determined by them
- * (001 section 4.6). We decide between the two models by Kanatani's
- * geometric AIC: with residuals J (px^2) and noise variance sigma^2,
- *     G-AIC = J + 2 (d N + p) sigma^2,
- * d the dimension of the model's manifold in the 4-D joint image space and
- * p its degrees of freedom: F has d = 3, p = 7; H has d = 2, p = 8. So H is
- * preferred when J_H - J_F < 2 (N - 1) sigma^2, with sigma^2 = J_F / (N - 7)
- * estimated from the more general model. Under H the expected difference is
- * (N - 1) sigma^2, so the margin is wide.
+ * (001 section 4.6). Kanatani's geometric AIC (J + 2 (d N + p) sigma^2,
+ * F: d = 3, p = 7; H: d = 2, p = 8) prefers H when
+ * J_H - J_F < 2 (N - 1) sigma^2 with sigma^2 = J_F / (N - 7). But when a
+ * homography holds, F is not unique and over-fits the noise: J_F is about
+ * 0.83 of (N - 7) sigma^2 at N = 100 and 0.67 at N = 30 (simulation, see
+ * src/recon/homography.c), which puts the AIC boundary inside the
+ * distribution and misses about one pure rotation in 20. We compare the two
+ * models' noise estimates instead, the rule the reconstruction uses too:
+ *     H explains the data when J_H / (2N - 8) <= 2 J_F / (N - 7),
+ * i.e. when the parallax p per point satisfies p^2 < 2 sigma^2 (the AIC
+ * boundary is p^2 < sigma^2).
  *
  * H is fitted in the kernels' frame (centred pixels, third coordinate f0) by
  * Sampson-weighted linear least squares on the two independent rows of
@@ -99,7 +102,7 @@ int epi__fmat_homography_screen(const double ls_eval[9])
      * data. On noisy planar scenes lambda3 / lambda1 stayed below 3 in our
      * trials; general scenes go down to about 2.5 only at large noise. The
      * factor 30 keeps the screen well clear of the planar cases, and the
-     * geometric AIC below makes the decision. */
+     * comparison of noise estimates below makes the decision. */
     return ls_eval[2] <= 30.0 * (ls_eval[0] > 0.0 ? ls_eval[0] : 0.0) + 1e-300;
 }
 
@@ -124,6 +127,5 @@ epi_status epi__fmat_homography_residual(const epi__data *d, double *J_H)
 
 int epi__fmat_prefers_homography(double J_F, double J_H, size_t n)
 {
-    double s2 = J_F / (double)(n - 7);
-    return J_H - J_F < 2.0 * (double)(n - 1) * s2; /* geometric AIC */
+    return J_H / (2.0 * (double)n - 8.0) <= 2.0 * J_F / ((double)n - 7.0);
 }

@@ -11,6 +11,10 @@ epi_status epi_kcr_bound(const double *x1, const double *x2, size_t n, const dou
         return EPI_E_INVALID_ARG;
     if (!epi__all_finite(F, 9) || !isfinite(sigma))
         return EPI_E_NONFINITE;
+    if (epi__overlaps(cov_out, 81 * sizeof(double), x1, 2 * n * sizeof(double)) ||
+        epi__overlaps(cov_out, 81 * sizeof(double), x2, 2 * n * sizeof(double)) ||
+        epi__overlaps(cov_out, 81 * sizeof(double), F, 9 * sizeof(double)))
+        return EPI_E_ALIASING;
     d.n = n;
     d.x1 = x1;
     d.x2 = x2;
@@ -53,6 +57,8 @@ epi_status epi_sampson_errors(const double F[9], const double *x1, const double 
         epi__overlaps(err_out, n * sizeof(double), x2, 2 * n * sizeof(double)) ||
         epi__overlaps(err_out, n * sizeof(double), F, 9 * sizeof(double)))
         return EPI_E_ALIASING;
+    if (!(epi__norm9(F) > 0.0))
+        return EPI_E_DEGENERATE; /* F = 0 is not a fundamental matrix */
     /* two passes, so that err_out is untouched when some error is undefined */
     for (pass = 0; pass < 2; pass++)
         for (i = 0; i < n; i++) {

@@ -61,4 +61,61 @@ double epi__u_distance(const double a[9], const double b[9]);
 /** Flip u to the hemisphere of ref. */
 void epi__u_align(double u[9], const double ref[9]);
 
+/* ======================================================================
+ * Robust estimation (issue 8): robust.c, seven_point.c
+ * ====================================================================== */
+
+#include <stdint.h>
+
+/** The 7-point solver in a normalised frame: q1, q2 hold 7 points each as
+ *  interleaved (x, y), centred and divided by f0. G_out receives up to
+ *  three unit-norm 3x3 matrices (row-major) with (x2, y2, 1) G (x1, y1, 1)^T
+ *  = 0 and det G = 0 (G is the transpose of the papers' F in that frame).
+ *  @return the number of solutions, 0 when the seven equations are not
+ *  independent. */
+int epi__seven_point_solve(const double *q1, const double *q2, double G_out[27]);
+
+/** Options of one robust estimate (from the handle's parameters). */
+typedef struct epi__robust_opts {
+    int kind;             /* enum epi_fmat_robust, not NONE */
+    double threshold;     /* inlier threshold on the Sampson distance, px */
+    double confidence;    /* of the adaptive stopping rule */
+    long max_trials;      /* samples of 7 */
+    int adaptive;         /* 1: stop when confidence is reached */
+    int degeneracy_check; /* 1: DEGENSAC test of each new best hypothesis */
+    uint64_t seed;
+} epi__robust_opts;
+
+/** Fit F (user convention) on the m >= 8 correspondences x1, x2 (pixels)
+ *  with the configured method. F_start == NULL: a final fit, computed as
+ *  epi_fmat_estimate would on these points alone (the caller keeps its
+ *  details; the last final fit is the result). Otherwise a trial fit (local
+ *  optimisation, deletion tests) whose iterations start from the user F
+ *  F_start; its failures, other than EPI_E_NO_MEMORY, only end that trial. */
+typedef epi_status (*epi__robust_fit_fn)(void *ctx, const double *F_start, const double *x1, const double *x2,
+                                         size_t m, double F_out[9]);
+
+typedef struct epi__robust_info {
+    size_t inliers;    /* of the returned F */
+    long trials;       /* samples of 7 drawn */
+    long degenerate;   /* best hypotheses found H-degenerate */
+    double score;      /* of the returned F: RANSAC inlier count; MSAC, LO: sum min(d^2, t^2) px^2;
+                          LMedS median d^2 px^2 */
+    double threshold;  /* inlier threshold used, px (LMedS: 2.5 sigma from the median) */
+} epi__robust_info;
+
+/** Seed the per-handle generator. */
+void epi__robust_seed(uint64_t *state, uint64_t seed);
+
+/** Robust estimate on n >= 8 points (checked by the caller) in the frame fr
+ *  of all points: search, then refit with @p fit on the inliers until the
+ *  set is stable. The last final fit (F_start == NULL) produced F_out. mask_out (n
+ *  bytes) receives 1 for the inliers of F_out. Scratch comes from @p al.
+ *  On failure mask_out, F_out and info are untouched. */
+epi_status epi__robust_estimate(epi__msg *msg, const epi__allocator *al, const epi__robust_opts *o,
+                                const double *x1, const double *x2, size_t n, const epi__frame *fr,
+                                epi__robust_fit_fn fit, void *ctx, uint64_t *rng, unsigned char *mask_out,
+                                double F_out[9], epi__robust_info *info);
+/* ====================================================================== end robust */
+
 #endif /* EPI_FMAT_METHODS_H */

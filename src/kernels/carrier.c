@@ -5,27 +5,10 @@
 
 void epi__carrier(const epi__data *d, size_t i, double xi[9], double a[3], double b[3])
 {
-    const double f0 = d->fr.f0;
-    double x = d->x1[2 * i] - d->fr.c1x, y = d->x1[2 * i + 1] - d->fr.c1y;
-    double xp = d->x2[2 * i] - d->fr.c2x, yp = d->x2[2 * i + 1] - d->fr.c2y;
-    double tx = 0.0, ty = 0.0, txp = 0.0, typ = 0.0;
-    if (d->tilde != NULL) {
-        const double *t = d->tilde + 4 * i;
-        tx = t[0]; ty = t[1]; txp = t[2]; typ = t[3];
-        x -= tx; y -= ty; xp -= txp; yp -= typ; /* x^ = x - x~ */
-    }
-    /* 000 eq. (94); with x~ = 0 it is eq. (4) */
-    xi[0] = x * xp + xp * tx + x * txp;
-    xi[1] = x * yp + yp * tx + x * typ;
-    xi[2] = f0 * (x + tx);
-    xi[3] = y * xp + xp * ty + y * txp;
-    xi[4] = y * yp + yp * ty + y * typ;
-    xi[5] = f0 * (y + ty);
-    xi[6] = f0 * (xp + txp);
-    xi[7] = f0 * (yp + typ);
-    xi[8] = f0 * f0;
-    a[0] = x;  a[1] = y;  a[2] = f0;
-    b[0] = xp; b[1] = yp; b[2] = f0;
+    static const double zero[4] = { 0.0, 0.0, 0.0, 0.0 };
+    const double p[4] = { d->x1[2 * i] - d->fr.c1x, d->x1[2 * i + 1] - d->fr.c1y, d->x2[2 * i] - d->fr.c2x,
+                          d->x2[2 * i + 1] - d->fr.c2y };
+    epi__carrier_at(d->fr.f0, p, d->tilde != NULL ? d->tilde + 4 * i : zero, xi, a, b);
 }
 
 void epi__v0_apply(const double u[9], const double a[3], const double b[3], double out[9])

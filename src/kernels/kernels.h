@@ -56,7 +56,27 @@ void epi__sign_fix9(double v[9]);
 
 /* --- carriers (carrier.c) -------------------------------------------- */
 
-/** Carrier of point i and its gradient bases a = (x^, y^, f0), b = (x^', y^', f0). */
+/** Carrier xi^ of 000 eq. (94) (eq. 4 when t = 0) at x^ = p - t, for the
+ *  centred pixel coordinates p = (x, y, x', y') and corrections
+ *  t = (x~, y~, x~', y~'), and its gradient bases a = (x^, y^, f0),
+ *  b = (x^', y^', f0). */
+static inline void epi__carrier_at(double f0, const double p[4], const double t[4], double xi[9], double a[3],
+                                   double b[3])
+{
+    const double x = p[0] - t[0], y = p[1] - t[1], xp = p[2] - t[2], yp = p[3] - t[3];
+    xi[0] = x * xp + xp * t[0] + x * t[2];
+    xi[1] = x * yp + yp * t[0] + x * t[3];
+    xi[2] = f0 * (x + t[0]);
+    xi[3] = y * xp + xp * t[1] + y * t[2];
+    xi[4] = y * yp + yp * t[1] + y * t[3];
+    xi[5] = f0 * (y + t[1]);
+    xi[6] = f0 * (xp + t[2]);
+    xi[7] = f0 * (yp + t[3]);
+    xi[8] = f0 * f0;
+    a[0] = x;  a[1] = y;  a[2] = f0;
+    b[0] = xp; b[1] = yp; b[2] = f0;
+}
+/** Carrier of point i of d (with d->tilde when set). */
 void epi__carrier(const epi__data *d, size_t i, double xi[9], double a[3], double b[3]);
 /** (u, V0[xi] u) from the bases. */
 static inline double epi__v0_quad(const double u[9], const double a[3], const double b[3])
@@ -66,6 +86,25 @@ static inline double epi__v0_quad(const double u[9], const double a[3], const do
     double c0 = u[0] * a[0] + u[3] * a[1] + u[6] * a[2];
     double c1 = u[1] * a[0] + u[4] * a[1] + u[7] * a[2];
     return r0 * r0 + r1 * r1 + c0 * c0 + c1 * c1;
+}
+/** The first-order correction of 000 eq. (99) / 001 eq. (4.49) for u at
+ *  the carrier (xi, a, b): t_out = (u, xi) / (u, V0 u) times the rows 1-2 of
+ *  F b and of F^T a. @return |t_out|^2, or -1 (t_out = 0) when (u, V0 u)
+ *  vanishes (x^ at the epipoles: no direction of correction exists). */
+static inline double epi__correction(const double u[9], const double xi[9], const double a[3], const double b[3],
+                                     double t_out[4])
+{
+    double q = epi__v0_quad(u, a, b), s;
+    if (!(q > 0.0)) {
+        t_out[0] = t_out[1] = t_out[2] = t_out[3] = 0.0;
+        return -1.0;
+    }
+    s = epi__dot9(u, xi) / q;
+    t_out[0] = s * (u[0] * b[0] + u[1] * b[1] + u[2] * b[2]);
+    t_out[1] = s * (u[3] * b[0] + u[4] * b[1] + u[5] * b[2]);
+    t_out[2] = s * (u[0] * a[0] + u[3] * a[1] + u[6] * a[2]);
+    t_out[3] = s * (u[1] * a[0] + u[4] * a[1] + u[7] * a[2]);
+    return t_out[0] * t_out[0] + t_out[1] * t_out[1] + t_out[2] * t_out[2] + t_out[3] * t_out[3];
 }
 /** out = V0[xi] u. */
 void epi__v0_apply(const double u[9], const double a[3], const double b[3], double out[9]);

@@ -141,7 +141,7 @@ void epi_synth_make(epi_synth_scene *s, int kind, double f)
     }
     s->n = n;
     /* camera 2: moved to the side and turned back towards the scene */
-    rot[0] = 0.02; rot[1] = -0.25; rot[2] = 0.03;
+    rot[0] = 0.02; rot[1] = 0.25; rot[2] = 0.03; /* turned left, towards the scene */
     {
         /* centre C2 = (2.5, 0.2, 0.4) in camera-1 frame: t = -R C2 */
         double C2[3] = { 2.5, 0.2, 0.4 }, R[9];

@@ -1,0 +1,88 @@
+package org.epipolar;
+
+import java.io.File;
+import java.lang.ref.Cleaner;
+import java.net.URISyntaxException;
+import java.security.CodeSource;
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * Loads the JNI library (libepipolar_jni.so) once, from the first of:
+ *
+ * <ol>
+ *   <li>the file named by the system property {@code epipolar.jni.library} or the environment
+ *       variable {@code EPIPOLAR_JNI_LIBRARY};
+ *   <li>the directory of epipolar.jar (the build tree puts both there);
+ *   <li>the JNI directory of an installation, found relative to the installed jar (CMake writes
+ *       that relative path into {@link NativeLibraryConfig});
+ *   <li>{@code java.library.path} ({@code System.loadLibrary}).
+ * </ol>
+ *
+ * The JNI library finds libepipolar.so through its RPATH. Also holds the one {@link Cleaner} of
+ * the binding.
+ */
+final class NativeLibrary {
+  /** Frees C handles that were never closed, once their Java object is unreachable. */
+  static final Cleaner CLEANER = Cleaner.create();
+
+  private static boolean loaded;
+
+  private NativeLibrary() {}
+
+  static synchronized void load() {
+    if (loaded) {
+      return;
+    }
+    List<String> tried = new ArrayList<>();
+    String explicit = System.getProperty("epipolar.jni.library", System.getenv("EPIPOLAR_JNI_LIBRARY"));
+    if (explicit != null && !explicit.isEmpty()) {
+      System.load(new File(explicit).getAbsolutePath()); // asked for: fail loudly if it does not load
+      loaded = true;
+      return;
+    }
+    String file = System.mapLibraryName(NativeLibraryConfig.NAME);
+    File jarDir = jarDirectory();
+    if (jarDir != null) {
+      for (File candidate :
+          new File[] {
+            new File(jarDir, file), new File(new File(jarDir, NativeLibraryConfig.JNI_DIR_FROM_JAR_DIR), file)
+          }) {
+        if (candidate.isFile()) {
+          try {
+            System.load(candidate.getAbsolutePath());
+            loaded = true;
+            return;
+          } catch (UnsatisfiedLinkError e) {
+            tried.add(candidate + ": " + e.getMessage());
+          }
+        } else {
+          tried.add(candidate + ": no such file");
+        }
+      }
+    }
+    try {
+      System.loadLibrary(NativeLibraryConfig.NAME);
+      loaded = true;
+    } catch (UnsatisfiedLinkError e) {
+      tried.add("java.library.path=" + System.getProperty("java.library.path") + ": " + e.getMessage());
+      throw new UnsatisfiedLinkError(
+          "cannot load " + file + " (set -Depipolar.jni.library=/path/to/" + file + "); tried: "
+              + String.join("; ", tried));
+    }
+  }
+
+  /** @return the directory holding the jar (or class directory) of this class, or null. */
+  private static File jarDirectory() {
+    try {
+      CodeSource src = NativeLibrary.class.getProtectionDomain().getCodeSource();
+      if (src == null || src.getLocation() == null) {
+        return null;
+      }
+      File f = new File(src.getLocation().toURI());
+      return f.isDirectory() ? f : f.getParentFile();
+    } catch (URISyntaxException | SecurityException | IllegalArgumentException e) {
+      return null;
+    }
+  }
+}

@@ -1,0 +1,227 @@
+package org.epipolar;
+
+import java.util.EnumMap;
+import java.util.Objects;
+
+/**
+ * Two-view reconstruction (libepipolar's {@code epi_recon}): from n &ge; 8 correspondences to the
+ * focal lengths, the relative pose and the 3-D points.
+ *
+ * <p>The pipeline: F (default Gold Standard), focal lengths, motion, optimal triangulation, 3-D
+ * points, cheirality, scale. Cameras are ideal pinholes with known principal points (required:
+ * {@link #setPrincipalPoints} or {@link #setImageSize}). The pose maps camera-1 to camera-2
+ * coordinates, {@code X2 = R X1 + t}, camera frame x right, y down, z forward; |t| = 1 unless a
+ * scale is set.
+ *
+ * <pre>{@code
+ * try (Reconstruction rec = new Reconstruction().setImageSize(1024, 768)) {
+ *   ReconstructionResult r = rec.run(x1, x2);
+ *   double f1 = r.getF1(), sd1 = r.getF1Sd();
+ *   double[][] R = r.getR(), X = r.getPoints();
+ * }
+ * }</pre>
+ *
+ * Failures, including each degenerate configuration of the chapter's section 4.6 (E_SYMMETRIC,
+ * E_PLANAR_SCENE, ...), throw {@link EpipolarException} with the library's advice. Not
+ * thread-safe; close it (try-with-resources), or a cleaner frees it once unreachable.
+ */
+public final class Reconstruction implements AutoCloseable {
+  private final ReconHandle handle = new ReconHandle();
+
+  /** A handle with the library's defaults (AUTO focal lengths, Gold Standard F, |t| = 1). */
+  public Reconstruction() {}
+
+  private ReconHandle handle() {
+    if (handle.isClosed()) {
+      throw new IllegalStateException("this Reconstruction is closed");
+    }
+    return handle;
+  }
+
+  /** Sets any parameter; out of range throws E_INVALID_ARG and keeps the old value. */
+  public Reconstruction set(ReconParam p, double value) {
+    handle().setParam(Objects.requireNonNull(p, "p"), value);
+    return this;
+  }
+
+  public double get(ReconParam p) {
+    double[] v = new double[1];
+    handle().getParam(Objects.requireNonNull(p, "p"), v);
+    return v[0];
+  }
+
+  /** @return the inclusive bounds {lo, hi} of parameter {@code p}. */
+  public static double[] bounds(ReconParam p) {
+    double[] lo = new double[1];
+    double[] hi = new double[1];
+    ReconHandle.paramBounds(Objects.requireNonNull(p, "p"), lo, hi);
+    return new double[] {lo[0], hi[0]};
+  }
+
+  /** The principal points (px) of image 1 and image 2, each {x, y}. */
+  public Reconstruction setPrincipalPoints(double[] pp1, double[] pp2) {
+    handle().setPrincipalPoints(point(pp1, "pp1"), point(pp2, "pp2"));
+    return this;
+  }
+
+  /** The same principal point (x, y) px for both images. */
+  public Reconstruction setPrincipalPoint(double x, double y) {
+    return setPrincipalPoints(new double[] {x, y}, new double[] {x, y});
+  }
+
+  /** Both principal points at the centre ((w - 1) / 2, (h - 1) / 2) of a w x h px image. */
+  public Reconstruction setImageSize(double width, double height) {
+    handle().setImageSize(width, height);
+    return this;
+  }
+
+  /** @return {pp1, pp2}; throws E_NO_PRINCIPAL_POINT if they were never set. */
+  public double[][] getPrincipalPoints() {
+    double[] pp1 = new double[2];
+    double[] pp2 = new double[2];
+    handle().getPrincipalPoints(pp1, pp2);
+    return new double[][] {pp1, pp2};
+  }
+
+  /** How the focal lengths are found (default AUTO). */
+  public Reconstruction setFocalMethod(FocalMethod m) {
+    return set(ReconParam.FOCAL_METHOD, Objects.requireNonNull(m, "method").value());
+  }
+
+  public FocalMethod getFocalMethod() {
+    return FocalMethod.of((int) get(ReconParam.FOCAL_METHOD));
+  }
+
+  /** Known focal lengths f1, f2 (px): the calibrated case; sets the focal method KNOWN. */
+  public Reconstruction setFocalLengths(double f1, double f2) {
+    set(ReconParam.F1, f1);
+    set(ReconParam.F2, f2);
+    return setFocalMethod(FocalMethod.KNOWN);
+  }
+
+  /** The method of the F step (default GOLD_STANDARD). */
+  public Reconstruction setFmatMethod(FmatMethod m) {
+    return set(ReconParam.FMAT_METHOD, Objects.requireNonNull(m, "method").value());
+  }
+
+  public FmatMethod getFmatMethod() {
+    return FmatMethod.of((int) get(ReconParam.FMAT_METHOD));
+  }
+
+  public Reconstruction setMaxIterations(int n) {
+    return set(ReconParam.MAX_ITER, n);
+  }
+
+  public Reconstruction setTolerance(double tol) {
+    return set(ReconParam.TOL, tol);
+  }
+
+  /** Output scale: |t| = 1 (the default). */
+  public Reconstruction setUnitScale() {
+    return set(ReconParam.SCALE, ReconScale.UNIT.value());
+  }
+
+  /** Output scale: |t| = {@code baseline}. */
+  public Reconstruction setBaseline(double baseline) {
+    set(ReconParam.BASELINE, baseline);
+    return set(ReconParam.SCALE, ReconScale.BASELINE.value());
+  }
+
+  /** Output scale: |X_i - X_j| = {@code distance} for the points i and j (0-based). */
+  public Reconstruction setDistance(int i, int j, double distance) {
+    set(ReconParam.POINT_I, i);
+    set(ReconParam.POINT_J, j);
+    set(ReconParam.DISTANCE, distance);
+    return set(ReconParam.SCALE, ReconScale.DISTANCE.value());
+  }
+
+  /**
+   * Outputs the points in a world frame: X_world = Rc X1 + tc (Rc a rotation, double[3][3]).
+   * Pass nulls to return to camera-1 coordinates.
+   */
+  public Reconstruction setWorldFrame(double[][] rc, double[] tc) {
+    if (rc == null && tc == null) {
+      handle().setWorldFrame(null, null);
+      return this;
+    }
+    Objects.requireNonNull(rc, "rc");
+    Objects.requireNonNull(tc, "tc");
+    if (rc.length != 3 || tc.length != 3) {
+      throw new IllegalArgumentException("rc must be 3 x 3 and tc must hold 3 values");
+    }
+    double[] r = new double[9];
+    for (int i = 0; i < 3; i++) {
+      if (rc[i] == null || rc[i].length != 3) {
+        throw new IllegalArgumentException("rc[" + i + "] must hold 3 values");
+      }
+      System.arraycopy(rc[i], 0, r, 3 * i, 3);
+    }
+    handle().setWorldFrame(r, tc);
+    return this;
+  }
+
+  /**
+   * Runs the pipeline on n correspondences given as rows (x, y) px.
+   *
+   * @throws NullPointerException if an array or a row is null
+   * @throws IllegalArgumentException if a row is not (x, y) or the counts differ
+   * @throws EpipolarException if the library fails (the handle then holds no result)
+   */
+  public ReconstructionResult run(double[][] x1, double[][] x2) {
+    return run(Points.flatten(x1, "x1"), Points.flatten(x2, "x2"));
+  }
+
+  /** Runs the pipeline on 2n interleaved doubles per image. @see #run(double[][], double[][]) */
+  public ReconstructionResult run(double[] x1, double[] x2) {
+    Points.checkPairs(x1, x2);
+    ReconHandle h = handle();
+    int n = x1.length / 2;
+    int status = h.run(x1, x2);
+    String warning = status > 0 ? h.lastMessage() : null;
+    EnumMap<ReconInfo, Double> info = new EnumMap<>(ReconInfo.class);
+    double[] v = new double[1];
+    for (ReconInfo key : ReconInfo.values()) {
+      try {
+        h.getInfo(key, v);
+        info.put(key, v[0]);
+      } catch (EpipolarException e) {
+        if (e.getStatus() != StatusCode.E_NO_RESULT.value()) {
+          throw e;
+        }
+      }
+    }
+    double[] F = new double[9];
+    double[] R = new double[9];
+    double[] t = new double[3];
+    double[] X = new double[3 * n];
+    double[] c1 = new double[2 * n];
+    double[] c2 = new double[2 * n];
+    double[] err = new double[n];
+    boolean[] front = new boolean[n];
+    h.fundamental(F);
+    h.pose(R, t);
+    h.points(X);
+    h.correctedPoints(c1, c2);
+    h.errors(err);
+    h.inFront(front);
+    return new ReconstructionResult(status, warning, info, F, R, t, X, c1, c2, err, front);
+  }
+
+  @Override
+  public void close() {
+    handle.close();
+  }
+
+  /** @return the generated handle, for the C API's functions not wrapped here. */
+  public ReconHandle getHandle() {
+    return handle();
+  }
+
+  private static double[] point(double[] p, String name) {
+    Objects.requireNonNull(p, name + " must not be null");
+    if (p.length != 2) {
+      throw new IllegalArgumentException(name + " must be {x, y}, got " + p.length + " values");
+    }
+    return p;
+  }
+}

@@ -1,0 +1,199 @@
+package org.epipolar;
+
+import java.util.Collections;
+import java.util.EnumMap;
+import java.util.EnumSet;
+import java.util.Map;
+import java.util.NoSuchElementException;
+import java.util.OptionalDouble;
+import java.util.Set;
+
+/**
+ * The result of {@link Reconstruction#run}: focal lengths with their standard deviations, the
+ * pose {@code X2 = R X1 + t}, the 3-D points and the per-point diagnostics. Immutable; arrays are
+ * returned as copies.
+ */
+public final class ReconstructionResult {
+  private final int status;
+  private final String warning;
+  private final Map<ReconInfo, Double> info;
+  private final double[] f;
+  private final double[] r;
+  private final double[] t;
+  private final double[] points;
+  private final double[] corrected1;
+  private final double[] corrected2;
+  private final double[] errors;
+  private final boolean[] inFront;
+
+  ReconstructionResult(int status, String warning, EnumMap<ReconInfo, Double> info, double[] f,
+      double[] r, double[] t, double[] points, double[] corrected1, double[] corrected2,
+      double[] errors, boolean[] inFront) {
+    this.status = status;
+    this.warning = warning;
+    this.info = Collections.unmodifiableMap(info);
+    this.f = f;
+    this.r = r;
+    this.t = t;
+    this.points = points;
+    this.corrected1 = corrected1;
+    this.corrected2 = corrected2;
+    this.errors = errors;
+    this.inFront = inFront;
+  }
+
+  /** @return 0, or the most serious warning (W_FOCAL_UNCERTAIN, W_POINTS_BEHIND, ...). */
+  public int getStatus() {
+    return status;
+  }
+
+  public StatusCode getStatusCode() {
+    return StatusCode.of(status);
+  }
+
+  public boolean hasWarning() {
+    return status > 0;
+  }
+
+  /** @return the library's message for the warning, or null. */
+  public String getWarning() {
+    return warning;
+  }
+
+  /** @return every warning raised (the bits of {@link ReconInfo#WARNINGS}). */
+  public Set<StatusCode> getWarnings() {
+    long bits = (long) info(ReconInfo.WARNINGS);
+    EnumSet<StatusCode> set = EnumSet.noneOf(StatusCode.class);
+    for (StatusCode c : StatusCode.values()) {
+      if (c.value() > 0 && (bits & (1L << (c.value() - 1))) != 0) {
+        set.add(c);
+      }
+    }
+    return set;
+  }
+
+  public boolean hasInfo(ReconInfo key) {
+    return info.containsKey(key);
+  }
+
+  /**
+   * @return the value of {@code key} as the C API reports it
+   * @throws NoSuchElementException if this result has none
+   */
+  public double info(ReconInfo key) {
+    Double v = info.get(key);
+    if (v == null) {
+      throw new NoSuchElementException("this result has no " + key);
+    }
+    return v;
+  }
+
+  public OptionalDouble findInfo(ReconInfo key) {
+    Double v = info.get(key);
+    return v == null ? OptionalDouble.empty() : OptionalDouble.of(v);
+  }
+
+  /** @return the focal length of camera 1, px. */
+  public double getF1() {
+    return info(ReconInfo.F1);
+  }
+
+  /** @return the focal length of camera 2, px. */
+  public double getF2() {
+    return info(ReconInfo.F2);
+  }
+
+  /** @return the standard deviation of f1, px (0 for known focal lengths). */
+  public double getF1Sd() {
+    return info(ReconInfo.F1_SD);
+  }
+
+  /** @return the standard deviation of f2, px. */
+  public double getF2Sd() {
+    return info(ReconInfo.F2_SD);
+  }
+
+  /** @return the focal method used (for AUTO: the winner). */
+  public FocalMethod getFocalMethodUsed() {
+    return FocalMethod.of((int) info(ReconInfo.FOCAL_METHOD_USED));
+  }
+
+  /** @return the total reprojection error E of eq. (4.52), px^2. */
+  public double getReprojectionError() {
+    return info(ReconInfo.REPROJECTION_ERROR);
+  }
+
+  public int getN() {
+    return (int) info(ReconInfo.N);
+  }
+
+  /** @return the number of points in front of both cameras. */
+  public int getNInFront() {
+    return (int) info(ReconInfo.N_IN_FRONT);
+  }
+
+  /** @return |t| of the output. */
+  public double getScale() {
+    return info(ReconInfo.SCALE);
+  }
+
+  /** @return the F of the F step as double[3][3] (x2^T F x1 = 0, unit norm). */
+  public double[][] getFundamental() {
+    return Points.matrix(f, 3, 3);
+  }
+
+  public double[] getFundamentalRowMajor() {
+    return f.clone();
+  }
+
+  /** @return the rotation R of X2 = R X1 + t, double[3][3]. */
+  public double[][] getR() {
+    return Points.matrix(r, 3, 3);
+  }
+
+  public double[] getRRowMajor() {
+    return r.clone();
+  }
+
+  /** @return the translation t of X2 = R X1 + t. */
+  public double[] getT() {
+    return t.clone();
+  }
+
+  /** @return the 3-D points, double[n][3], in camera-1 (or world) coordinates. */
+  public double[][] getPoints() {
+    return Points.matrix(points, points.length / 3, 3);
+  }
+
+  /** @return the 3-D points as 3n doubles (X, Y, Z per point). */
+  public double[] getPointsFlat() {
+    return points.clone();
+  }
+
+  /** @return the optimally corrected points of image 1, double[n][2] px. */
+  public double[][] getCorrectedPoints1() {
+    return Points.matrix(corrected1, corrected1.length / 2, 2);
+  }
+
+  /** @return the optimally corrected points of image 2, double[n][2] px. */
+  public double[][] getCorrectedPoints2() {
+    return Points.matrix(corrected2, corrected2.length / 2, 2);
+  }
+
+  /** @return the reprojection error of each point, eq. (4.51), px^2. */
+  public double[] getErrors() {
+    return errors.clone();
+  }
+
+  /** @return for each point, whether it lies in front of both cameras. */
+  public boolean[] getInFront() {
+    return inFront.clone();
+  }
+
+  @Override
+  public String toString() {
+    return "ReconstructionResult[status=" + status + ", f1=" + getF1() + " +- " + getF1Sd()
+        + ", f2=" + getF2() + " +- " + getF2Sd() + ", n=" + getN() + ", inFront=" + getNInFront()
+        + (warning != null ? ", warning=" + warning : "") + "]";
+  }
+}

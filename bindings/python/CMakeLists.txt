@@ -1,0 +1,58 @@
+# Python binding: ctest builds the cffi extension against this build tree,
+# runs the pytest suite, and checks `pip install ./bindings/python` in a
+# fresh virtual environment against an installed (staged) copy of the
+# library. Everything is written under this directory's build folder; the
+# test virtual environment (with cffi, numpy, pytest, OpenCV from PyPI) is
+# created once and reused while its requirements stay the same.
+
+# Debian's interpreter by default: .ci/deps.sh installs python3, python3-venv
+# and python3-dev for exactly this one, so a fresh CI machine has its venv
+# module and headers; a pyenv shim earlier on PATH may point anywhere.
+set(EPI_PYTHON_EXECUTABLE "" CACHE FILEPATH
+    "Python interpreter for the binding's tests (default /usr/bin/python3, else python3 on PATH)")
+if(EPI_PYTHON_EXECUTABLE)
+  set(_epi_py "${EPI_PYTHON_EXECUTABLE}")
+elseif(EXISTS /usr/bin/python3)
+  set(_epi_py /usr/bin/python3)
+else()
+  find_program(EPI_PYTHON_FOUND_EXECUTABLE NAMES python3 python)
+  if(NOT EPI_PYTHON_FOUND_EXECUTABLE)
+    message(FATAL_ERROR "EPI_BUILD_PYTHON: no python3 found; set EPI_PYTHON_EXECUTABLE or -DEPI_BUILD_PYTHON=OFF")
+  endif()
+  set(_epi_py "${EPI_PYTHON_FOUND_EXECUTABLE}")
+endif()
+
+execute_process(
+  COMMAND "${_epi_py}" -c "import ensurepip, os, sys, sysconfig, venv; h = os.path.join(sysconfig.get_paths()['include'], 'Python.h'); sys.exit(0 if os.path.exists(h) else 3)"
+  RESULT_VARIABLE _epi_py_ok OUTPUT_QUIET ERROR_QUIET)
+if(NOT _epi_py_ok EQUAL 0)
+  message(FATAL_ERROR
+    "EPI_BUILD_PYTHON: ${_epi_py} lacks the venv module or its C headers (Debian: python3-venv python3-dev, "
+    "see .ci/deps.sh). Install them, set EPI_PYTHON_EXECUTABLE, or configure with -DEPI_BUILD_PYTHON=OFF.")
+endif()
+message(STATUS "Python binding tests use ${_epi_py}")
+
+set(_src ${CMAKE_CURRENT_SOURCE_DIR})
+set(_work ${CMAKE_CURRENT_BINARY_DIR})
+
+# the build tree as a pkg-config package (see docs/python.md)
+configure_file(libepipolar-uninstalled.pc.in ${_work}/libepipolar-uninstalled.pc.gen @ONLY)
+file(GENERATE OUTPUT ${_work}/pkgconfig/libepipolar-uninstalled.pc INPUT ${_work}/libepipolar-uninstalled.pc.gen)
+
+set(_driver "${_epi_py}" ${_src}/ctest_driver.py --src ${_src} --work ${_work} --python "${_epi_py}")
+
+add_test(NAME python_venv COMMAND ${_driver} venv)
+set_tests_properties(python_venv PROPERTIES FIXTURES_SETUP epi_py_venv TIMEOUT 1500 LABELS python)
+
+add_test(NAME python_build COMMAND ${_driver} build --pkgconfig ${_work}/pkgconfig)
+set_tests_properties(python_build PROPERTIES
+  FIXTURES_REQUIRED epi_py_venv FIXTURES_SETUP epi_py_pkg TIMEOUT 600 LABELS python)
+
+add_test(NAME python_pytest COMMAND ${_driver} pytest --header ${PROJECT_SOURCE_DIR}/include/epipolar.h)
+set_tests_properties(python_pytest PROPERTIES
+  FIXTURES_REQUIRED epi_py_pkg TIMEOUT 900 LABELS python)
+
+add_test(NAME python_installed
+  COMMAND ${_driver} installed --build ${PROJECT_BINARY_DIR} --cmake ${CMAKE_COMMAND})
+set_tests_properties(python_installed PROPERTIES
+  FIXTURES_REQUIRED epi_py_venv TIMEOUT 1500 LABELS python)

@@ -1,0 +1,520 @@
+"""Two-view reconstruction (the epi_recon handle) and its building blocks.
+
+Conventions (those of the C library, and OpenCV's):
+
+- pixels: x right, y down; points are (N, 2) arrays, ``x1[i] <-> x2[i]``;
+- cameras are ideal pinholes: square pixels, no skew, principal point
+  ``(cx, cy)`` in px (required), focal lengths f1, f2 in px, i.e.
+  ``K_i = [[f_i, 0, cx_i], [0, f_i, cy_i], [0, 0, 1]]``;
+- camera frame: x right, y down, z forward; the pose maps camera-1 to
+  camera-2 coordinates, ``X2 = R @ X1 + t`` (R a rotation), with
+  ``|t| = 1`` unless a scale is chosen;
+- F: ``x2_h^T F x1_h = 0``, unit norm; E = [t]x R and
+  ``F ~ K2^-T E K1^-1``;
+- reprojection errors are in px^2.
+
+A principal point argument is a pair ``(cx, cy)`` used for both images, or
+a (2, 2) array-like ``[(cx1, cy1), (cx2, cy2)]``; focal lengths are one
+number (both cameras) or a pair ``(f1, f2)``.
+"""
+from __future__ import annotations
+
+import threading
+import warnings as _warnings
+from typing import Any, Callable, Dict, List, NamedTuple, Optional, Tuple
+
+import numpy as np
+
+from . import _arrays
+from ._epipolar import ffi, lib
+from ._errors import STATUS_NAMES, raise_error, status_message, warn_status, warning_class
+from ._options import ParamSpace, enum_names
+
+__all__ = [
+    "Reconstruction",
+    "Reconstructor",
+    "reconstruct",
+    "FocalLengths",
+    "focal_lengths",
+    "motion_from_fundamental",
+    "triangulate_optimal",
+    "triangulate_points",
+    "fundamental_from_pose",
+    "FOCAL_METHODS",
+]
+
+RECON = ParamSpace(
+    "epi_recon_param",
+    "EPI_RECON_",
+    {
+        "focal_method": ("enum epi_focal_method", "EPI_FOCAL_"),
+        "fmat_method": ("enum epi_fmat_method", "EPI_FMAT_METHOD_"),
+        "scale": ("enum epi_recon_scale", "EPI_SCALE_"),
+    },
+    flags=("homography_test",),
+)
+#: focal-length methods: lower-case C names of enum epi_focal_method
+FOCAL_METHODS: Dict[str, int] = RECON.choices["focal_method"]
+_FOCAL_NAMES: Dict[int, str] = RECON.rchoices["focal_method"]
+RECON_INFO: Dict[str, int] = enum_names("epi_recon_info", "EPI_RECON_INFO_")
+_NO_RESULT = lib.EPI_E_NO_RESULT
+
+
+def _info_converter(name: str) -> Optional[Callable[[float], Any]]:
+    if name in ("n", "n_in_front", "fmat_status", "warnings"):
+        return int
+    if name == "focal_method_used":
+        return lambda v: _FOCAL_NAMES.get(int(v), int(v))
+    return None
+
+
+_INFO_PLAN = tuple((name, key, _info_converter(name)) for name, key in sorted(RECON_INFO.items(), key=lambda kv: kv[1]))
+
+
+def _principal_points(value: Any, name: str = "principal_point") -> Tuple[np.ndarray, np.ndarray]:
+    arr = _arrays._numeric(value, name)
+    if arr.shape == (2,):
+        return arr, arr
+    if arr.shape == (2, 2):
+        return np.ascontiguousarray(arr[0]), np.ascontiguousarray(arr[1])
+    raise ValueError("%s must be (cx, cy) or [(cx1, cy1), (cx2, cy2)], got shape %s" % (name, arr.shape))
+
+
+def _focal_pair(value: Any, name: str = "focal_lengths") -> np.ndarray:
+    pair = _arrays.optional_pair(value, name)
+    assert pair is not None
+    return np.array(pair, dtype=np.float64)
+
+
+def _warning_bits(mask: int) -> List[int]:
+    """Warning statuses w with bit (w - 1) set in EPI_RECON_INFO_WARNINGS."""
+    return [w for w in sorted(STATUS_NAMES) if w > 0 and mask & (1 << (w - 1))]
+
+
+class Reconstruction:
+    """The result of a two-view reconstruction.
+
+    Attributes:
+        F: (3, 3) fundamental matrix of the F step, ``x2_h^T F x1_h = 0``, unit
+            norm. The reconstructed cameras have their own F,
+            ``fundamental_from_pose(R, t, (f1, f2), principal_points)``, which
+            the corrected points satisfy exactly (it differs from this one
+            when the focal-length model, e.g. f1 = f2, constrains F further).
+        f1, f2: focal lengths, px; f1_sd, f2_sd: their standard deviations
+            (first order from the covariance of F; 0 for known focal lengths).
+        focal_method: the focal-length method used (for "auto" the winner).
+        R: (3, 3) rotation, t: (3,) translation, ``X2 = R @ X1 + t``;
+            ``|t|`` = :attr:`scale` (1 unless a scale was chosen).
+        K1, K2: (3, 3) intrinsic matrices from f1, f2 and the principal points.
+        points3d: (N, 3) points in camera-1 (or the chosen world) coordinates.
+        x1_corrected, x2_corrected: (N, 2) optimally corrected image points,
+            px, whose lines of sight meet exactly.
+        errors: (N,) reprojection error of each point, eq. (4.51), px^2.
+        in_front: (N,) bool, the point lies in front of both cameras.
+        reprojection_error: total E of eq. (4.52), px^2.
+        n, n_in_front: number of points, and of points in front of both cameras.
+        sigma: noise estimate of the F step, px; fmat_residual: its Sampson
+            residual, px^2; fmat_status: the status of the F step.
+        warnings: the warning statuses raised (from EPI_RECON_INFO_WARNINGS).
+        status, message: the status returned (0, or the most serious
+            warning) and the library's message.
+
+    Every key of ``enum epi_recon_info`` is an attribute (C name without
+    ``EPI_RECON_INFO_``, lower case); :attr:`info` holds them as a dict.
+    """
+
+    F: np.ndarray
+    R: np.ndarray
+    t: np.ndarray
+    points3d: np.ndarray
+    x1_corrected: np.ndarray
+    x2_corrected: np.ndarray
+    errors: np.ndarray
+    in_front: np.ndarray
+    f1: float
+    f2: float
+    f1_sd: float
+    f2_sd: float
+    focal_method: str
+    reprojection_error: float
+    n: int
+    n_in_front: int
+    scale: float
+    sigma: float
+    fmat_status: int
+    status: int
+    message: str
+    info: Dict[str, Any]
+    principal_points: Tuple[np.ndarray, np.ndarray]
+
+    def __init__(self, arrays: Dict[str, np.ndarray], info: Dict[str, Any], status: int, message: str,
+                 principal_points: Tuple[np.ndarray, np.ndarray]) -> None:
+        self.__dict__.update(info)
+        self.__dict__.update(arrays)
+        self.info = info
+        self.focal_method = str(info.get("focal_method_used"))
+        self.warnings = _warning_bits(int(info.get("warnings") or 0))
+        self.status = status
+        self.message = message
+        self.principal_points = principal_points
+
+    @property
+    def K1(self) -> np.ndarray:
+        pp = self.principal_points[0]
+        return np.array([[self.f1, 0.0, pp[0]], [0.0, self.f1, pp[1]], [0.0, 0.0, 1.0]])
+
+    @property
+    def K2(self) -> np.ndarray:
+        pp = self.principal_points[1]
+        return np.array([[self.f2, 0.0, pp[0]], [0.0, self.f2, pp[1]], [0.0, 0.0, 1.0]])
+
+    def __repr__(self) -> str:
+        return "Reconstruction(n=%s, focal_method=%r, f1=%.6g, f2=%.6g, reprojection_error=%.6g, n_in_front=%s)" % (
+            self.info.get("n"), self.focal_method, self.info.get("f1", float("nan")),
+            self.info.get("f2", float("nan")), self.info.get("reprojection_error", float("nan")),
+            self.info.get("n_in_front"))
+
+
+class Reconstructor:
+    """A reusable reconstruction pipeline (one C ``epi_recon`` handle):
+    F (default Gold Standard), focal lengths, motion, optimal
+    triangulation, 3-D points, cheirality, scale.
+
+    Args:
+        principal_point: (cx, cy) for both images, or [(cx1, cy1), (cx2, cy2)], px.
+        focal_lengths: None (estimate them), or f / (f1, f2) in px, which
+            selects ``focal_method="known"``.
+        focal_method: "auto" (equalised and fixed, the smaller reprojection
+            error wins), "free" (f1 != f2), "equalised", "fixed", "known".
+        image_size: (width, height) in px instead of principal_point: the
+            principal points are put at ((width - 1) / 2, (height - 1) / 2).
+        world_frame: optional (Rc, tc): points3d are returned as
+            ``Rc @ X1 + tc`` (eq. 4.60); R, t stay the relative pose.
+        **options: the other C parameters in lower case: ``fmat_method``
+            (an F method name), ``max_iter``, ``tol``, ``scale`` ("unit",
+            "baseline", "distance"), ``baseline``, ``point_i``, ``point_j``,
+            ``distance``, ``focal_sd_warn``, ``homography_test`` (bool),
+            ``degeneracy_z``, ``degeneracy_tol``.
+
+    Threads: as for FundamentalEstimator, the GIL is released during C
+    calls; one Reconstructor per thread runs in parallel.
+    """
+
+    def __init__(self, principal_point: Any = None, focal_lengths: Any = None, focal_method: Optional[str] = None,
+                 *, image_size: Any = None, world_frame: Any = None, **options: Any) -> None:
+        handle = lib.epi_recon_create()
+        if handle == ffi.NULL:
+            raise MemoryError("epi_recon_create: out of memory")
+        self._h = ffi.gc(handle, lib.epi_recon_free)
+        self._lock = threading.Lock()
+        self._pp: Optional[Tuple[np.ndarray, np.ndarray]] = None
+        self.set(principal_point=principal_point, focal_lengths=focal_lengths, focal_method=focal_method,
+                 image_size=image_size, world_frame=world_frame, **options)
+
+    def set(self, principal_point: Any = None, focal_lengths: Any = None, focal_method: Optional[str] = None,
+            *, image_size: Any = None, world_frame: Any = None, **options: Any) -> "Reconstructor":
+        """Change the settings (arguments as for the constructor; None keeps
+        the current value). Returns self."""
+        if principal_point is not None and image_size is not None:
+            raise ValueError("give principal_point or image_size, not both")
+        if focal_lengths is not None:
+            if focal_method not in (None, "auto", "known"):
+                raise ValueError("focal_lengths are given, so focal_method must be 'known', got %r" % (focal_method,))
+            f = _focal_pair(focal_lengths)
+            options.update(focal_method="known", f1=f[0], f2=f[1])
+        elif focal_method is not None:
+            options["focal_method"] = focal_method
+        encoded = [(name, RECON.encode(name, value)) for name, value in options.items()]
+        pp = _principal_points(principal_point) if principal_point is not None else None
+        size = _arrays.vector(image_size, "image_size", 2) if image_size is not None else None
+        frame = None
+        if world_frame is not None:
+            try:
+                Rc, tc = world_frame
+            except (TypeError, ValueError):
+                raise ValueError("world_frame must be a pair (Rc, tc)") from None
+            frame = (_arrays.matrix3(Rc, "world_frame rotation"), _arrays.vector(tc, "world_frame translation", 3))
+        with self._lock:
+            h = self._h
+            for name, (key, number) in encoded:
+                st = lib.epi_recon_set_param(h, key, number)
+                if st < 0:
+                    raise_error(st, lib.epi_recon_last_message(h), "option %r" % name)
+            if pp is not None:
+                st = lib.epi_recon_set_principal_points(h, _arrays.c_in(pp[0]), _arrays.c_in(pp[1]))
+                if st < 0:
+                    raise_error(st, lib.epi_recon_last_message(h), "principal_point")
+            if size is not None:
+                st = lib.epi_recon_set_image_size(h, float(size[0]), float(size[1]))
+                if st < 0:
+                    raise_error(st, lib.epi_recon_last_message(h), "image_size")
+            if frame is not None:
+                st = lib.epi_recon_set_world_frame(h, _arrays.c_in(frame[0]), _arrays.c_in(frame[1]))
+                if st < 0:
+                    raise_error(st, lib.epi_recon_last_message(h), "world_frame")
+            if pp is not None or size is not None:
+                self._pp = self._read_principal_points()
+        return self
+
+    def _read_principal_points(self) -> Optional[Tuple[np.ndarray, np.ndarray]]:
+        pp1, pp2 = np.empty(2), np.empty(2)
+        st = lib.epi_recon_get_principal_points(self._h, _arrays.c_out(pp1), _arrays.c_out(pp2))
+        return (pp1, pp2) if st == 0 else None
+
+    def get(self, name: str) -> Any:
+        """The current value of option ``name``."""
+        key = RECON.key(name)
+        d = ffi.new("double *")
+        with self._lock:
+            st = lib.epi_recon_get_param(self._h, key, d)
+        if st < 0:
+            raise_error(st, None, "option %r" % name)
+        return RECON.decode(name, d[0])
+
+    @property
+    def options(self) -> Dict[str, Any]:
+        """All numeric options and their current values."""
+        return {name: self.get(name) for name in sorted(RECON.keys, key=RECON.keys.__getitem__)}
+
+    @property
+    def principal_points(self) -> Optional[Tuple[np.ndarray, np.ndarray]]:
+        return None if self._pp is None else (self._pp[0].copy(), self._pp[1].copy())
+
+    @staticmethod
+    def bounds(name: str) -> Tuple[float, float]:
+        """Inclusive bounds (lo, hi) of the numeric value of option ``name``."""
+        key = RECON.key(name)
+        lo_hi = ffi.new("double[2]")
+        st = lib.epi_recon_param_bounds(key, lo_hi, lo_hi + 1)
+        if st < 0:
+            raise_error(st, None, "option %r" % name)
+        return float(lo_hi[0]), float(lo_hi[1])
+
+    def run(self, x1: Any, x2: Any) -> Reconstruction:
+        """Reconstruct from correspondences ``x1[i] <-> x2[i]`` ((N, 2), px, N >= 8).
+
+        Raises ValueError/TypeError for bad input (before C is called), an
+        :class:`~epipolar.EpipolarError` subclass when the library fails
+        (e.g. :class:`~epipolar.FocalLengthError`,
+        :class:`~epipolar.PlanarSceneError`); nothing is returned then.
+        Warnings (:class:`~epipolar.FocalUncertainWarning`,
+        :class:`~epipolar.PointsBehindWarning`, ...) come with the result.
+        """
+        return self._run(x1, x2, 2)
+
+    def _run(self, x1: Any, x2: Any, stacklevel: int) -> Reconstruction:
+        a, b = _arrays.point_pair(x1, x2)
+        n = a.shape[0]
+        with self._lock:
+            h = self._h
+            st = lib.epi_recon_run(h, _arrays.c_in(a), _arrays.c_in(b), n)
+            if st < 0:
+                raise_error(st, lib.epi_recon_last_message(h))
+            message = ffi.string(lib.epi_recon_last_message(h)).decode("utf-8", "replace") if st else ""
+            info: Dict[str, Any] = {}
+            d = ffi.new("double *")
+            for name, key, conv in _INFO_PLAN:
+                ist = lib.epi_recon_get_info(h, key, d)
+                if ist == 0:
+                    info[name] = d[0] if conv is None else conv(d[0])
+                elif ist == _NO_RESULT:
+                    info[name] = None
+                else:
+                    raise_error(ist, None, "epi_recon_get_info")
+            out: Dict[str, np.ndarray] = {
+                "F": np.empty((3, 3)),
+                "R": np.empty((3, 3)),
+                "t": np.empty(3),
+                "points3d": np.empty((n, 3)),
+                "x1_corrected": np.empty((n, 2)),
+                "x2_corrected": np.empty((n, 2)),
+                "errors": np.empty(n),
+            }
+            in_front = np.empty(n, dtype=np.bool_)  # bytes of 0 or 1, written by C
+            c = _arrays.c_out
+            for what, s in (
+                ("epi_recon_fundamental", lib.epi_recon_fundamental(h, c(out["F"]))),
+                ("epi_recon_pose", lib.epi_recon_pose(h, c(out["R"]), c(out["t"]))),
+                ("epi_recon_points", lib.epi_recon_points(h, c(out["points3d"]), n)),
+                ("epi_recon_corrected_points",
+                 lib.epi_recon_corrected_points(h, c(out["x1_corrected"]), c(out["x2_corrected"]), n)),
+                ("epi_recon_errors", lib.epi_recon_errors(h, c(out["errors"]), n)),
+                ("epi_recon_in_front",
+                 lib.epi_recon_in_front(h, ffi.from_buffer("unsigned char[]", in_front, require_writable=True), n)),
+            ):
+                if s < 0:
+                    raise_error(s, None, what)
+            out["in_front"] = in_front
+            pp = self._pp if self._pp is not None else self._read_principal_points()
+        if st > 0:
+            _emit_warnings(st, message, int(info.get("warnings") or 0), stacklevel + 1)
+        assert pp is not None  # a successful run had principal points
+        return Reconstruction(out, info, st, message, (pp[0].copy(), pp[1].copy()))
+
+
+def _emit_warnings(status: int, message: str, mask: int, stacklevel: int) -> None:
+    """The returned (most serious) warning with the library's message, then
+    any other warning the run raised (EPI_RECON_INFO_WARNINGS)."""
+    warn_status(status, message, stacklevel + 1)
+    for w in _warning_bits(mask):
+        if w != status:
+            _warnings.warn(warning_class(w)(status_message(w), w), stacklevel=stacklevel + 1)
+
+
+def reconstruct(x1: Any, x2: Any, principal_point: Any = None, focal_lengths: Any = None,
+                focal_method: str = "auto", **options: Any) -> Reconstruction:
+    """Two-view 3-D reconstruction from N >= 8 correspondences.
+
+    Estimates F (Gold Standard unless ``fmat_method`` says otherwise), the
+    focal lengths (unless given), the relative pose ``X2 = R @ X1 + t``
+    (``|t| = 1`` by default) and the 3-D points by optimal triangulation.
+    Arguments and options are those of :class:`Reconstructor`; the result is
+    a :class:`Reconstruction`. With known K (``focal_lengths`` given),
+    R, t and the points agree with cv2.recoverPose / cv2.triangulatePoints.
+    """
+    a, b = _arrays.point_pair(x1, x2)  # before any C call
+    if focal_lengths is not None and focal_method not in ("auto", "known"):
+        raise ValueError("focal_lengths are given, so focal_method must be 'known', got %r" % (focal_method,))
+    rec = Reconstructor(principal_point, focal_lengths, None if focal_lengths is not None else focal_method,
+                        **options)
+    return rec._run(a, b, 2)
+
+
+# ---------------------------------------------------------------- building blocks
+class FocalLengths(NamedTuple):
+    """Focal lengths in px and their standard deviations (None without a covariance of F)."""
+
+    f1: float
+    f2: float
+    f1_sd: Optional[float]
+    f2_sd: Optional[float]
+
+
+def focal_lengths(F: Any, principal_point: Any, method: str = "free", covariance: Any = None) -> FocalLengths:
+    """Focal lengths from a fundamental matrix (``x2_h^T F x1_h = 0``, px, any scale).
+
+    Args:
+        F: (3, 3).
+        principal_point: (cx, cy) or [(cx1, cy1), (cx2, cy2)], px.
+        method: "free" (modified Bougnoux formula, eqs. 4.29-4.30, f1 != f2),
+            "equalised" (eqs. 4.31-4.33, f1 = f2) or "fixed" (eqs. 4.36-4.38,
+            f1 = f2).
+        covariance: optional (9, 9) covariance of the unit-norm F
+            (:attr:`FundamentalResult.covariance`), for the standard
+            deviations and the statistical degeneracy tests.
+
+    Raises:
+        FocalLengthError and its subclasses, PureTranslationError,
+        AdvancingCameraError, ...: the configuration does not determine them.
+    """
+    Fm = _arrays.matrix3(F, "F")
+    pp1, pp2 = _principal_points(principal_point)
+    cov = None
+    if covariance is not None:
+        cov = _arrays._numeric(covariance, "covariance")
+        if cov.shape not in ((9, 9), (81,)):
+            raise ValueError("covariance must have shape (9, 9), got shape %s" % (cov.shape,))
+    cov_p = _arrays.c_in(cov) if cov is not None else ffi.NULL
+    sd = np.full(2, np.nan)
+    if method == "free":
+        f = np.empty(2)
+        st = lib.epi_focal_free(_arrays.c_in(Fm), _arrays.c_in(pp1), _arrays.c_in(pp2), cov_p, _arrays.c_out(f),
+                                _arrays.c_out(sd) if cov is not None else ffi.NULL)
+        f1, f2 = float(f[0]), float(f[1])
+    elif method in ("equalised", "fixed"):
+        f = np.empty(1)
+        fn = lib.epi_focal_equalised if method == "equalised" else lib.epi_focal_fixed
+        st = fn(_arrays.c_in(Fm), _arrays.c_in(pp1), _arrays.c_in(pp2), cov_p, _arrays.c_out(f),
+                _arrays.c_out(sd) if cov is not None else ffi.NULL)
+        f1 = f2 = float(f[0])
+        sd[1] = sd[0]
+    else:
+        raise ValueError("method must be 'free', 'equalised' or 'fixed', got %r" % (method,))
+    if st < 0:
+        raise_error(st, None, "focal_lengths(%s)" % method)
+    if st > 0:
+        warn_status(st, None, 2)
+    if cov is None:
+        return FocalLengths(f1, f2, None, None)
+    return FocalLengths(f1, f2, float(sd[0]), float(sd[1]))
+
+
+def motion_from_fundamental(F: Any, focal_lengths: Any, principal_point: Any, x1: Any, x2: Any
+                            ) -> Tuple[np.ndarray, np.ndarray]:
+    """Relative pose (R, t) from F and the focal lengths, eqs. (4.40)-(4.42):
+    ``X2 = R @ X1 + t``, ``|t| = 1``; the sign of t is chosen so that the
+    given correspondences (N >= 1) lie in front of the cameras (4.59)."""
+    Fm = _arrays.matrix3(F, "F")
+    f = _focal_pair(focal_lengths)
+    pp1, pp2 = _principal_points(principal_point)
+    a, b = _arrays.point_pair(x1, x2)
+    R, t = np.empty((3, 3)), np.empty(3)
+    c_in, c_out = _arrays.c_in, _arrays.c_out
+    st = lib.epi_motion_from_fmat(c_in(Fm), c_in(f), c_in(pp1), c_in(pp2), c_in(a), c_in(b), a.shape[0],
+                                  c_out(R), c_out(t))
+    if st < 0:
+        raise_error(st, None, "motion_from_fundamental")
+    if st > 0:
+        warn_status(st, None, 2)
+    return R, t
+
+
+def triangulate_optimal(F: Any, x1: Any, x2: Any) -> Tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """Optimal correction for a given F, eqs. (4.43)-(4.52): each
+    correspondence moved by the least amount (px) that satisfies
+    ``x2_h^T F x1_h = 0`` exactly.
+
+    Returns (x1_corrected (N, 2), x2_corrected (N, 2), errors (N,) px^2 of
+    eq. 4.51, total E of eq. 4.52 px^2); warns NotConvergedWarning."""
+    Fm = _arrays.matrix3(F, "F")
+    a, b = _arrays.point_pair(x1, x2)
+    n = a.shape[0]
+    c1, c2, err, E = np.empty((n, 2)), np.empty((n, 2)), np.empty(n), np.empty(1)
+    c_in, c_out = _arrays.c_in, _arrays.c_out
+    st = lib.epi_triangulate_optimal(c_in(Fm), c_in(a), c_in(b), n, c_out(c1), c_out(c2), c_out(err), c_out(E))
+    if st < 0:
+        raise_error(st, None, "triangulate_optimal")
+    if st > 0:
+        warn_status(st, None, 2)
+    return c1, c2, err, float(E[0])
+
+
+def triangulate_points(R: Any, t: Any, focal_lengths: Any, principal_point: Any, x1: Any, x2: Any
+                       ) -> Tuple[np.ndarray, np.ndarray]:
+    """3-D points in camera-1 coordinates from the pose (``X2 = R @ X1 + t``),
+    the focal lengths and principal points, by least squares on eq. (4.58)
+    (pass optimally corrected points for the optimal result).
+
+    Returns (points3d (N, 3), in_front (N,) bool); warns
+    PointsBehindWarning when some point is behind a camera."""
+    Rm = _arrays.matrix3(R, "R")
+    tv = _arrays.vector(t, "t", 3)
+    f = _focal_pair(focal_lengths)
+    pp1, pp2 = _principal_points(principal_point)
+    a, b = _arrays.point_pair(x1, x2)
+    n = a.shape[0]
+    X = np.empty((n, 3))
+    front = np.empty(n, dtype=np.bool_)
+    c_in, c_out = _arrays.c_in, _arrays.c_out
+    st = lib.epi_triangulate_points(c_in(Rm), c_in(tv), c_in(f), c_in(pp1), c_in(pp2), c_in(a), c_in(b), n,
+                                    c_out(X), ffi.from_buffer("unsigned char[]", front, require_writable=True))
+    if st < 0:
+        raise_error(st, None, "triangulate_points")
+    if st > 0:
+        warn_status(st, None, 2)
+    return X, front
+
+
+def fundamental_from_pose(R: Any, t: Any, focal_lengths: Any, principal_point: Any) -> np.ndarray:
+    """F = K2^-T [t]x R K1^-1 (unit norm, the library's sign rule) for the
+    pose ``X2 = R @ X1 + t`` and the pinhole intrinsics."""
+    Rm = _arrays.matrix3(R, "R")
+    tv = _arrays.vector(t, "t", 3)
+    f = _focal_pair(focal_lengths)
+    pp1, pp2 = _principal_points(principal_point)
+    F = np.empty((3, 3))
+    c_in = _arrays.c_in
+    st = lib.epi_fundamental_from_pose(c_in(Rm), c_in(tv), c_in(f), c_in(pp1), c_in(pp2), _arrays.c_out(F))
+    if st < 0:
+        raise_error(st, None, "fundamental_from_pose")
+    return F

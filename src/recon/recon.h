@@ -1,0 +1,114 @@
+/*
+ * Two-view reconstruction (001 sections 4.4-4.6), internal declarations.
+ *
+ * Frame. Every step works in the papers' representation of kernels.h with
+ * the origin of each image at its principal point and a scale f0 (px):
+ * x = ((x_px - pp_x) / f0, (y_px - pp_y) / f0, 1) and (x1, Fp x2) = 0, so
+ * Fp is the transpose of the user's F in those coordinates (convert.c).
+ * The papers take image x up and y right so that (x, y, z forward) is
+ * right-handed; our pixels (x right, y down) with z forward are right-handed
+ * too, and no formula of the chapter depends on which right-handed frame is
+ * used: the chapter's equations apply unchanged and R, t come out directly
+ * in our camera frame (x right, y down, z forward).
+ *
+ * Pose. The chapter's (t, R) (eqs. 4.22, 4.56) place camera 2 at t in
+ * camera-1 coordinates, rotated by R: X1 = t + R X2, E = t x R. The public
+ * pose is X2 = R' X1 + t' with R' = R^T, t' = -R^T t (same |t|).
+ */
+#ifndef EPI_RECON_H
+#define EPI_RECON_H
+
+#include "../kernels/kernels.h"
+
+/* --- focal lengths (focal.c) -------------------------------------------- */
+
+/** Degeneracy thresholds: a quantity g counts as zero when
+ *  |g| <= tol + z sd(g) (sd only when a covariance is known). */
+typedef struct epi__degen {
+    double z;
+    double tol;
+} epi__degen;
+
+#define EPI__DEGEN_Z_DEFAULT 3.0
+#define EPI__DEGEN_TOL_DEFAULT 1e-9
+
+/** Paper-frame F and its covariance from a user F (any scale) and its
+ *  covariance (81, or NULL): u = N[A F] with A the linear map of convert.c,
+ *  V[u] = J V[F] J^T, J = (I - u u^T) A / |A F|. Vu_out may be NULL. */
+void epi__recon_F_to_u(const epi__frame *fr, const double F[9], const double *VF, double u_out[9],
+                       double *Vu_out);
+
+/** Focal lengths for method FREE, EQUALISED or FIXED from the user F:
+ *  chooses f0 (a first pass at @p f0_guess, then f0 = the focal length
+ *  found, for conditioning), diagnoses the failure modes of section 4.6
+ *  and computes f_out = {f1, f2} (equal for EQUALISED and FIXED).
+ *  sd_out (2) is written when VF is given; it is HUGE_VAL when the
+ *  propagation fails (the formula is not differentiable there). */
+epi_status epi__focal_compute(epi__msg *msg, int method, const double F[9], const double pp1[2],
+                              const double pp2[2], const double *VF, double f0_guess, const epi__degen *dg,
+                              double f_out[2], double sd_out[2]);
+
+/* --- motion and 3-D points (motion.c) ----------------------------------- */
+
+/** Chapter pose from the paper F @p u of frame @p fr and f = {f1, f2}:
+ *  E of (4.23), t by (4.40) over the n points, R by (4.41)-(4.42).
+ *  @return EPI_OK or EPI_E_DEGENERATE (E of rank < 2), EPI_E_NUMERICAL. */
+epi_status epi__motion_u(const epi__frame *fr, const double u[9], const double f[2], const double *x1,
+                         const double *x2, size_t n, double Rp_out[9], double tp_out[3]);
+
+/** Public pose (X2 = R X1 + t) from the chapter's (X1 = t + R X2). */
+void epi__pose_from_chapter(const double Rp[9], const double tp[3], double R_out[9], double t_out[3]);
+
+/** 3-D points by least squares on eq. (4.58) for the public pose, in
+ *  camera-1 coordinates (X_out 3n). front_out (n, may be NULL): 1 if in
+ *  front of both cameras. *vote_out (may be NULL): sum of sgn(Z) of (4.59).
+ *  A point whose equations have rank < 3 (on the baseline) gets its
+ *  minimum-norm solution and is not in front. @return points in front. */
+size_t epi__points_ls(const double R[9], const double t[3], const double f[2], const double pp1[2],
+                      const double pp2[2], const double *x1, const double *x2, size_t n, double *X_out,
+                      unsigned char *front_out, long *vote_out);
+
+/** User F = K2^-T [t]x R K1^-1 for the public pose (unit norm, sign fixed). */
+void epi__fmat_from_pose(const double R[9], const double t[3], const double f[2], const double pp1[2],
+                         const double pp2[2], double F_out[9]);
+
+/** Closest rotation to A (SVD, det +1), eq. (4.42) style. */
+epi_status epi__closest_rotation(const double A[9], double R_out[9]);
+/** 1 if R is a rotation within tol (|R R^T - I| and |det R - 1|). */
+int epi__is_rotation(const double R[9], double tol);
+
+/* --- maximum-likelihood pose for fixed focal lengths (refine.c) --------- */
+
+/** Minimise the reprojection error E (4.52) over the public pose (R, t),
+ *  |t| = 1, for the fixed focal lengths f, the points of d being optimally
+ *  triangulated (4.43)-(4.51) at every evaluation. R, t are updated in
+ *  place (from the closed-form pose of 4.5.1); *E_out receives E (px^2).
+ *  @return EPI_OK or EPI_E_NUMERICAL (R, t unchanged). */
+epi_status epi__refine_pose(const epi__data *d, const double f[2], const double pp1[2], const double pp2[2],
+                            int max_iter, double R[9], double t[3], double *E_out);
+
+/* --- homography diagnosis (homography.c) -------------------------------- */
+
+typedef struct epi__homog_result {
+    double J_H;    /* Sampson residual of the best homography, px^2 */
+    double J_rot;  /* ... of the best rotation homography K2 R K1^-1, px^2 */
+    int explains;  /* 1 if a homography explains the data (geometric AIC) */
+    int rotation;  /* 1 if that homography is a rotation: no parallax */
+} epi__homog_result;
+
+/** Fit a homography (DLT, then Levenberg-Marquardt on the Sampson error)
+ *  and a rotation homography with @p nfocal free focal lengths (0: the
+ *  known @p fknown, 1: f1 = f2, 2: both free), and compare them with the
+ *  F residual J_F (n >= 8 points): a homography explains the data when
+ *  J_H / (2n - 8) <= 2 J_F / (n - 7), and it is a rotation unless J_rot -
+ *  J_H exceeds the 99.9% point of s2 chi^2(8 - p_rot), s2 = J_H / (2n - 8),
+ *  p_rot = 3 + nfocal (homography.c explains why). Both noise estimates
+ *  are floored at @p sigma2_floor (px^2), for noise-free data. When the
+ *  points leave the homography itself undetermined (coincident, collinear)
+ *  res->explains stays 0.
+ *  @return EPI_OK or EPI_E_NUMERICAL. */
+epi_status epi__homography_test(const double *x1, const double *x2, size_t n, const double pp1[2],
+                                const double pp2[2], int nfocal, const double fknown[2], double J_F,
+                                double sigma2_floor, epi__homog_result *res);
+
+#endif /* EPI_RECON_H */

@@ -1,0 +1,337 @@
+/*
+ * Allocation failure, SQLite style: for every public entry point and for
+ * every k, the k-th allocation request fails (once, and in a second pass
+ * that one and every later one). The call must then
+ *   - return EPI_E_NO_MEMORY (create: NULL),
+ *   - leave every output untouched (sentinels) and the handle without a
+ *     result, and keep the handle usable: the same call without failures
+ *     gives the reference result bit for bit,
+ *   - leak nothing: the allocator's live count returns to zero (and
+ *     LeakSanitizer agrees in the ASan build),
+ * and once k exceeds the number of allocations the call makes, the call
+ * must give the reference result. Needs an EPI_TESTING build (the failure
+ * injector in src/core/alloc.c) and links the static library.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "internal.h"
+#include "rel_util.h"
+
+enum {
+    S_FMAT_CREATE, S_FMAT_ESTIMATE, S_FMAT_RESULTS, S_KCR, S_SAMPSON, S_SEVEN,
+    S_RECON_CREATE, S_RECON_SETUP, S_RECON_RUN, S_RECON_RESULTS,
+    S_FOCAL, S_MOTION, S_TRI_OPT, S_TRI_PTS, S_FROM_POSE
+};
+
+typedef struct ctx {
+    int scenario, variant;
+    epi_fmat *e;
+    epi_recon *r;
+    double out[2048];     /* every output of the call, sentinel-filled */
+    unsigned char mask[512];
+} ctx;
+
+static epi_synth_scene sc;
+static double nx1[1024], nx2[1024];
+
+static void data(void)
+{
+    epi_synth_rng r;
+    size_t k;
+    /* a general (not fixating) camera pair: every focal method succeeds */
+    const double rot[3] = { 0.1, -0.3, 0.05 }, t[3] = { -1, 0.3, 0.4 };
+    epi_synth_make(&sc, EPI_SYNTH_SPHERE, 1200.0);
+    epi_synth_project(&sc, rot, t);
+    epi_synth_seed(&r, 21);
+    epi_synth_noisy(&sc, &r, 0.5, nx1, nx2);
+    for (k = 0; k < sc.n; k += 6) /* outliers for the robust variants */
+        nx2[2 * k] += 60.0;
+}
+
+/* outside the measured call: create handles, fill outputs */
+static void prepare(ctx *c)
+{
+    rel_fill(c->out, REL_COUNT(c->out));
+    memset(c->mask, 0xAA, sizeof c->mask);
+    c->e = NULL;
+    c->r = NULL;
+    switch (c->scenario) {
+    case S_FMAT_ESTIMATE:
+    case S_FMAT_RESULTS:
+        c->e = epi_fmat_create();
+        ck_assert_ptr_nonnull(c->e);
+        epi_fmat_set_param(c->e, EPI_FMAT_METHOD, c->variant % 9);
+        epi_fmat_set_param(c->e, EPI_FMAT_ROBUST, c->variant / 9);
+        epi_fmat_set_param(c->e, EPI_FMAT_ROBUST_MAX_TRIALS, 200);
+        if (c->scenario == S_FMAT_RESULTS) {
+            double F[9];
+            ck_assert_int_ge(epi_fmat_estimate(c->e, nx1, nx2, sc.n, F), 0);
+        }
+        break;
+    case S_RECON_SETUP:
+    case S_RECON_RUN:
+    case S_RECON_RESULTS:
+        c->r = epi_recon_create();
+        ck_assert_ptr_nonnull(c->r);
+        if (c->scenario != S_RECON_SETUP) {
+            epi_recon_set_principal_points(c->r, sc.pp1, sc.pp2);
+            epi_recon_set_param(c->r, EPI_RECON_FOCAL_METHOD, c->variant % 5);
+            epi_recon_set_param(c->r, EPI_RECON_F1, sc.f1);
+            epi_recon_set_param(c->r, EPI_RECON_F2, sc.f2);
+            epi_recon_set_param(c->r, EPI_RECON_FMAT_METHOD, c->variant / 5 ? EPI_FMAT_METHOD_EFNS
+                                                                            : EPI_FMAT_METHOD_GOLD_STANDARD);
+            epi_recon_set_param(c->r, EPI_RECON_SCALE, c->variant % 3);
+        }
+        if (c->scenario == S_RECON_RESULTS)
+            ck_assert_int_ge(epi_recon_run(c->r, sc.x1, sc.x2, sc.n), 0);
+        break;
+    default:
+        break;
+    }
+}
+
+/* the measured call(s); every output goes to c->out / c->mask */
+static epi_status call(ctx *c)
+{
+    double *o = c->out;
+    epi_status st;
+    int count = 0;
+    switch (c->scenario) {
+    case S_FMAT_CREATE:
+        c->e = epi_fmat_create();
+        return c->e == NULL ? EPI_E_NO_MEMORY : EPI_OK;
+    case S_FMAT_ESTIMATE:
+        return epi_fmat_estimate(c->e, nx1, nx2, sc.n, o);
+    case S_FMAT_RESULTS: {
+        int k;
+        for (k = 0; k < 16; k++) /* some keys have no value for some methods: NO_RESULT */
+            o[100 + k] = epi_fmat_get_info(c->e, (epi_fmat_info)(EPI_FMAT_INFO_RESIDUAL + k), o + k);
+        EPI_TRY(epi_fmat_covariance(c->e, o + 16));
+        return epi_fmat_inliers(c->e, c->mask, sc.n);
+    }
+    case S_KCR:
+        return epi_kcr_bound(sc.x1, sc.x2, sc.n, sc.F, 0.5, o);
+    case S_SAMPSON:
+        return epi_sampson_errors(sc.F, nx1, nx2, sc.n, o);
+    case S_SEVEN:
+        st = epi_seven_point(nx1, nx2, o, &count);
+        o[27] = count;
+        return st;
+    case S_RECON_CREATE:
+        c->r = epi_recon_create();
+        return c->r == NULL ? EPI_E_NO_MEMORY : EPI_OK;
+    case S_RECON_SETUP: {
+        const double Rc[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }, tc[3] = { 1, 2, 3 };
+        EPI_TRY(epi_recon_set_principal_points(c->r, sc.pp1, sc.pp2));
+        EPI_TRY(epi_recon_set_image_size(c->r, 640, 480));
+        EPI_TRY(epi_recon_get_principal_points(c->r, o, o + 2));
+        EPI_TRY(epi_recon_set_world_frame(c->r, Rc, tc));
+        return epi_recon_set_param(c->r, EPI_RECON_MAX_ITER, 50);
+    }
+    case S_RECON_RUN:
+        return epi_recon_run(c->r, nx1, nx2, sc.n);
+    case S_RECON_RESULTS: {
+        int k;
+        for (k = 0; k < 14; k++)
+            EPI_TRY(epi_recon_get_info(c->r, (epi_recon_info)(EPI_RECON_INFO_F1 + k), o + k));
+        EPI_TRY(epi_recon_fundamental(c->r, o + 14));
+        EPI_TRY(epi_recon_pose(c->r, o + 23, o + 32));
+        EPI_TRY(epi_recon_points(c->r, o + 40, sc.n));
+        EPI_TRY(epi_recon_corrected_points(c->r, o + 400, o + 700, sc.n));
+        EPI_TRY(epi_recon_errors(c->r, o + 1000, sc.n));
+        return epi_recon_in_front(c->r, c->mask, sc.n);
+    }
+    case S_FOCAL:
+        if (c->variant == 0)
+            return epi_focal_free(sc.F, sc.pp1, sc.pp2, NULL, o, o + 2);
+        if (c->variant == 1)
+            return epi_focal_equalised(sc.F, sc.pp1, sc.pp2, NULL, o, o + 2);
+        return epi_focal_fixed(sc.F, sc.pp1, sc.pp2, NULL, o, o + 2);
+    case S_MOTION: {
+        const double f[2] = { sc.f1, sc.f2 };
+        return epi_motion_from_fmat(sc.F, f, sc.pp1, sc.pp2, nx1, nx2, sc.n, o, o + 9);
+    }
+    case S_TRI_OPT:
+        return epi_triangulate_optimal(sc.F, nx1, nx2, sc.n, o, o + 2 * sc.n, o + 4 * sc.n, o + 5 * sc.n);
+    case S_TRI_PTS: {
+        const double f[2] = { sc.f1, sc.f2 };
+        return epi_triangulate_points(sc.R, sc.t, f, sc.pp1, sc.pp2, nx1, nx2, sc.n, o, c->mask);
+    }
+    case S_FROM_POSE: {
+        const double f[2] = { sc.f1, sc.f2 };
+        return epi_fundamental_from_pose(sc.R, sc.t, f, sc.pp1, sc.pp2, o);
+    }
+    default:
+        return EPI_E_INVALID_ARG;
+    }
+}
+
+/* after a failed call: nothing written, no result kept */
+static void check_failed_state(ctx *c)
+{
+    size_t k;
+    ck_assert_msg(rel_untouched(c->out, REL_COUNT(c->out)), "scenario %d/%d wrote an output on failure",
+                  c->scenario, c->variant);
+    for (k = 0; k < sizeof c->mask; k++)
+        ck_assert_msg(c->mask[k] == 0xAA, "scenario %d wrote a mask on failure", c->scenario);
+    if (c->scenario == S_FMAT_ESTIMATE) {
+        double v;
+        ck_assert_int_eq(epi_fmat_get_info(c->e, EPI_FMAT_INFO_RESIDUAL, &v), EPI_E_NO_RESULT);
+        ck_assert_str_ne(epi_fmat_last_message(c->e), "");
+    }
+    if (c->scenario == S_RECON_RUN) {
+        double v;
+        ck_assert_int_eq(epi_recon_get_info(c->r, EPI_RECON_INFO_F1, &v), EPI_E_NO_RESULT);
+        ck_assert_str_ne(epi_recon_last_message(c->r), "");
+    }
+}
+
+static void cleanup(ctx *c)
+{
+    epi_fmat_free(c->e);
+    epi_recon_free(c->r);
+    c->e = NULL;
+    c->r = NULL;
+}
+
+static void alloc_loop(int scenario, int variant)
+{
+    static ctx ref, c;
+    epi_status ref_st, st;
+    long k, ref_calls;
+    int persistent;
+
+    data();
+    ck_assert_int_eq(epi__test_alloc_live(), 0);
+    /* the reference: no failure */
+    memset(&ref, 0, sizeof ref);
+    ref.scenario = scenario;
+    ref.variant = variant;
+    prepare(&ref);
+    epi__test_alloc_arm(0, 0);
+    ref_st = call(&ref);
+    ref_calls = epi__test_alloc_calls();
+    cleanup(&ref);
+    ck_assert_msg(epi__test_alloc_live() == 0, "scenario %d/%d leaks %ld blocks without any failure", scenario,
+                  variant, epi__test_alloc_live());
+
+    for (persistent = 0; persistent <= 1; persistent++)
+        for (k = 1;; k++) {
+            long injected;
+            memset(&c, 0, sizeof c);
+            c.scenario = scenario;
+            c.variant = variant;
+            prepare(&c);
+            epi__test_alloc_arm(k, persistent);
+            st = call(&c);
+            injected = epi__test_alloc_failed();
+            epi__test_alloc_arm(0, 0);
+            if (injected == 0) { /* k is past the last allocation: the normal result */
+                ck_assert_msg(st == ref_st, "scenario %d/%d: %d without failures, reference %d", scenario, variant,
+                              st, ref_st);
+                ck_assert(memcmp(c.out, ref.out, sizeof c.out) == 0 && memcmp(c.mask, ref.mask, sizeof c.mask) == 0);
+                cleanup(&c);
+                ck_assert_int_eq(epi__test_alloc_live(), 0);
+                break;
+            }
+            ck_assert_msg(st == EPI_E_NO_MEMORY, "scenario %d/%d: allocation %ld failed (%s), status %d", scenario,
+                          variant, k, persistent ? "and all later" : "once", st);
+            check_failed_state(&c);
+            /* the handle still works, and gives the reference result */
+            if (scenario != S_FMAT_CREATE && scenario != S_RECON_CREATE) {
+                rel_fill(c.out, REL_COUNT(c.out));
+                memset(c.mask, 0xAA, sizeof c.mask);
+                st = call(&c);
+                ck_assert_msg(st == ref_st, "scenario %d/%d: after the failure the call gives %d, reference %d",
+                              scenario, variant, st, ref_st);
+                ck_assert_msg(memcmp(c.out, ref.out, sizeof c.out) == 0, "scenario %d/%d: result differs after an "
+                              "allocation failure", scenario, variant);
+            }
+            cleanup(&c);
+            ck_assert_msg(epi__test_alloc_live() == 0, "scenario %d/%d: %ld blocks leaked after failing allocation %ld",
+                          scenario, variant, epi__test_alloc_live(), k);
+            ck_assert_msg(k <= ref_calls + 1, "scenario %d: more failures than allocations", scenario);
+        }
+    printf("alloc-fail: scenario %d variant %d: %ld allocation(s), status %d\n", scenario, variant, ref_calls, ref_st);
+}
+
+START_TEST(fmat_create) { alloc_loop(S_FMAT_CREATE, 0); }
+END_TEST
+START_TEST(fmat_estimate) { alloc_loop(S_FMAT_ESTIMATE, _i); } /* method + 9 * robust */
+END_TEST
+START_TEST(fmat_results) { alloc_loop(S_FMAT_RESULTS, _i); }
+END_TEST
+START_TEST(kcr) { alloc_loop(S_KCR, 0); }
+END_TEST
+START_TEST(sampson) { alloc_loop(S_SAMPSON, 0); }
+END_TEST
+START_TEST(seven_point) { alloc_loop(S_SEVEN, 0); }
+END_TEST
+START_TEST(recon_create) { alloc_loop(S_RECON_CREATE, 0); }
+END_TEST
+START_TEST(recon_setup) { alloc_loop(S_RECON_SETUP, 0); }
+END_TEST
+START_TEST(recon_run) { alloc_loop(S_RECON_RUN, _i); } /* focal method + 5 * (F by EFNS) */
+END_TEST
+START_TEST(recon_results) { alloc_loop(S_RECON_RESULTS, _i); }
+END_TEST
+START_TEST(focal) { alloc_loop(S_FOCAL, _i); }
+END_TEST
+START_TEST(motion) { alloc_loop(S_MOTION, 0); }
+END_TEST
+START_TEST(triangulate_optimal) { alloc_loop(S_TRI_OPT, 0); }
+END_TEST
+START_TEST(triangulate_points) { alloc_loop(S_TRI_PTS, 0); }
+END_TEST
+START_TEST(from_pose) { alloc_loop(S_FROM_POSE, 0); }
+END_TEST
+
+START_TEST(injector_works)
+{
+    /* the injector itself: without it every test above would pass vacuously */
+    epi_fmat *e;
+    epi__test_alloc_arm(1, 0);
+    e = epi_fmat_create();
+    ck_assert_ptr_null(e);
+    ck_assert_int_eq(epi__test_alloc_failed(), 1);
+    ck_assert_int_eq(epi__test_alloc_calls(), 1);
+    e = epi_fmat_create(); /* one-shot: the second request succeeds */
+    ck_assert_ptr_nonnull(e);
+    ck_assert_int_eq(epi__test_alloc_live(), 1);
+    epi_fmat_free(e);
+    ck_assert_int_eq(epi__test_alloc_live(), 0);
+    epi__test_alloc_arm(0, 0);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("allocfail");
+    TCase *tc = tcase_create("allocfail");
+    SRunner *sr;
+    int failed;
+    tcase_set_timeout(tc, 600);
+    tcase_add_test(tc, injector_works);
+    tcase_add_test(tc, fmat_create);
+    tcase_add_loop_test(tc, fmat_estimate, 0, 9 * 5);
+    tcase_add_loop_test(tc, fmat_results, 0, 9 * 5);
+    tcase_add_test(tc, kcr);
+    tcase_add_test(tc, sampson);
+    tcase_add_test(tc, seven_point);
+    tcase_add_test(tc, recon_create);
+    tcase_add_test(tc, recon_setup);
+    tcase_add_loop_test(tc, recon_run, 0, 10);
+    tcase_add_loop_test(tc, recon_results, 0, 10);
+    tcase_add_loop_test(tc, focal, 0, 3);
+    tcase_add_test(tc, motion);
+    tcase_add_test(tc, triangulate_optimal);
+    tcase_add_test(tc, triangulate_points);
+    tcase_add_test(tc, from_pose);
+    suite_add_tcase(s, tc);
+    sr = srunner_create(s);
+    srunner_run_all(sr, CK_NORMAL);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

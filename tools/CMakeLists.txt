@@ -1,0 +1,21 @@
+# The epipolar command-line tool: public API only, installed with the library.
+add_executable(epipolar_cli
+  epipolar.c
+  cli/names.c cli/json.c cli/geom.c cli/input.c cli/files.c cli/scene.c
+  cli/fundamental.c cli/reconstruct.c cli/demo.c
+  io/corr_text.c io/vgg.c)
+target_include_directories(epipolar_cli PRIVATE cli io)
+target_compile_options(epipolar_cli PRIVATE ${EPI_WARNINGS})
+target_link_libraries(epipolar_cli PRIVATE epipolar m)
+set_target_properties(epipolar_cli PROPERTIES OUTPUT_NAME epipolar)
+if(NOT APPLE)
+  # run from the build tree and from an installed prefix alike
+  set_target_properties(epipolar_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
+
+install(TARGETS epipolar_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES epipolar.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
+if(EPI_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,230 @@
+/*
+ * Internals of the epipolar command-line tool (not installed). The tool
+ * uses only the public API of libepipolar (epipolar.h) and the C library.
+ */
+#ifndef EPI_CLI_H
+#define EPI_CLI_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "epipolar.h"
+
+/* Exit codes; the manual page (tools/epipolar.1) lists the same. */
+enum {
+    EPI_EXIT_OK = 0,      /* success, possibly with warnings (reported) */
+    EPI_EXIT_FAILED = 1,  /* the computation failed (the library's status says why) */
+    EPI_EXIT_USAGE = 2,   /* bad command line */
+    EPI_EXIT_INPUT = 3,   /* input unreadable or malformed; nothing was computed */
+    EPI_EXIT_OUTPUT = 4   /* an output file could not be written */
+};
+
+/* ---------------------------------------------------------------- options */
+
+typedef struct epi_cli_opts {
+    /* input */
+    const char *file;     /* text file or "-" */
+    const char *vgg_dir;  /* --vgg DIR */
+    int view_i, view_j;   /* --views I,J */
+    int have_views;
+    /* fundamental matrix */
+    int method;           /* enum epi_fmat_method, -1 = library default */
+    int init;             /* enum epi_fmat_init, -1 = default */
+    int solver;           /* enum epi_fmat_solver, -1 = default */
+    double f0;            /* < 0: default */
+    double max_iter;      /* < 0: default */
+    double tol;           /* < 0: default */
+    int homography_check; /* -1 default, 0 off */
+    /* reconstruction */
+    int n_pp;             /* 0, 1 (both images) or 2 principal points given */
+    double pp[4];         /* cx1, cy1, cx2, cy2 */
+    int n_size;           /* 0, 1 or 2 image sizes given */
+    double size[4];       /* w1, h1, w2, h2 */
+    int n_focal;          /* 0, 1 or 2 known focal lengths */
+    double focal[2];
+    int focal_method;     /* enum epi_focal_method, -1 = default */
+    double baseline;      /* > 0: EPI_SCALE_BASELINE */
+    double focal_sd_warn; /* < 0: default */
+    /* demo */
+    double sigma;
+    unsigned long seed;
+    int trials;
+    /* outputs */
+    int json;
+    const char *ply;
+    const char *svg;
+    const char *image1, *image2;
+    int svg_lines;        /* epipolar lines drawn per image: -1 = automatic, 0 = all */
+    int quiet;
+} epi_cli_opts;
+
+/* ---------------------------------------------------------------- input */
+
+typedef struct epi_cli_input {
+    size_t n;
+    double *x1, *x2;     /* 2n each */
+    char source[4200];   /* "FILE", "standard input" or "DIR views I,J" */
+    int is_vgg;
+    int has_P;           /* VGG camera matrices (ground truth) */
+    double P1[12], P2[12];
+    char image1[4200], image2[4200]; /* found next to VGG data ("" if none) */
+} epi_cli_input;
+
+/** Read the correspondences named by the options. Errors are printed to
+ *  stderr (every malformed line with its number). @return 0 or an exit code. */
+int epi_cli_load_input(const epi_cli_opts *o, epi_cli_input *in);
+void epi_cli_input_free(epi_cli_input *in);
+
+/* ---------------------------------------------------------------- names */
+
+const char *epi_cli_method_name(int method);     /* "efns", ... */
+const char *epi_cli_method_title(int method);    /* "EFNS", ... */
+int epi_cli_method_parse(const char *s);         /* -1 if unknown */
+const char *epi_cli_init_name(int init);
+int epi_cli_init_parse(const char *s);
+const char *epi_cli_solver_name(int solver);
+int epi_cli_solver_parse(const char *s);
+const char *epi_cli_focal_name(int fm);
+int epi_cli_focal_parse(const char *s);
+const char *epi_cli_status_name(epi_status s);   /* "EPI_OK", ... */
+/** What to do about status s, in plain words ("" if nothing to add). */
+const char *epi_cli_status_advice(epi_status s);
+
+/* ---------------------------------------------------------------- JSON */
+
+typedef struct epi_json {
+    FILE *f;
+    int depth;
+    int first[32];       /* no member written yet at this depth */
+} epi_json;
+
+void epi_json_begin(epi_json *j, FILE *f);       /* opens the top-level object */
+void epi_json_end(epi_json *j);                  /* closes it, adds "\n" */
+void epi_json_key(epi_json *j, const char *key); /* inside an object */
+void epi_json_obj(epi_json *j, const char *key); /* key may be NULL inside arrays */
+void epi_json_obj_end(epi_json *j);
+void epi_json_arr(epi_json *j, const char *key);
+void epi_json_arr_end(epi_json *j);
+void epi_json_num(epi_json *j, const char *key, double v); /* non-finite -> null */
+void epi_json_int(epi_json *j, const char *key, long v);
+void epi_json_bool(epi_json *j, const char *key, int v);
+void epi_json_str(epi_json *j, const char *key, const char *s); /* NULL -> null */
+void epi_json_null(epi_json *j, const char *key);
+void epi_json_mat(epi_json *j, const char *key, const double *m, int rows, int cols);
+void epi_json_vec(epi_json *j, const char *key, const double *v, size_t n);
+void epi_json_status(epi_json *j, const char *key, epi_status s, const char *detail);
+
+/* ---------------------------------------------------------------- geometry helpers */
+
+void epi_cli_axis_angle(const double R[9], double axis_out[3], double *deg_out);
+void epi_cli_rotation(const double axis[3], double rad, double R_out[9]);
+double epi_cli_rotation_angle_between(const double Ra[9], const double Rb[9]); /* degrees */
+double epi_cli_angle_between(const double a[3], const double b[3]);            /* degrees */
+/** Distance of the unit-norm F from the true unit-norm F in the tangent
+ *  space of the rank-2 unit sphere at the truth (the error whose RMS the
+ *  KCR bound limits, eq. 70): sign aligned, components along F and along
+ *  its cofactor removed. */
+double epi_cli_fmat_error(const double F[9], const double F_true[9]);
+double epi_cli_now(void); /* seconds, CLOCK_MONOTONIC */
+/** P = K [R | t] (3x4, any scale and sign) into K (upper triangular,
+ *  positive diagonal, K33 = 1), a rotation R and t. @return 0 or -1. */
+int epi_cli_decompose_P(const double P[12], double K[9], double R[9], double t[3]);
+
+/* ---------------------------------------------------------------- files */
+
+/** Image size (width, height) read from a PNG or JPEG header.
+ *  @return 0, or -1 if the file is not a PNG/JPEG we understand. */
+int epi_cli_image_size(const char *path, double *w_out, double *h_out);
+
+typedef struct epi_svg_data {
+    size_t n;
+    const double *x1, *x2;
+    const double *F;        /* 9 */
+    double size1[2], size2[2];
+    const char *image1, *image2; /* NULL: draw the frames only */
+    int max_lines;          /* lines drawn per image; 0 = all */
+    const char *title;
+    const char *subtitle;
+} epi_svg_data;
+
+/** Write an epipolar-line plot of both images side by side.
+ *  @return 0 or -1 (message printed). */
+int epi_cli_write_svg(const char *path, const epi_svg_data *d);
+
+/** Write the 3-D points and the two camera centres as ASCII PLY.
+ *  front (optional, n) marks points in front of both cameras.
+ *  @return 0 or -1 (message printed). */
+int epi_cli_write_ply(const char *path, const double *X, size_t n, const int *front, const double R[9],
+                      const double t[3], const char *comment);
+
+/* ---------------------------------------------------------------- demo scene */
+
+typedef struct epi_demo_scene {
+    size_t n;
+    double X[3 * 256];   /* camera-1 coordinates */
+    double x1[2 * 256], x2[2 * 256];
+    double R[9], t[3];   /* X2 = R X1 + t, |t| = 1 */
+    double f, pp[2], size[2];
+    double F[9];         /* unit norm, x2^T F x1 = 0, largest entry positive */
+} epi_demo_scene;
+
+void epi_demo_scene_make(epi_demo_scene *s);
+typedef struct epi_demo_rng {
+    unsigned long long s;
+} epi_demo_rng;
+void epi_demo_rng_seed(epi_demo_rng *r, unsigned long seed);
+double epi_demo_gauss(epi_demo_rng *r);
+
+/* ---------------------------------------------------------------- commands */
+
+int epi_cli_fundamental(const epi_cli_opts *o);
+int epi_cli_reconstruct(const epi_cli_opts *o);
+int epi_cli_demo(const epi_cli_opts *o);
+
+/** Write the --svg plot for an input and its F (frames from --image-size,
+ *  the images' own size, or the points' extent). @return 0 or EPI_EXIT_OUTPUT. */
+int epi_cli_svg_for(const epi_cli_opts *o, const epi_cli_input *in, const double F[9], const char *title,
+                    const char *subtitle);
+/** Print a 3x3 matrix, one row per line, each line starting with indent. */
+void epi_cli_print_mat(FILE *f, const char *indent, const double *m);
+
+/* The reconstruction, as read back from an epi_recon handle. */
+typedef struct epi_cli_recon_result {
+    epi_status st;
+    char detail[512];
+    size_t n;
+    double pp1[2], pp2[2];
+    double focal_method, fmat_method; /* the handle's parameters */
+    double F[9], R[9], t[3], axis[3], angle;
+    double f1, f2, f1_sd, f2_sd, focal_used, E, n_front, scale, fmat_status, sigma, warnings, hres, J;
+    double t0, seconds;
+    double *X;            /* 3n */
+    double *err;          /* n, px^2 */
+    unsigned char *front; /* n */
+} epi_cli_recon_result;
+
+/** Run the pipeline with the options' parameters; pp1/pp2 may be NULL (then
+ *  the run fails with EPI_E_NO_PRINCIPAL_POINT). r->st holds the library's
+ *  status. @return 0, or an exit code if the options are invalid. */
+int epi_cli_recon_compute(const epi_cli_opts *o, const double *x1, const double *x2, size_t n, const double pp1[2],
+                          const double pp2[2], epi_cli_recon_result *r);
+void epi_cli_recon_result_free(epi_cli_recon_result *r);
+/** The human-readable result block (focal lengths, R, t, errors). */
+void epi_cli_recon_print(FILE *f, const epi_cli_recon_result *r);
+
+/** Apply the fundamental-matrix options to a handle. @return 0 or exit code. */
+int epi_cli_apply_fmat_opts(epi_fmat *e, const epi_cli_opts *o);
+
+/** Print "epipolar: " + message to stderr. */
+void epi_cli_error(const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+void epi_cli_warn(const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+
+#endif

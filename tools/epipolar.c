@@ -1,0 +1,475 @@
+/*
+ * epipolar - command-line front end of libepipolar: estimate a fundamental
+ * matrix, reconstruct two views, or run the built-in demo. Uses only the
+ * public API (epipolar.h). The manual page is tools/epipolar.1.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+/* Which subcommands accept an option. */
+enum { C_F = 1, C_R = 2, C_D = 4, C_ALL = 7 };
+
+typedef struct epi_cli_optdef {
+    const char *name;
+    int takes_value;
+    int commands;
+} epi_cli_optdef;
+
+static const epi_cli_optdef epi_cli_optdefs[] = {
+    { "method", 1, C_F | C_R },
+    { "init", 1, C_F },
+    { "solver", 1, C_F },
+    { "f0", 1, C_F },
+    { "max-iter", 1, C_F | C_R },
+    { "tol", 1, C_F | C_R },
+    { "no-homography-check", 0, C_F },
+    { "vgg", 1, C_F | C_R },
+    { "views", 1, C_F | C_R },
+    { "principal-point", 1, C_R },
+    { "image-size", 1, C_F | C_R },
+    { "focal", 1, C_R },
+    { "focal-method", 1, C_R },
+    { "baseline", 1, C_R },
+    { "focal-sd-warn", 1, C_R },
+    { "sigma", 1, C_D },
+    { "seed", 1, C_D },
+    { "trials", 1, C_D },
+    { "json", 0, C_ALL },
+    { "ply", 1, C_R | C_D },
+    { "svg", 1, C_ALL },
+    { "image1", 1, C_F | C_R },
+    { "image2", 1, C_F | C_R },
+    { "svg-lines", 1, C_ALL },
+    { "quiet", 0, C_ALL },
+};
+
+static const char epi_cli_usage[] =
+    "usage: epipolar fundamental [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
+    "       epipolar reconstruct [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
+    "       epipolar demo [OPTIONS]\n"
+    "       epipolar --help | --version | COMMAND --help\n";
+
+static const char epi_cli_help_main[] =
+    "epipolar - statistically optimal fundamental matrix and two-view reconstruction\n"
+    "(Kanatani & Sugaya), built on libepipolar.\n"
+    "\n"
+    "Commands:\n"
+    "  fundamental   estimate F from point correspondences; prints F, residual,\n"
+    "                noise level, iterations, convergence and standard deviations\n"
+    "  reconstruct   the whole two-view pipeline: F, focal lengths, R, t, 3-D points\n"
+    "  demo          the papers' two-planar-grids scene with noise: every method\n"
+    "                side by side against the KCR bound, then the reconstruction;\n"
+    "                writes epipolar-demo.{txt,svg,ply} to the current directory\n"
+    "\n"
+    "Input (fundamental, reconstruct):\n"
+    "  FILE          one correspondence \"x1 y1 x2 y2\" per line (pixels), separated\n"
+    "                by whitespace or commas; a header line and # comments allowed;\n"
+    "                \"-\" reads standard input. Every malformed line is reported\n"
+    "                with its number and nothing is computed.\n"
+    "  --vgg DIR --views I,J\n"
+    "                the Oxford VGG multi-view layout (2D/nview-corners, 2D/00K.corners;\n"
+    "                '*' or -1 for missing entries); I, J are 0-based view columns\n"
+    "\n"
+    "Run 'epipolar COMMAND --help' for each command's options.\n"
+    "\n"
+    "Examples:\n"
+    "  epipolar demo\n"
+    "  epipolar fundamental points.txt\n"
+    "  epipolar fundamental --method gold-standard --json points.csv\n"
+    "  cat points.txt | epipolar fundamental -\n"
+    "  epipolar reconstruct --image-size 1024x768 --svg lines.svg --ply cloud.ply points.txt\n"
+    "  epipolar reconstruct --vgg merton_college_1 --views 0,1 --image-size 1024x768 --json\n"
+    "\n"
+    "Exit status: 0 success (warnings are printed), 1 the computation failed,\n"
+    "2 bad command line, 3 input unreadable or malformed, 4 output not written.\n"
+    "See epipolar(1).\n";
+
+static const char epi_cli_help_fundamental[] =
+    "usage: epipolar fundamental [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
+    "\n"
+    "Estimate the fundamental matrix F (x2^T F x1 = 0, pixels, unit norm) and print\n"
+    "F, the residual J (Sampson error sum, px^2), the noise estimate sigma, the\n"
+    "iterations, convergence, and the standard deviation of each entry of F (square\n"
+    "roots of the covariance diagonal, eq. 12 at the estimate).\n"
+    "\n"
+    "Options:\n"
+    "  --method M        ls, taubin, ml-svd, ml-optimal, lm7, cfns, efns (default),\n"
+    "                    hybrid, gold-standard\n"
+    "  --init I          start of the iterative methods: ls, taubin (default), ml-optimal\n"
+    "  --solver S        unconstrained-ML solver: fns (default), heiv, pgn\n"
+    "  --f0 PX           scale of the internal coordinates; 0 = automatic (default)\n"
+    "  --max-iter N      iteration limit of every loop (default 100)\n"
+    "  --tol T           convergence threshold on the update of F (default 1e-10)\n"
+    "  --no-homography-check   do not test whether a homography fits as well\n"
+    "  --json            print the results as JSON instead of text\n"
+    "  --svg FILE        write an epipolar-line plot of both images side by side\n"
+    "  --image1 IMG, --image2 IMG   draw the plot over these images (PNG/JPEG)\n"
+    "  --image-size WxH[,WxH]       image frames of the plot (default: the images'\n"
+    "                    own size, or the points' extent)\n"
+    "  --svg-lines N     epipolar lines per image in the plot (default 60; 0 = all)\n"
+    "  --quiet           print nothing but errors (and the JSON with --json)\n"
+    "\n"
+    "Examples:\n"
+    "  epipolar fundamental points.txt\n"
+    "  epipolar fundamental --method lm7 --init ml-optimal --max-iter 500 points.txt\n"
+    "  epipolar fundamental --vgg merton_college_1 --views 0,1 --svg f.svg --json\n";
+
+static const char epi_cli_help_reconstruct[] =
+    "usage: epipolar reconstruct [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
+    "\n"
+    "Reconstruct two views: F (Gold Standard by default), the focal lengths with\n"
+    "their standard deviations, the motion R, t (X2 = R X1 + t, |t| = 1 unless\n"
+    "--baseline is given), and the 3-D points by optimal triangulation. Prints R\n"
+    "also as axis and angle, the reprojection error, how many points are in front\n"
+    "of both cameras, and any failure in plain words with what to do about it.\n"
+    "\n"
+    "Options:\n"
+    "  --principal-point CX,CY[,CX2,CY2]  in pixels, one for both images or one\n"
+    "                    per image (default: the centre of --image-size)\n"
+    "  --image-size WxH[,WxH]  image size(s); the principal point defaults to the\n"
+    "                    centre; also the frames of the SVG plot\n"
+    "  --focal F1[,F2]   known focal lengths in pixels (implies --focal-method known)\n"
+    "  --focal-method M  auto (default: the better of equalised and fixed), free,\n"
+    "                    equalised, fixed, known\n"
+    "  --baseline L      scale the result so that |t| = L\n"
+    "  --focal-sd-warn R warn when a focal length's relative sd exceeds R (default 0.1)\n"
+    "  --method M        method of the F step (default gold-standard); see fundamental\n"
+    "  --max-iter N, --tol T   iteration limit and tolerance\n"
+    "  --json            print the results as JSON instead of text\n"
+    "  --ply FILE        write the 3-D points and both camera centres (ASCII PLY)\n"
+    "  --svg FILE        write the epipolar-line plot (see fundamental)\n"
+    "  --image1 IMG, --image2 IMG, --svg-lines N   as for fundamental; with --vgg the\n"
+    "                    images in DIR/images are used when they exist\n"
+    "  --quiet           print nothing but errors (and the JSON with --json)\n"
+    "\n"
+    "Examples:\n"
+    "  epipolar reconstruct --image-size 640x480 points.txt\n"
+    "  epipolar reconstruct --principal-point 320,240 --focal 800 --baseline 0.12 points.txt\n"
+    "  epipolar reconstruct --vgg merton_college_1 --views 0,1 --image-size 1024x768 \\\n"
+    "      --svg merton.svg --ply merton.ply\n";
+
+static const char epi_cli_help_demo[] =
+    "usage: epipolar demo [OPTIONS]\n"
+    "\n"
+    "Run the built-in example, which needs no input: two planar grids seen by two\n"
+    "600x600 px cameras with f = 1200 px (Kanatani & Sugaya 2008, Fig. 3), Gaussian\n"
+    "noise with a fixed seed. Every method runs on the same data; the table shows\n"
+    "the residual J, the error of F against the truth, that error over the KCR\n"
+    "lower bound (1 is the best any unbiased method can do on average), the RMS of\n"
+    "that ratio over repeated trials, and the time per call. Then the scene is\n"
+    "reconstructed. Writes to the current directory:\n"
+    "  epipolar-demo.txt   the noisy correspondences (input for the other commands)\n"
+    "  epipolar-demo.svg   the epipolar-line plot\n"
+    "  epipolar-demo.ply   the reconstructed points and camera centres\n"
+    "\n"
+    "Options:\n"
+    "  --sigma PX        noise standard deviation (default 1)\n"
+    "  --seed N          seed of the noise (default 2008)\n"
+    "  --trials N        trials for the RMS column (default 300; 0 = skip)\n"
+    "  --json            print the results as JSON instead of text\n"
+    "  --svg FILE, --ply FILE   other names for the files; --svg-lines N\n"
+    "  --quiet           print nothing but errors (and the JSON with --json)\n"
+    "\n"
+    "Examples:\n"
+    "  epipolar demo\n"
+    "  epipolar demo --sigma 2 --trials 1000\n"
+    "  epipolar fundamental epipolar-demo.txt   # the same data, one method\n";
+
+/* ---------------------------------------------------------------- value parsers */
+
+static int epi_cli_parse_double(const char *s, double *v)
+{
+    char *end;
+    double x;
+    if (s == NULL || *s == '\0')
+        return -1;
+    errno = 0;
+    x = strtod(s, &end);
+    if (*end != '\0' || errno == ERANGE || !isfinite(x))
+        return -1;
+    *v = x;
+    return 0;
+}
+
+/* "a,b,..." (or with 'x' for sizes) into up to cap doubles. @return count or -1. */
+static int epi_cli_parse_list(const char *s, char sep2, double *v, int cap)
+{
+    char buf[256], *p, *tok;
+    int k = 0;
+    if (s == NULL || strlen(s) >= sizeof buf)
+        return -1;
+    strcpy(buf, s);
+    p = buf;
+    for (;;) {
+        char *q = p;
+        while (*q && *q != ',' && *q != sep2)
+            q++;
+        tok = p;
+        if (k >= cap)
+            return -1;
+        if (*q == '\0') {
+            if (epi_cli_parse_double(tok, &v[k++]) < 0)
+                return -1;
+            return k;
+        }
+        *q = '\0';
+        if (epi_cli_parse_double(tok, &v[k++]) < 0)
+            return -1;
+        p = q + 1;
+    }
+}
+
+static int epi_cli_parse_int(const char *s, long lo, long hi, long *v)
+{
+    double d;
+    if (epi_cli_parse_double(s, &d) < 0 || d != floor(d) || d < (double)lo || d > (double)hi)
+        return -1;
+    *v = (long)d;
+    return 0;
+}
+
+static int epi_cli_bad_value(const char *opt, const char *val, const char *want)
+{
+    epi_cli_error("--%s '%s': %s", opt, val, want);
+    return EPI_EXIT_USAGE;
+}
+
+/* Apply one option. @return 0 or an exit code. */
+static int epi_cli_set(epi_cli_opts *o, const char *name, const char *val)
+{
+    double v[4];
+    long l;
+    int k;
+    if (strcmp(name, "method") == 0) {
+        if ((o->method = epi_cli_method_parse(val)) < 0)
+            return epi_cli_bad_value(name, val,
+                                     "expected ls, taubin, ml-svd, ml-optimal, lm7, cfns, efns, hybrid or gold-standard");
+    } else if (strcmp(name, "init") == 0) {
+        if ((o->init = epi_cli_init_parse(val)) < 0)
+            return epi_cli_bad_value(name, val, "expected ls, taubin or ml-optimal");
+    } else if (strcmp(name, "solver") == 0) {
+        if ((o->solver = epi_cli_solver_parse(val)) < 0)
+            return epi_cli_bad_value(name, val, "expected fns, heiv or pgn");
+    } else if (strcmp(name, "f0") == 0) {
+        if (epi_cli_parse_double(val, &o->f0) < 0 || o->f0 < 0)
+            return epi_cli_bad_value(name, val, "expected a number >= 0 (0 = automatic)");
+    } else if (strcmp(name, "max-iter") == 0) {
+        if (epi_cli_parse_int(val, 1, 1000000000L, &l) < 0)
+            return epi_cli_bad_value(name, val, "expected a positive integer");
+        o->max_iter = (double)l;
+    } else if (strcmp(name, "tol") == 0) {
+        if (epi_cli_parse_double(val, &o->tol) < 0 || !(o->tol > 0))
+            return epi_cli_bad_value(name, val, "expected a positive number");
+    } else if (strcmp(name, "no-homography-check") == 0) {
+        o->homography_check = 0;
+    } else if (strcmp(name, "vgg") == 0) {
+        o->vgg_dir = val;
+    } else if (strcmp(name, "views") == 0) {
+        if (epi_cli_parse_list(val, ',', v, 2) != 2 || v[0] != floor(v[0]) || v[1] != floor(v[1]) || v[0] < 0 ||
+            v[1] < 0 || v[0] > 9999 || v[1] > 9999 || v[0] == v[1])
+            return epi_cli_bad_value(name, val, "expected two different 0-based view numbers I,J");
+        o->view_i = (int)v[0];
+        o->view_j = (int)v[1];
+        o->have_views = 1;
+    } else if (strcmp(name, "principal-point") == 0) {
+        k = epi_cli_parse_list(val, ',', v, 4);
+        if (k != 2 && k != 4)
+            return epi_cli_bad_value(name, val, "expected CX,CY or CX1,CY1,CX2,CY2 in pixels");
+        memcpy(o->pp, v, (size_t)k * sizeof(double));
+        if (k == 2) {
+            o->pp[2] = v[0];
+            o->pp[3] = v[1];
+        }
+        o->n_pp = k / 2;
+    } else if (strcmp(name, "image-size") == 0) {
+        k = epi_cli_parse_list(val, 'x', v, 4);
+        if ((k != 2 && k != 4) || !(v[0] > 0 && v[1] > 0) || (k == 4 && !(v[2] > 0 && v[3] > 0)))
+            return epi_cli_bad_value(name, val, "expected WxH or W1xH1,W2xH2 in pixels");
+        memcpy(o->size, v, (size_t)k * sizeof(double));
+        if (k == 2) {
+            o->size[2] = v[0];
+            o->size[3] = v[1];
+        }
+        o->n_size = k / 2;
+    } else if (strcmp(name, "focal") == 0) {
+        k = epi_cli_parse_list(val, ',', v, 2);
+        if (k < 1 || !(v[0] > 0) || (k == 2 && !(v[1] > 0)))
+            return epi_cli_bad_value(name, val, "expected F or F1,F2 in pixels (positive)");
+        o->focal[0] = v[0];
+        o->focal[1] = k == 2 ? v[1] : v[0];
+        o->n_focal = k;
+    } else if (strcmp(name, "focal-method") == 0) {
+        if ((o->focal_method = epi_cli_focal_parse(val)) < 0)
+            return epi_cli_bad_value(name, val, "expected auto, free, equalised, fixed or known");
+    } else if (strcmp(name, "baseline") == 0) {
+        if (epi_cli_parse_double(val, &o->baseline) < 0 || !(o->baseline > 0))
+            return epi_cli_bad_value(name, val, "expected a positive length");
+    } else if (strcmp(name, "focal-sd-warn") == 0) {
+        if (epi_cli_parse_double(val, &o->focal_sd_warn) < 0 || !(o->focal_sd_warn > 0))
+            return epi_cli_bad_value(name, val, "expected a positive ratio");
+    } else if (strcmp(name, "sigma") == 0) {
+        if (epi_cli_parse_double(val, &o->sigma) < 0 || !(o->sigma > 0) || o->sigma > 50)
+            return epi_cli_bad_value(name, val, "expected a noise level in (0, 50] px");
+    } else if (strcmp(name, "seed") == 0) {
+        if (epi_cli_parse_int(val, 0, 2147483647L, &l) < 0)
+            return epi_cli_bad_value(name, val, "expected an integer in 0..2147483647");
+        o->seed = (unsigned long)l;
+    } else if (strcmp(name, "trials") == 0) {
+        if (epi_cli_parse_int(val, 0, 100000L, &l) < 0)
+            return epi_cli_bad_value(name, val, "expected an integer in 0..100000");
+        o->trials = (int)l;
+    } else if (strcmp(name, "json") == 0) {
+        o->json = 1;
+    } else if (strcmp(name, "ply") == 0) {
+        o->ply = val;
+    } else if (strcmp(name, "svg") == 0) {
+        o->svg = val;
+    } else if (strcmp(name, "image1") == 0) {
+        o->image1 = val;
+    } else if (strcmp(name, "image2") == 0) {
+        o->image2 = val;
+    } else if (strcmp(name, "svg-lines") == 0) {
+        if (epi_cli_parse_int(val, 0, 1000000L, &l) < 0)
+            return epi_cli_bad_value(name, val, "expected an integer >= 0 (0 = all)");
+        o->svg_lines = (int)l;
+    } else if (strcmp(name, "quiet") == 0) {
+        o->quiet = 1;
+    }
+    return 0;
+}
+
+static void epi_cli_defaults(epi_cli_opts *o)
+{
+    memset(o, 0, sizeof *o);
+    o->method = o->init = o->solver = o->focal_method = -1;
+    o->f0 = o->max_iter = o->tol = o->focal_sd_warn = -1.0;
+    o->homography_check = -1;
+    o->sigma = 1.0;
+    o->seed = 2008;
+    o->trials = 300;
+    o->svg_lines = -1;
+}
+
+static int epi_cli_print(const char *text)
+{
+    fputs(text, stdout);
+    return fflush(stdout) == 0 && !ferror(stdout) ? EPI_EXIT_OK : EPI_EXIT_OUTPUT;
+}
+
+int main(int argc, char **argv)
+{
+    epi_cli_opts o;
+    int cmd, i, only_positional = 0;
+    const char *help;
+    epi_cli_defaults(&o);
+    if (argc < 2) {
+        fputs(epi_cli_usage, stderr);
+        fputs("Run 'epipolar --help' for more.\n", stderr);
+        return EPI_EXIT_USAGE;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
+        if (argc > 2 && strcmp(argv[1], "help") == 0) {
+            if (strcmp(argv[2], "fundamental") == 0)
+                return epi_cli_print(epi_cli_help_fundamental);
+            if (strcmp(argv[2], "reconstruct") == 0)
+                return epi_cli_print(epi_cli_help_reconstruct);
+            if (strcmp(argv[2], "demo") == 0)
+                return epi_cli_print(epi_cli_help_demo);
+        }
+        fputs(epi_cli_usage, stdout);
+        fputc('\n', stdout);
+        return epi_cli_print(epi_cli_help_main);
+    }
+    if (strcmp(argv[1], "--version") == 0 || strcmp(argv[1], "-V") == 0) {
+        printf("epipolar %d.%d.%d (libepipolar %s)\n", EPI_VERSION_MAJOR, EPI_VERSION_MINOR, EPI_VERSION_PATCH,
+               epi_version_string());
+        return epi_cli_print("Kanatani-Sugaya fundamental matrix and two-view reconstruction.\n");
+    }
+    if (strcmp(argv[1], "fundamental") == 0) {
+        cmd = C_F;
+        help = epi_cli_help_fundamental;
+    } else if (strcmp(argv[1], "reconstruct") == 0) {
+        cmd = C_R;
+        help = epi_cli_help_reconstruct;
+    } else if (strcmp(argv[1], "demo") == 0) {
+        cmd = C_D;
+        help = epi_cli_help_demo;
+    } else {
+        epi_cli_error("unknown command '%s' (expected fundamental, reconstruct or demo)", argv[1]);
+        fputs(epi_cli_usage, stderr);
+        return EPI_EXIT_USAGE;
+    }
+    for (i = 2; i < argc; i++) {
+        const char *a = argv[i];
+        if (!only_positional && (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0))
+            return epi_cli_print(help);
+    }
+    for (i = 2; i < argc; i++) {
+        const char *a = argv[i];
+        if (!only_positional && strcmp(a, "--") == 0) {
+            only_positional = 1;
+        } else if (!only_positional && a[0] == '-' && a[1] == '-') {
+            char name[64];
+            const char *eq = strchr(a + 2, '='), *val = NULL;
+            size_t len = eq ? (size_t)(eq - a - 2) : strlen(a + 2), k;
+            const epi_cli_optdef *d = NULL;
+            int rc;
+            if (len >= sizeof name) {
+                epi_cli_error("unknown option '%s'", a);
+                return EPI_EXIT_USAGE;
+            }
+            memcpy(name, a + 2, len);
+            name[len] = '\0';
+            for (k = 0; k < sizeof epi_cli_optdefs / sizeof epi_cli_optdefs[0]; k++)
+                if (strcmp(epi_cli_optdefs[k].name, name) == 0)
+                    d = &epi_cli_optdefs[k];
+            if (d == NULL) {
+                epi_cli_error("unknown option '--%s'; see 'epipolar %s --help'", name, argv[1]);
+                return EPI_EXIT_USAGE;
+            }
+            if (!(d->commands & cmd)) {
+                epi_cli_error("option '--%s' does not apply to '%s'", name, argv[1]);
+                return EPI_EXIT_USAGE;
+            }
+            if (d->takes_value) {
+                if (eq)
+                    val = eq + 1;
+                else if (i + 1 < argc)
+                    val = argv[++i];
+                else {
+                    epi_cli_error("option '--%s' needs a value", name);
+                    return EPI_EXIT_USAGE;
+                }
+            } else if (eq) {
+                epi_cli_error("option '--%s' takes no value", name);
+                return EPI_EXIT_USAGE;
+            }
+            rc = epi_cli_set(&o, name, val);
+            if (rc != 0)
+                return rc;
+        } else if (!only_positional && a[0] == '-' && a[1] != '\0') {
+            epi_cli_error("unknown option '%s'; options are spelt --name", a);
+            return EPI_EXIT_USAGE;
+        } else {
+            if (cmd == C_D) {
+                epi_cli_error("'demo' takes no input file ('%s')", a);
+                return EPI_EXIT_USAGE;
+            }
+            if (o.file != NULL) {
+                epi_cli_error("more than one input file ('%s' and '%s')", o.file, a);
+                return EPI_EXIT_USAGE;
+            }
+            o.file = a;
+        }
+    }
+    if (cmd == C_F)
+        return epi_cli_fundamental(&o);
+    if (cmd == C_R)
+        return epi_cli_reconstruct(&o);
+    return epi_cli_demo(&o);
+}

@@ -1,0 +1,28 @@
+# Tests of the epipolar tool: the input readers on byte buffers (Check), and
+# the executable itself (cli_tests.py, one ctest per test function). Tests
+# that use ../shared/data skip (exit 77) when it is absent.
+pkg_check_modules(EPI_CLI_CHECK REQUIRED IMPORTED_TARGET check)
+if(NOT DEFINED EPI_SHARED_DATA)
+  set(EPI_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "VGG data used by the tests")
+endif()
+
+add_executable(check_cli_readers check_readers.c ../io/corr_text.c ../io/vgg.c)
+target_include_directories(check_cli_readers PRIVATE ../io)
+target_compile_options(check_cli_readers PRIVATE ${EPI_WARNINGS})
+target_link_libraries(check_cli_readers PRIVATE PkgConfig::EPI_CLI_CHECK m)
+add_test(NAME cli_readers COMMAND check_cli_readers)
+set_tests_properties(cli_readers PROPERTIES LABELS cli)
+
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "tools/tests: no python3, the CLI tests are not registered")
+  return()
+endif()
+set(_cli_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+foreach(_t help_version usage_errors input_errors input_formats fundamental_json fundamental_text svg demo
+           reconstruct vgg_synthetic vgg_merton)
+  add_test(NAME cli_${_t}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.py
+            --exe $<TARGET_FILE:epipolar_cli> --data ${EPI_SHARED_DATA} --workdir ${_cli_work} ${_t})
+  set_tests_properties(cli_${_t} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS cli)
+endforeach()

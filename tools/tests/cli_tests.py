@@ -1,0 +1,787 @@
+#!/usr/bin/env python3
+"""Tests of the epipolar command-line tool (registered one per ctest).
+
+usage: cli_tests.py --exe PATH [--data DIR] [--workdir DIR] TEST
+
+Standard library only. Each test runs the real executable on small inputs
+written here (synthetic scenes from a seeded generator), parses its output
+(JSON with the json module, SVG with xml.etree, PLY by hand) and checks
+properties: F satisfies the epipolar constraint on the input, results agree
+with the ground truth, errors name the right lines, exit codes are the
+documented ones. Exit 0 = pass, 1 = fail, 77 = skipped (no shared data).
+"""
+import argparse
+import json
+import math
+import os
+import random
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+import zlib
+
+EXE = None
+DATA = None
+WORK = None
+SKIP = 77
+
+
+class Failure(Exception):
+    pass
+
+
+def check(cond, msg):
+    if not cond:
+        raise Failure(msg)
+
+
+def run(args, stdin=None, cwd=None, stdout_path=None):
+    """Run the tool; returns (exit code, stdout, stderr) as text."""
+    out_f = open(stdout_path, "wb") if stdout_path else subprocess.PIPE
+    try:
+        p = subprocess.run([EXE] + args, input=stdin.encode() if isinstance(stdin, str) else stdin,
+                           stdout=out_f, stderr=subprocess.PIPE, cwd=cwd or WORK, timeout=300)
+    finally:
+        if stdout_path:
+            out_f.close()
+    out = p.stdout.decode("utf-8", "replace") if p.stdout is not None else ""
+    err = p.stderr.decode("utf-8", "replace")
+    # under -DEPI_SANITIZE a report may come with an exit code a test expects
+    check("Sanitizer" not in err and "runtime error:" not in err, "%s: sanitizer report:\n%s" % (args, err))
+    return p.returncode, out, err
+
+
+def run_json(args, expect_rc=0, **kw):
+    rc, out, err = run(args + ["--json"], **kw)
+    check(rc == expect_rc, "%s: exit %d, expected %d\nstderr: %s" % (" ".join(args), rc, expect_rc, err))
+    try:
+        return json.loads(out), err
+    except ValueError as e:
+        raise Failure("%s: output is not JSON (%s):\n%s" % (" ".join(args), e, out[:2000]))
+
+
+# ---------------------------------------------------------------- geometry
+
+def mat_vec(M, v):
+    return [sum(M[3 * i + k] * v[k] for k in range(3)) for i in range(3)]
+
+
+def mat_mul(A, B):
+    return [sum(A[3 * i + k] * B[3 * k + j] for k in range(3)) for i in range(3) for j in range(3)]
+
+
+def transpose(A):
+    return [A[3 * j + i] for i in range(3) for j in range(3)]
+
+
+def rotation(axis, ang):
+    n = math.sqrt(sum(a * a for a in axis))
+    k = [a / n for a in axis]
+    c, s, v = math.cos(ang), math.sin(ang), 1 - math.cos(ang)
+    return [c + k[0] * k[0] * v, k[0] * k[1] * v - k[2] * s, k[0] * k[2] * v + k[1] * s,
+            k[1] * k[0] * v + k[2] * s, c + k[1] * k[1] * v, k[1] * k[2] * v - k[0] * s,
+            k[2] * k[0] * v - k[1] * s, k[2] * k[1] * v + k[0] * s, c + k[2] * k[2] * v]
+
+
+def rot_angle_deg(Ra, Rb):
+    tr = sum(Ra[i] * Rb[i] for i in range(9))
+    return math.degrees(math.acos(max(-1.0, min(1.0, (tr - 1) / 2))))
+
+
+def vec_angle_deg(a, b):
+    d = sum(x * y for x, y in zip(a, b))
+    na = math.sqrt(sum(x * x for x in a))
+    nb = math.sqrt(sum(x * x for x in b))
+    return math.degrees(math.acos(max(-1.0, min(1.0, d / (na * nb)))))
+
+
+def flat(F):
+    return [v for row in F for v in row] if isinstance(F[0], list) else list(F)
+
+
+def det3(F):
+    return (F[0] * (F[4] * F[8] - F[5] * F[7]) - F[1] * (F[3] * F[8] - F[5] * F[6])
+            + F[2] * (F[3] * F[7] - F[4] * F[6]))
+
+
+def sampson(F, p1, p2):
+    """Sampson error (px^2) of one correspondence for x2^T F x1 = 0."""
+    x1 = [p1[0], p1[1], 1.0]
+    x2 = [p2[0], p2[1], 1.0]
+    Fx1 = mat_vec(F, x1)
+    Ftx2 = mat_vec(transpose(F), x2)
+    e = sum(x2[i] * Fx1[i] for i in range(3))
+    return e * e / (Fx1[0] ** 2 + Fx1[1] ** 2 + Ftx2[0] ** 2 + Ftx2[1] ** 2)
+
+
+class Scene:
+    """Random points in a box seen by two pinhole cameras (X2 = R X1 + t)."""
+
+    def __init__(self, n=60, f=(800.0, 800.0), pp=(320.0, 240.0), sigma=0.3, seed=1, planar=False,
+                 pure_rotation=False):
+        rng = random.Random(seed)
+        self.f, self.pp, self.n, self.sigma = f, pp, n, sigma
+        # camera 2 is 3.4 units to the side, turned 30 degrees back towards
+        # the points; its optical axis passes beside camera 1's (not fixating)
+        self.R = rotation([0.1, 1.0, 0.05], math.radians(30.0))
+        C2 = [0.0, 0.0, 0.0] if pure_rotation else [3.2, 1.0, 0.6]
+        self.t = [-v for v in mat_vec(self.R, C2)]
+        self.X, self.x1, self.x2 = [], [], []
+        while len(self.X) < n:
+            X = [rng.uniform(-1.6, 1.6), rng.uniform(-1.2, 1.2), 6.0 if planar else rng.uniform(5.0, 8.0)]
+            Y = [a + b for a, b in zip(mat_vec(self.R, X), self.t)]
+            p1 = [pp[0] + f[0] * X[0] / X[2], pp[1] + f[0] * X[1] / X[2]]
+            p2 = [pp[0] + f[1] * Y[0] / Y[2], pp[1] + f[1] * Y[1] / Y[2]]
+            if Y[2] <= 0 or not (0 <= p2[0] < 2 * pp[0] and 0 <= p2[1] < 2 * pp[1]):
+                continue
+            self.X.append(X)
+            self.x1.append(p1)
+            self.x2.append(p2)
+        # rounded as written to the files, so that checks see what the tool reads
+        self.nx1 = [[float("%.6f" % (a + rng.gauss(0, sigma))) for a in p] for p in self.x1]
+        self.nx2 = [[float("%.6f" % (a + rng.gauss(0, sigma))) for a in p] for p in self.x2]
+        tn = math.sqrt(sum(v * v for v in self.t)) if not pure_rotation else 1.0
+        self.t_unit = [v / tn for v in self.t]
+
+    def lines(self, noisy=True, fmt="%.6f %.6f %.6f %.6f"):
+        a, b = (self.nx1, self.nx2) if noisy else (self.x1, self.x2)
+        return [fmt % (p[0], p[1], q[0], q[1]) for p, q in zip(a, b)]
+
+    def write(self, path, noisy=True, header=None):
+        with open(path, "w") as fh:
+            if header:
+                fh.write(header + "\n")
+            fh.write("\n".join(self.lines(noisy)) + "\n")
+        return path
+
+
+def tmpfile(name, content, mode="w"):
+    path = os.path.join(WORK, name)
+    with open(path, mode) as fh:
+        fh.write(content)
+    return path
+
+
+def good_lines(k=10, seed=3):
+    return Scene(n=k, seed=seed).lines()
+
+
+def f_checks(js, x1, x2, what):
+    """F of a JSON result: unit norm, rank 2, and the epipolar constraint on the input."""
+    F = flat(js["F"])
+    nrm = math.sqrt(sum(v * v for v in F))
+    check(abs(nrm - 1) < 1e-9, "%s: |F| = %.17g" % (what, nrm))
+    check(abs(det3(F)) < 1e-10, "%s: det F = %g" % (what, det3(F)))
+    check(max(F, key=abs) > 0, "%s: sign convention (largest entry positive) violated" % what)
+    errs = [sampson(F, p, q) for p, q in zip(x1, x2)]
+    return F, errs
+
+
+# ---------------------------------------------------------------- tests
+
+def test_help_version():
+    for args in (["--help"], ["-h"], ["fundamental", "--help"], ["reconstruct", "--help"], ["demo", "--help"],
+                 ["help", "demo"], ["reconstruct", "-h", "--bogus"]):
+        rc, out, err = run(args)
+        check(rc == 0, "%s: exit %d" % (args, rc))
+        check("Examples:" in out and "epipolar" in out, "%s: no examples on stdout" % args)
+        check(err == "", "%s: wrote to stderr: %s" % (args, err))
+    rc, out, err = run(["fundamental", "--help"])
+    for opt in ("--method", "--init", "--f0", "--max-iter", "--tol", "--json", "--svg"):
+        check(opt in out, "fundamental --help lacks %s" % opt)
+    rc, out, err = run(["reconstruct", "--help"])
+    for opt in ("--principal-point", "--image-size", "--focal", "--focal-method", "--baseline", "--ply"):
+        check(opt in out, "reconstruct --help lacks %s" % opt)
+    for args in (["--version"], ["-V"]):
+        rc, out, err = run(args)
+        check(rc == 0 and re.match(r"epipolar \d+\.\d+\.\d+ \(libepipolar \d+\.\d+\.\d+\)", out),
+              "%s: exit %d, output %r" % (args, rc, out))
+        check(err == "", "--version wrote to stderr")
+    rc, out, err = run([])
+    check(rc == 2 and out == "" and "usage" in err, "no arguments: exit %d, stdout %r" % (rc, out))
+
+
+def test_usage_errors():
+    f = Scene(n=20).write(os.path.join(WORK, "u.txt"))
+    cases = [
+        ["frobnicate"],
+        ["fundamental"],
+        ["fundamental", "--bogus", f],
+        ["fundamental", "-x", f],
+        ["fundamental", "--method", "foo", f],
+        ["fundamental", "--method"],
+        ["fundamental", "--init", "efns", f],
+        ["fundamental", "--solver", "newton", f],
+        ["fundamental", "--max-iter", "0", f],
+        ["fundamental", "--max-iter", "1.5", f],
+        ["fundamental", "--tol", "-1", f],
+        ["fundamental", "--f0", "abc", f],
+        ["fundamental", "--json=yes", f],
+        ["fundamental", "--ply", "x.ply", f],
+        ["fundamental", f, f],
+        ["fundamental", "--views", "0,1", f],
+        ["fundamental", "--vgg", WORK, f],
+        ["reconstruct", "--vgg", WORK, "--views", "1,1"],
+        ["reconstruct", "--views", "0", "--vgg", WORK],
+        ["reconstruct", "--image-size", "640", f],
+        ["reconstruct", "--image-size", "640x0", f],
+        ["reconstruct", "--principal-point", "1,2,3", f],
+        ["reconstruct", "--focal", "-5", f],
+        ["reconstruct", "--focal", "800,nan", f],
+        ["reconstruct", "--focal-method", "nope", f],
+        ["reconstruct", "--focal", "800", "--focal-method", "free", f],
+        ["reconstruct", "--focal-method", "known", f],
+        ["reconstruct", "--baseline", "0", f],
+        ["demo", "--sigma", "0"],
+        ["demo", "--trials", "-1"],
+        ["demo", "--init", "ls"],
+        ["demo", "input.txt"],
+    ]
+    for args in cases:
+        rc, out, err = run(args)
+        check(rc == 2, "%s: exit %d, expected 2 (usage)\nstderr: %s" % (args, rc, err))
+        check(out == "", "%s: wrote to stdout: %r" % (args, out[:200]))
+        check(err.startswith("epipolar: error:") or "usage" in err, "%s: stderr %r" % (args, err))
+
+
+def test_input_errors():
+    good = good_lines(12)
+    cases = [
+        # (lines, {line: fragment})
+        (["1 2 3"] + good, {1: "expected 4 numbers"}),
+        (good[:4] + ["1 2 3 4 5"] + good[4:], {5: "found 5 fields"}),
+        (good[:2] + ["1 2 abc 4"] + good[2:], {3: 'field 3 "abc" is not a number'}),
+        (good + ["nan 2 3 4"], {13: "is not a number"}),
+        (good + ["1 inf 3 4"], {13: "is not a number"}),
+        (good + ["0x1p3 2 3 4"], {13: "is not a number"}),
+        (good + ["1 2 3 4e"], {13: "is not a number"}),
+        (good + ["1e999 2 3 4"], {13: "out of range"}),
+        (good + ["1,,2,3"], {13: "empty"}),
+        (good + ["1,2,3,4,"], {13: "field 5 is empty"}),
+        (good + [",1,2,3,4"], {13: "field 1 is empty"}),
+        (good + ["1 2 3 4\x01"], {13: "control character"}),
+        (["x1 y1 x2 y2"] + good[:3] + ["1 2 3"] + good[3:6] + ["a b c d"] + good[6:], {5: "expected 4",
+                                                                                        9: "not a number"}),
+        # the error is on the very last line: nothing may be computed from the rest
+        (good + good + ["1 2 3"], {25: "expected 4"}),
+    ]
+    for i, (lines, expected) in enumerate(cases):
+        name = "bad%d.txt" % i
+        path = tmpfile(name, "\n".join(lines) + "\n")
+        for extra in ([], ["--json"]):
+            rc, out, err = run(["fundamental"] + extra + [path])
+            check(rc == 3, "case %d: exit %d, expected 3\nstderr: %s" % (i, rc, err))
+            check(out == "", "case %d: something was computed: %r" % (i, out[:200]))
+            for line, frag in expected.items():
+                pat = "%s:%d: " % (path, line)
+                hit = [l for l in err.splitlines() if l.startswith(pat)]
+                check(hit and frag in hit[0], "case %d: no '%s...%s' in\n%s" % (i, pat, frag, err))
+            reported = re.findall(r"^%s:(\d+): " % re.escape(path), err, re.M)
+            check(sorted(int(x) for x in reported) == sorted(expected),
+                  "case %d: reported lines %s, expected %s" % (i, reported, sorted(expected)))
+    # many bad lines (more than the reader keeps messages for): every one is listed
+    lines = ["1 2 3"] * 25 + good[:3] + ["w x y z", "1,2,,4"] + good[3:]
+    path = tmpfile("many.txt", "\n".join(lines) + "\n")
+    rc, out, err = run(["fundamental", path])
+    listed = [int(x) for x in re.findall(r"^%s:(\d+): " % re.escape(path), err, re.M)]
+    check(rc == 3 and listed == list(range(1, 26)) + [29, 30] and "27 malformed lines" in err,
+          "27 bad lines: exit %d, listed %s\n%s" % (rc, listed, err))
+    # empty, header only, comments only, missing file, a directory: input errors
+    for name, content in (("empty.txt", ""), ("header.txt", "x1,y1,x2,y2\n"), ("comments.txt", "# nothing\n\n")):
+        rc, out, err = run(["fundamental", tmpfile(name, content)])
+        check(rc == 3 and "no correspondences" in err and out == "", "%s: exit %d\n%s" % (name, rc, err))
+    rc, out, err = run(["fundamental", os.path.join(WORK, "does-not-exist.txt")])
+    check(rc == 3 and "cannot open" in err, "missing file: exit %d\n%s" % (rc, err))
+    rc, out, err = run(["fundamental", WORK])
+    check(rc == 3 and out == "", "a directory: exit %d\n%s" % (rc, err))
+    # standard input is checked the same way
+    rc, out, err = run(["fundamental", "-"], stdin="\n".join(good) + "\n1 2 3\n")
+    check(rc == 3 and "<stdin>:13: expected 4" in err, "stdin: exit %d\n%s" % (rc, err))
+    # well-formed but too few points: the library's failure, exit 1, with advice
+    rc, out, err = run(["fundamental", tmpfile("seven.txt", "\n".join(good[:7]) + "\n")])
+    check(rc == 1 and "8 correspondences" in err and out == "", "7 points: exit %d\n%s" % (rc, err))
+    js, err = run_json(["fundamental", tmpfile("seven.txt", "\n".join(good[:7]) + "\n")], expect_rc=1)
+    check(js["status"]["name"] == "EPI_E_TOO_FEW_POINTS" and js["status"]["kind"] == "failure"
+          and "F" not in js, "7 points, JSON: %s" % js["status"])
+
+
+def test_input_formats():
+    s = Scene(n=40, seed=11)
+    lines = s.lines()
+    body = "\n".join(lines) + "\n"
+    variants = {
+        "spaces": body,
+        "tabs": body.replace(" ", "\t"),
+        "commas": body.replace(" ", ","),
+        "comma_space": body.replace(" ", ", "),
+        "mixed": "\n".join(l.replace(" ", ",", 1).replace(" ", "\t ", 1) for l in lines) + "\n",
+        "crlf": body.replace("\n", "\r\n"),
+        "header": "x1,y1,x2,y2\n" + body.replace(" ", ","),
+        "header_words": "u v u' v'\n" + body,
+        "comments": "# generated\n\n" + "\n".join(l + "  # point %d" % i for i, l in enumerate(lines)) + "\n# end\n",
+        "bom": "\ufeff" + body,
+        "no_final_newline": body.rstrip("\n"),
+        "blank_lines": "\n\n" + body.replace("\n", "\n\n"),
+    }
+    base, _ = run_json(["fundamental", s.write(os.path.join(WORK, "fmt_base.txt"))])
+    check(base["input"]["n"] == 40, "n = %s" % base["input"]["n"])
+    for name, content in variants.items():
+        path = os.path.join(WORK, "fmt_%s.txt" % name)
+        with open(path, "w", encoding="utf-8", newline="") as fh:
+            fh.write(content)
+        js, _ = run_json(["fundamental", path])
+        check(js["input"]["n"] == 40, "%s: n = %s" % (name, js["input"]["n"]))
+        check(js["F"] == base["F"], "%s: F differs from the plain file" % name)
+    js, _ = run_json(["fundamental", "-"], stdin=body)
+    check(js["F"] == base["F"] and js["input"]["source"] == "standard input", "stdin: F differs")
+
+
+METHODS = ["ls", "taubin", "ml-svd", "ml-optimal", "lm7", "cfns", "efns", "hybrid", "gold-standard"]
+
+
+def test_fundamental_json():
+    s = Scene(n=80, sigma=0.5, seed=5)
+    path = s.write(os.path.join(WORK, "fj.txt"))
+    for m in METHODS:
+        js, err = run_json(["fundamental", "--method", m, path])
+        what = "method %s" % m
+        check(js["command"] == "fundamental" and js["options"]["method"] == m, "%s: options %s" % (what, js["options"]))
+        check(js["status"]["code"] >= 0, "%s: status %s" % (what, js["status"]))
+        if m == "hybrid":
+            check(js["method_used"] in ("lm7", "efns"), "%s: used %s" % (what, js["method_used"]))
+        elif m != "gold-standard":
+            check(js["method_used"] == m, "%s: used %s" % (what, js["method_used"]))
+        F, errs = f_checks(js, s.nx1, s.nx2, what)
+        J = sum(errs)
+        # the reported residual is the Sampson sum on the input, point by point
+        check(abs(J - js["residual"]) <= 1e-6 * J, "%s: residual %g, recomputed %g" % (what, js["residual"], J))
+        check(len(js["sampson_errors"]) == 80 and
+              all(abs(a - b) <= 1e-6 * max(b, 1e-12) for a, b in zip(js["sampson_errors"], errs)),
+              "%s: per-point Sampson errors differ" % what)
+        check(abs(js["sigma"] - math.sqrt(J / (80 - 7))) <= 1e-6 * js["sigma"], "%s: sigma" % what)
+        # the noise level is recovered (0.5 px; J ~ chi^2 with 73 dof)
+        check(0.35 < js["sigma"] < 0.65, "%s: sigma %g for noise 0.5" % (what, js["sigma"]))
+        # F satisfies the epipolar constraint on the input to the noise level
+        check(max(errs) < (6 * 0.5) ** 2, "%s: a point is %g px from its epipolar line" % (what, math.sqrt(max(errs))))
+        check(js["rank_ratio"] < 1e-10 and js["converged"] is True and js["iterations"] >= 0, "%s: info" % what)
+        cov = flat(js["covariance"])
+        diag = flat(js["covariance_diagonal"])
+        sd = flat(js["standard_deviation"])
+        check(all(abs(diag[k] - cov[10 * k]) <= 1e-15 + 1e-12 * abs(cov[10 * k]) for k in range(9)),
+              "%s: covariance_diagonal is not the diagonal" % what)
+        check(all(d >= 0 and abs(math.sqrt(d) - e) <= 1e-12 + 1e-9 * e for d, e in zip(diag, sd)),
+              "%s: standard_deviation is not sqrt(diagonal)" % what)
+        covF = [sum(cov[9 * i + k] * F[k] for k in range(9)) for i in range(9)]
+        check(math.sqrt(sum(v * v for v in covF)) <= 1e-6 * max(diag), "%s: F is not in the covariance's null space" % what)
+    # exact data: the constraint holds to rounding
+    exact = tmpfile("fj_exact.txt", "\n".join(s.lines(noisy=False, fmt="%.17g %.17g %.17g %.17g")) + "\n")
+    for m in ("ls", "efns", "gold-standard"):
+        js, _ = run_json(["fundamental", "--method", m, exact])
+        F, errs = f_checks(js, s.x1, s.x2, "exact " + m)
+        check(math.sqrt(max(errs)) < 1e-6, "exact %s: %g px off the epipolar line" % (m, math.sqrt(max(errs))))
+    # options reach the library
+    js, _ = run_json(["fundamental", "--method", "efns", "--init", "ls", "--f0", "300", "--tol", "1e-12",
+                      "--max-iter", "50", path])
+    o = js["options"]
+    check(o["init"] == "ls" and o["f0"] == 300 and o["tol"] == 1e-12 and o["max_iter"] == 50 and js["f0"] == 300,
+          "options not applied: %s, f0 used %s" % (o, js["f0"]))
+    js, err = run_json(["fundamental", "--method", "lm7", "--init", "ls", "--max-iter", "1", path])
+    check(js["converged"] is False and js["status"]["name"] == "EPI_W_NOT_CONVERGED"
+          and js["status"]["kind"] == "warning" and "warning" in err and "--max-iter" in err,
+          "--max-iter 1: %s / %s\n%s" % (js["converged"], js["status"], err))
+
+
+def test_fundamental_text():
+    s = Scene(n=50, sigma=0.5, seed=8)
+    path = s.write(os.path.join(WORK, "ft.txt"))
+    rc, out, err = run(["fundamental", path])
+    check(rc == 0 and err == "", "exit %d, stderr %s" % (rc, err))
+    for key in ("Input", "Method", "Status", "Iterations", "F ", "Std. deviation", "Residual J", "Sigma"):
+        check(re.search("^" + re.escape(key), out, re.M), "text output lacks %r:\n%s" % (key, out))
+    check("nan" not in out.lower(), "text output shows NaN:\n%s" % out)
+    rc, gs, err = run(["fundamental", "--method", "gold-standard", path])
+    check(rc == 0 and re.search(r"^Reprojection +\d", gs, re.M), "Gold Standard: no reprojection error:\n%s" % gs)
+    rows = re.findall(r"^\s+\[\s*(\S+)\s+(\S+)\s+(\S+)\s*\]$", out, re.M)
+    check(len(rows) == 6, "expected F and its standard deviations as 3 rows each:\n%s" % out)
+    js, _ = run_json(["fundamental", path])
+    F = flat(js["F"])
+    Ft = [float(v) for r in rows[:3] for v in r]
+    check(all(abs(a - b) <= 1e-8 * max(abs(b), 1e-300) + 1e-20 for a, b in zip(Ft, F)), "text F != JSON F")
+    rc, out, err = run(["fundamental", "--quiet", path])
+    check(rc == 0 and out == "", "--quiet printed %r" % out)
+    # standard output that cannot be written: exit 4, for results and help alike
+    if os.path.exists("/dev/full"):
+        for args in (["fundamental", path], ["fundamental", "--json", path], ["--help"], ["demo", "--trials", "0"]):
+            rc, out, err = run(args, stdout_path="/dev/full", cwd=WORK)
+            check(rc == 4, "%s > /dev/full: exit %d\n%s" % (args, rc, err))
+
+
+def png(path, w, h):
+    """A tiny valid greyscale PNG of w x h pixels."""
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xffffffff)
+    raw = b"".join(b"\x00" + bytes([128]) * w for _ in range(h))
+    with open(path, "wb") as fh:
+        fh.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 0, 0, 0, 0))
+                 + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+
+
+SVG = "{http://www.w3.org/2000/svg}"
+
+
+def svg_parts(path):
+    root = ET.parse(path).getroot()
+    check(root.tag == SVG + "svg", "%s: not an SVG" % path)
+    return root, root.findall(".//%scircle" % SVG), root.findall(".//%sline" % SVG), root.findall(".//%simage" % SVG)
+
+
+def test_svg():
+    s = Scene(n=70, sigma=0.5, seed=9)
+    path = s.write(os.path.join(WORK, "sv.txt"))
+    out_svg = os.path.join(WORK, "plain.svg")
+    rc, out, err = run(["fundamental", "--svg", out_svg, path])
+    check(rc == 0 and os.path.exists(out_svg), "exit %d\n%s" % (rc, err))
+    root, circles, lines, images = svg_parts(out_svg)
+    check(len(circles) == 140 and not images, "%d circles, %d images" % (len(circles), len(images)))
+    check(60 <= len(lines) <= 2 * 60, "%d epipolar lines, expected up to 60 per image" % len(lines))
+    # each line in image 2 passes near its point's correspondence: check one through the geometry
+    js, _ = run_json(["fundamental", path])
+    F = flat(js["F"])
+    g2 = root.find(".//%sg[@id='image2']" % SVG)
+    l0 = g2.findall(".//%sline" % SVG)[0]
+    a = mat_vec(F, [s.nx1[0][0], s.nx1[0][1], 1.0])
+    for px, py in ((float(l0.get("x1")), float(l0.get("y1"))), (float(l0.get("x2")), float(l0.get("y2")))):
+        d = abs(a[0] * px + a[1] * py + a[2]) / math.hypot(a[0], a[1])
+        check(d < 0.02, "line end (%g, %g) is %g px off the epipolar line of point 1" % (px, py, d))
+    rc, out, err = run(["fundamental", "--svg", out_svg, "--svg-lines", "0", path])
+    _, _, lines, _ = svg_parts(out_svg)
+    check(len(lines) > 120, "--svg-lines 0 drew %d lines" % len(lines))
+    # over images: referenced relative to the SVG, frames sized from the PNG headers
+    os.makedirs(os.path.join(WORK, "imgs"), exist_ok=True)
+    os.makedirs(os.path.join(WORK, "plots"), exist_ok=True)
+    png(os.path.join(WORK, "imgs", "left one.png"), 640, 480)
+    png(os.path.join(WORK, "imgs", "right.png"), 640, 480)
+    out_svg = os.path.join(WORK, "plots", "img.svg")
+    rc, out, err = run(["fundamental", "--svg", out_svg, "--image1", os.path.join(WORK, "imgs", "left one.png"),
+                        "--image2", "imgs/right.png", path])
+    check(rc == 0, "with images: exit %d\n%s" % (rc, err))
+    root, circles, lines, images = svg_parts(out_svg)
+    check(len(images) == 2, "%d <image> elements" % len(images))
+    for im, name in zip(images, ("left one.png", "right.png")):
+        href = im.get("href")
+        check(href is not None and not href.startswith("/"), "href %r should be relative" % href)
+        target = os.path.normpath(os.path.join(os.path.dirname(out_svg), href.replace("%20", " ")))
+        check(target == os.path.join(WORK, "imgs", name), "href %r resolves to %s" % (href, target))
+        check(im.get("width") == "640" and im.get("height") == "480", "image size %s x %s" % (im.get("width"),
+                                                                                           im.get("height")))
+    rc, out, err = run(["fundamental", "--svg", out_svg, "--image-size", "800x600,700x500", path])
+    root, _, _, _ = svg_parts(out_svg)
+    rects = [(r.get("width"), r.get("height")) for r in root.findall(".//%sclipPath/%srect" % (SVG, SVG))]
+    check(rects == [("800", "600"), ("700", "500")], "frames %s" % rects)
+    # an unwritable output: exit 4
+    rc, out, err = run(["fundamental", "--svg", os.path.join(WORK, "no-such-dir", "x.svg"), path])
+    check(rc == 4 and "cannot write" in err, "unwritable SVG: exit %d\n%s" % (rc, err))
+
+
+def test_demo():
+    d = os.path.join(WORK, "demo")
+    os.makedirs(d, exist_ok=True)
+    rc, out, err = run(["demo", "--trials", "20"], cwd=d)
+    check(rc == 0, "demo: exit %d\n%s" % (rc, err))
+    for title in ("LS (8-point)", "Taubin", "ML + SVD corr.", "ML + optimal corr.", "7-param. LM", "CFNS", "EFNS",
+                  "Hybrid", "Gold Standard", "KCR"):
+        check(title in out, "demo table lacks %r" % title)
+    for name in ("epipolar-demo.txt", "epipolar-demo.svg", "epipolar-demo.ply"):
+        check(os.path.getsize(os.path.join(d, name)) > 0, "%s not written" % name)
+    js, _ = run_json(["demo", "--trials", "100"], cwd=d)
+    rows = {m["method"]: m for m in js["methods"]}
+    check(sorted(rows) == sorted(METHODS), "methods %s" % sorted(rows))
+    D = js["kcr_bound"]
+    check(D > 0, "KCR bound %s" % D)
+    for m, r in rows.items():
+        check(r["status"]["code"] >= 0 and r["failures"] == 0, "%s: %s" % (m, r["status"]))
+        check(abs(r["kcr_ratio"] - r["error"] / D) < 1e-9 * r["kcr_ratio"], "%s: ratio != error / bound" % m)
+        check(r["seconds_per_call"] > 0, "%s: no timing" % m)
+    # the optimal methods reach the bound (first order), the SVD-corrected ones do not
+    for m in ("ml-optimal", "lm7", "efns", "hybrid", "gold-standard"):
+        check(0.8 < rows[m]["rms_kcr_ratio"] < 1.25, "%s: RMS / KCR = %g" % (m, rows[m]["rms_kcr_ratio"]))
+        check(rows[m]["rms_kcr_ratio"] < rows["ls"]["rms_kcr_ratio"], "%s is not more accurate than LS" % m)
+    # the same numbers every time (fixed seed), and the written data reproduce them
+    js2, _ = run_json(["demo", "--trials", "0"], cwd=d)
+    check([m["F"] for m in js2["methods"]] == [m["F"] for m in js["methods"]], "the demo is not deterministic")
+    one, _ = run_json(["fundamental", "--method", "efns", os.path.join(d, "epipolar-demo.txt")])
+    check(one["input"]["n"] == js["scene"]["n"], "demo file has %d points" % one["input"]["n"])
+    dist = min(math.sqrt(sum((a - b) ** 2 for a, b in zip(flat(one["F"]), flat(rows["efns"]["F"])))),
+               math.sqrt(sum((a + b) ** 2 for a, b in zip(flat(one["F"]), flat(rows["efns"]["F"])))))
+    check(dist < 1e-6, "F from epipolar-demo.txt differs from the demo's EFNS by %g" % dist)
+    if "reconstruction" in js:
+        rec = js["reconstruction"]
+        check(rec["status"]["code"] >= 0, "demo reconstruction: %s" % rec["status"])
+        # sigma = 1 px and a narrow field of view: f is uncertain (about 10 %), but right within its sd
+        for k in ("f1", "f2"):
+            check(abs(rec["focal"][k] - 1200) < 3 * rec["focal"][k + "_sd"], "demo %s = %g +- %g, truth 1200" %
+                  (k, rec["focal"][k], rec["focal"][k + "_sd"]))
+        check(rec["rotation_error_deg"] < 6.0 and rec["translation_error_deg"] < 4.0,
+              "demo pose error: R %g deg, t %g deg" % (rec["rotation_error_deg"], rec["translation_error_deg"]))
+        kf = rec["known_focal"]
+        check(kf["rotation_error_deg"] < 1.0 and kf["translation_error_deg"] < 2.0,
+              "demo with the focal length known: R %g deg, t %g deg" % (kf["rotation_error_deg"],
+                                                                       kf["translation_error_deg"]))
+        check(rec["n_in_front"] == js["scene"]["n"], "demo: %d points in front" % rec["n_in_front"])
+        n, verts = read_ply(os.path.join(d, "epipolar-demo.ply"))
+        check(n == js["scene"]["n"] + 2, "PLY has %d vertices" % n)
+    rc, out, err = run(["demo", "--svg", os.path.join(WORK, "no-such-dir", "x.svg")], cwd=d)
+    check(rc == 4, "demo with an unwritable SVG: exit %d" % rc)
+
+
+def read_ply(path):
+    with open(path) as fh:
+        check(fh.readline().strip() == "ply", "%s: not PLY" % path)
+        n = None
+        props = 0
+        while True:
+            line = fh.readline()
+            check(line != "", "%s: no end_header" % path)
+            w = line.split()
+            if w[:2] == ["element", "vertex"]:
+                n = int(w[2])
+            elif w and w[0] == "property":
+                props += 1
+            elif w == ["end_header"]:
+                break
+        verts = [[float(v) for v in fh.readline().split()] for _ in range(n)]
+        check(all(len(v) == props for v in verts), "%s: rows do not match the %d properties" % (path, props))
+        check(fh.read().strip() == "", "%s: data after the vertices" % path)
+    return n, verts
+
+
+def test_reconstruct():
+    s = Scene(n=80, sigma=0.3, seed=21)
+    path = s.write(os.path.join(WORK, "rc.txt"))
+    ply = os.path.join(WORK, "rc.ply")
+    svg = os.path.join(WORK, "rc.svg")
+    js, err = run_json(["reconstruct", "--principal-point", "320,240", "--ply", ply, "--svg", svg, path])
+    check(js["status"]["code"] >= 0, "status %s" % js["status"])
+    f1, f2, sd1 = js["focal"]["f1"], js["focal"]["f2"], js["focal"]["f1_sd"]
+    # within 4 of the reported standard deviations, which are small (first-order, from the covariance of F)
+    check(0 < sd1 < 0.05 * f1 and abs(f1 - 800) < 4 * sd1 and abs(f2 - 800) < 4 * js["focal"]["f2_sd"],
+          "focal lengths %g +- %g, %g +- %g (truth 800)" % (f1, sd1, f2, js["focal"]["f2_sd"]))
+    R = flat(js["R"])
+    # (a narrow field of view: rotation and translation trade off, and f is 1-2 % off)
+    check(rot_angle_deg(R, s.R) < 1.5, "R is %g deg from the truth" % rot_angle_deg(R, s.R))
+    check(vec_angle_deg(js["t"], s.t_unit) < 2.0, "t is %g deg from the truth" % vec_angle_deg(js["t"], s.t_unit))
+    check(abs(math.sqrt(sum(v * v for v in js["t"])) - 1) < 1e-9 and js["scale"] == 1, "|t| != 1")
+    check(abs(js["axis_angle"]["degrees"] - 30.0) < 1.5, "axis-angle %g deg (truth 30)" % js["axis_angle"]["degrees"])
+    ax = js["axis_angle"]["axis"]
+    check(vec_angle_deg(ax, [0.1, 1.0, 0.05]) < 2.0, "rotation axis %s (truth (0.1, 1, 0.05))" % ax)
+    check(js["n_in_front"] == 80 and all(js["in_front"]), "%d points in front" % js["n_in_front"])
+    check(len(js["points"]) == 80, "points")
+    F, errs = f_checks(js["fundamental"], s.nx1, s.nx2, "reconstruct F")
+    check(max(errs) < (6 * 0.3) ** 2, "reconstruct F: a point %g px off its line" % math.sqrt(max(errs)))
+    # the 3-D points match the truth up to the scale |t_true|
+    tn = math.sqrt(sum(v * v for v in s.t))
+    worst = max(math.sqrt(sum((a * tn - b) ** 2 for a, b in zip(P, X))) / X[2] for P, X in zip(js["points"], s.X))
+    check(worst < 0.05, "3-D points off by %g of their depth" % worst)
+    n, verts = read_ply(ply)
+    check(n == 82, "PLY: %d vertices" % n)
+    C2 = [-v for v in mat_vec(transpose(R), js["t"])]
+    check(verts[80][:3] == [0, 0, 0] and all(abs(a - b) < 1e-5 for a, b in zip(verts[81][:3], C2)),
+          "PLY camera centres %s %s, expected origin and %s" % (verts[80][:3], verts[81][:3], C2))
+    _, circles, _, _ = svg_parts(svg)
+    check(len(circles) == 160, "SVG circles %d" % len(circles))
+    # text output: focal lengths with sd, R, axis-angle, t, reprojection, in front
+    rc, out, err = run(["reconstruct", "--principal-point", "320,240", path])
+    check(rc == 0, "text: exit %d\n%s" % (rc, err))
+    for key in ("Focal lengths", "+-", "Rotation R", "deg about the axis", "Translation t", "Reprojection",
+                "In front", "80 of 80"):
+        check(key in out, "text output lacks %r:\n%s" % (key, out))
+    # the same principal point from --image-size (centre ((W-1)/2, (H-1)/2))
+    js2, _ = run_json(["reconstruct", "--image-size", "641x481", path])
+    check(js2["options"]["principal_point1"] == [320, 240] and js2["focal"]["f1"] == f1,
+          "--image-size 641x481: pp %s, f1 %s" % (js2["options"]["principal_point1"], js2["focal"]["f1"]))
+    # scale: --baseline multiplies t and the points
+    js3, _ = run_json(["reconstruct", "--principal-point", "320,240", "--baseline", "2.5", path])
+    check(abs(math.sqrt(sum(v * v for v in js3["t"])) - 2.5) < 1e-9 and abs(js3["scale"] - 2.5) < 1e-12,
+          "--baseline 2.5: t = %s" % js3["t"])
+    check(all(abs(a - 2.5 * b) <= 1e-6 * (1 + abs(a)) for P, Q in zip(js3["points"], js["points"]) for a, b in zip(P, Q)),
+          "--baseline does not scale the points")
+    # known focal lengths
+    js4, _ = run_json(["reconstruct", "--principal-point", "320,240", "--focal", "800,800", path])
+    check(js4["focal"]["f1"] == 800 and js4["focal"]["f2"] == 800 and js4["focal"]["method_used"] == "known",
+          "--focal: %s" % js4["focal"])
+    check(rot_angle_deg(flat(js4["R"]), s.R) < 1.0, "known focal: R %g deg off" % rot_angle_deg(flat(js4["R"]), s.R))
+    for fm in ("free", "equalised", "fixed"):
+        j5, _ = run_json(["reconstruct", "--principal-point", "320,240", "--focal-method", fm, path])
+        check(j5["focal"]["method_used"] == fm and abs(j5["focal"]["f1"] - 800) < 4 * j5["focal"]["f1_sd"],
+              "--focal-method %s: %s" % (fm, j5["focal"]))
+    # failures: plain words, what to do, exit 1, JSON with the status
+    rc, out, err = run(["reconstruct", path])
+    check(rc == 1 and "principal" in err.lower() and "what to do" in err, "no principal point: exit %d\n%s" % (rc, err))
+    j6, _ = run_json(["reconstruct", path], expect_rc=1)
+    check(j6["status"]["name"] == "EPI_E_NO_PRINCIPAL_POINT" and j6["status"]["advice"], "JSON: %s" % j6["status"])
+    planar = Scene(n=60, sigma=0.3, seed=4, planar=True).write(os.path.join(WORK, "planar.txt"))
+    j7, err = run_json(["reconstruct", "--principal-point", "320,240", planar], expect_rc=1)
+    check(j7["status"]["name"] == "EPI_E_PLANAR_SCENE" and j7["status"]["advice"] and "what to do" in err,
+          "planar scene: %s\n%s" % (j7["status"], err))
+    rot = Scene(n=60, sigma=0.3, seed=6, pure_rotation=True).write(os.path.join(WORK, "rotation.txt"))
+    j8, err = run_json(["reconstruct", "--principal-point", "320,240", rot], expect_rc=1)
+    check(j8["status"]["name"] == "EPI_E_PURE_ROTATION" and j8["status"]["advice"],
+          "pure rotation: %s\n%s" % (j8["status"], err))
+    # fundamental on the planar scene: a warning (exit 0), in plain words
+    js9, err = run_json(["fundamental", planar])
+    check(js9["status"]["name"] == "EPI_W_HOMOGRAPHY" and js9["homography_preferred"] is True and "what to do" in err,
+          "planar scene, fundamental: %s\n%s" % (js9["status"], err))
+    rc, out, err = run(["reconstruct", "--principal-point", "320,240", "--ply", os.path.join(WORK, "nodir", "x.ply"),
+                        path])
+    check(rc == 4, "unwritable PLY: exit %d" % rc)
+
+
+def write_vgg(d, s, broken=None):
+    """A VGG folder from a scene: corners in shuffled order, tracks with '*' and -1, camera matrices."""
+    rng = random.Random(2)
+    os.makedirs(os.path.join(d, "2D"), exist_ok=True)
+    n = len(s.x1)
+    order1 = list(range(n)) + [n]  # one extra corner seen only in view 1
+    order2 = list(range(n))
+    rng.shuffle(order1)
+    rng.shuffle(order2)
+    pos1 = {p: i for i, p in enumerate(order1)}
+    pos2 = {p: i for i, p in enumerate(order2)}
+    with open(os.path.join(d, "2D", "001.corners"), "w") as fh:
+        for p in order1:
+            q = s.nx1[p] if p < n else [10.0, 10.0]
+            fh.write("%.6f %.6f\n" % (q[0], q[1]))
+    with open(os.path.join(d, "2D", "002.corners"), "w") as fh:
+        for p in order2:
+            fh.write("%.6f %.6f\n" % (s.nx2[p][0], s.nx2[p][1]))
+    with open(os.path.join(d, "2D", "003.corners"), "w") as fh:
+        fh.write("1 2\n")
+    with open(os.path.join(d, "2D", "nview-corners"), "w") as fh:
+        for p in range(n):
+            fh.write("%d %d %s\n" % (pos1[p], pos2[p], "*" if p % 2 else "-1"))
+        fh.write("%d * 0\n" % pos1[n])
+        fh.write("* -1 0\n")
+        if broken == "index":
+            fh.write("%d 99999 *\n" % pos1[0])
+        if broken == "fraction":
+            fh.write("1.5 2 *\n")
+    K = [s.f[0], 0, s.pp[0], 0, s.f[0], s.pp[1], 0, 0, 1]
+    for name, R, t in (("001.P", [1, 0, 0, 0, 1, 0, 0, 0, 1], [0, 0, 0]), ("002.P", s.R, s.t)):
+        KR = mat_mul(K, R)
+        Kt = mat_vec(K, t)
+        with open(os.path.join(d, "2D", name), "w") as fh:
+            for i in range(3):
+                fh.write("%.17g %.17g %.17g %.17g\n" % (-KR[3 * i], -KR[3 * i + 1], -KR[3 * i + 2], -Kt[i]))
+    if broken == "corner":
+        with open(os.path.join(d, "2D", "002.corners"), "a") as fh:
+            fh.write("12.5 x\n")
+    return d
+
+
+def test_vgg_synthetic():
+    s = Scene(n=50, sigma=0.3, seed=31)
+    d = write_vgg(os.path.join(WORK, "vgg"), s)
+    js, _ = run_json(["fundamental", "--vgg", d, "--views", "0,1"])
+    check(js["input"]["n"] == 50 and js["input"]["format"] == "vgg", "VGG: n = %s" % js["input"]["n"])
+    F, errs = f_checks(js, s.nx1, s.nx2, "VGG")  # same order as the track rows
+    check(max(errs) < (6 * 0.3) ** 2, "VGG: correspondences are mismatched (%g px)" % math.sqrt(max(errs)))
+    js, _ = run_json(["reconstruct", "--vgg", d, "--views", "0,1", "--principal-point", "320,240"])
+    g = js["ground_truth"]
+    check(abs(g["focal1_fx_fy"][0] - 800) < 1e-6 and abs(g["principal_point2"][1] - 240) < 1e-6,
+          "ground truth decomposition: %s" % g)
+    check(rot_angle_deg(flat(g["R"]), s.R) < 1e-6 and vec_angle_deg(g["t"], s.t_unit) < 1e-6,
+          "ground-truth pose from the P matrices")
+    check(g["rotation_error_deg"] < 0.5 and g["translation_error_deg"] < 2, "pose errors %g %g" %
+          (g["rotation_error_deg"], g["translation_error_deg"]))
+    # views are 0-based columns; the reversed pair swaps the images
+    js2, _ = run_json(["fundamental", "--vgg", d, "--views", "1,0"])
+    Fr = flat(js2["F"])
+    check(max(sampson(Fr, q, p) for p, q in zip(s.nx1, s.nx2)) < (6 * 0.3) ** 2, "--views 1,0")
+    # errors: exit 3 with the file and line
+    for broken, frag in (("corner", "002.corners:51: column 2 is not a number"),
+                         ("index", "refers to a missing corner"), ("fraction", "must be corner indices")):
+        bd = write_vgg(os.path.join(WORK, "vgg_" + broken), s, broken=broken)
+        rc, out, err = run(["fundamental", "--vgg", bd, "--views", "0,1"])
+        check(rc == 3 and frag in err and out == "", "%s: exit %d\n%s" % (broken, rc, err))
+    rc, out, err = run(["fundamental", "--vgg", d, "--views", "0,5"])
+    check(rc == 3 and "need two different views in 0..2" in err, "views out of range: exit %d\n%s" % (rc, err))
+    rc, out, err = run(["fundamental", "--vgg", d, "--views", "0,2"])
+    check(rc == 1 and "8 correspondences" in err and "EPI_E_TOO_FEW_POINTS" in err,
+          "one shared point: exit %d\n%s" % (rc, err))
+    rc, out, err = run(["fundamental", "--vgg", os.path.join(WORK, "nothing-here"), "--views", "0,1"])
+    check(rc == 3 and "not a VGG" in err, "missing folder: exit %d\n%s" % (rc, err))
+
+
+def test_vgg_merton():
+    d = os.path.join(DATA or "", "merton_college_1")
+    if not DATA or not os.path.exists(os.path.join(d, "2D", "nview-corners")):
+        print("skipped: no %s" % d)
+        return SKIP
+    svg = os.path.join(WORK, "merton.svg")
+    js, err = run_json(["reconstruct", "--vgg", d, "--views", "0,1", "--image-size", "1024x768", "--svg", svg])
+    check(js["input"]["n"] == 484, "n = %s" % js["input"]["n"])
+    check(js["status"]["code"] >= 0, "status %s" % js["status"])
+    g = js["ground_truth"]
+    check(abs(g["focal1_fx_fy"][0] - 1116.02) < 0.1 and abs(g["principal_point1"][0] - 435.65) < 0.1,
+          "ground truth from 001.P: %s" % g)
+    for k, fx in (("f1", g["focal1_fx_fy"][0]), ("f2", g["focal2_fx_fy"][0])):
+        check(abs(js["focal"][k] - fx) < 0.15 * fx, "%s = %g, ground truth fx %g" % (k, js["focal"][k], fx))
+    check(g["rotation_error_deg"] < 2.0, "R is %g deg from the ground truth" % g["rotation_error_deg"])
+    check(g["translation_error_deg"] < 10.0, "t is %g deg from the ground truth" % g["translation_error_deg"])
+    check(js["n_in_front"] >= 0.95 * 484, "%d of 484 in front" % js["n_in_front"])
+    # F satisfies the epipolar constraint on the data (the README of the data: median 0.12 px, max 0.55 px
+    # for the ground-truth F)
+    check(js["fundamental"]["sigma"] < 0.5, "Merton sigma %g px" % js["fundamental"]["sigma"])
+    fj, _ = run_json(["fundamental", "--vgg", d, "--views", "0,1", "--method", "gold-standard"])
+    errs = fj["sampson_errors"]
+    check(len(errs) == 484 and sorted(errs)[242] < 0.2 ** 2 and max(errs) < 1.0,
+          "Merton: median Sampson %g px, max %g px" % (math.sqrt(sorted(errs)[242]), math.sqrt(max(errs))))
+    _, circles, lines, images = svg_parts(svg)
+    hrefs = sorted(os.path.basename(i.get("href")) for i in images)
+    check(hrefs == ["001.jpg", "002.jpg"] and len(circles) == 968, "SVG images %s, %d circles" % (hrefs, len(circles)))
+    for im in images:
+        target = os.path.normpath(os.path.join(WORK, im.get("href")))
+        check(os.path.exists(target), "SVG image reference %s does not resolve" % im.get("href"))
+    # the JPEG size is read from the files when --image-size is not given
+    js2, _ = run_json(["reconstruct", "--vgg", d, "--views", "0,1"])
+    check(js2["options"]["principal_point1"] == [511.5, 383.5]
+          and js2["options"]["principal_point_source"] == "centre of the image files",
+          "pp from the JPEG headers: %s" % js2["options"])
+
+
+TESTS = {name[5:]: fn for name, fn in globals().items() if name.startswith("test_")}
+
+
+def main():
+    global EXE, DATA, WORK
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--exe", required=True)
+    ap.add_argument("--data")
+    ap.add_argument("--workdir")
+    ap.add_argument("test", choices=sorted(TESTS))
+    a = ap.parse_args()
+    EXE = os.path.abspath(a.exe)
+    DATA = a.data
+    base = a.workdir or tempfile.gettempdir()
+    os.makedirs(base, exist_ok=True)
+    WORK = os.path.realpath(tempfile.mkdtemp(prefix="cli_%s_" % a.test, dir=base))
+    try:
+        rc = TESTS[a.test]()
+    except Failure as e:
+        print("FAIL %s: %s" % (a.test, e))
+        print("(work files kept in %s)" % WORK)
+        return 1
+    if rc == SKIP:
+        shutil.rmtree(WORK, ignore_errors=True)
+        return SKIP
+    shutil.rmtree(WORK, ignore_errors=True)
+    print("ok %s" % a.test)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
