@@ -54,11 +54,12 @@ static const epi__param_spec epi__fmat_params[EPI__NPARAM] = {
 
 static int epi__fmat_param_index(epi_fmat_param p)
 {
-    int k = (int)p - (int)EPI_FMAT_METHOD;
+    /* in long long: a key near INT_MIN must not overflow the subtraction */
+    long long k = (long long)p - (long long)EPI_FMAT_METHOD;
     if (k >= 0 && k < EPI__NPARAM_CORE)
-        return k;
-    k = (int)p - (int)EPI_FMAT_ROBUST;
-    return (k >= 0 && k < EPI__NPARAM - EPI__NPARAM_CORE) ? EPI__NPARAM_CORE + k : -1;
+        return (int)k;
+    k = (long long)p - (long long)EPI_FMAT_ROBUST;
+    return (k >= 0 && k < EPI__NPARAM - EPI__NPARAM_CORE) ? EPI__NPARAM_CORE + (int)k : -1;
 }
 
 epi_fmat *epi_fmat_create(void)
@@ -436,9 +437,9 @@ epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, 
 
 epi_status epi_fmat_get_info(const epi_fmat *est, epi_fmat_info key, double *value_out)
 {
-    int k = (int)key - (int)EPI_FMAT_INFO_RESIDUAL;
+    long long k = (long long)key - (long long)EPI_FMAT_INFO_RESIDUAL; /* in long long: no overflow for any key */
     if (est == NULL || value_out == NULL || k < 0 ||
-        k > (int)(EPI_FMAT_INFO_DEGENERATE_SAMPLES - EPI_FMAT_INFO_RESIDUAL))
+        k > (long long)(EPI_FMAT_INFO_DEGENERATE_SAMPLES - EPI_FMAT_INFO_RESIDUAL))
         return EPI_E_INVALID_ARG;
     if (!est->has_result || (key == EPI_FMAT_INFO_REPROJECTION_ERROR && !est->has_reprojection) ||
         ((key == EPI_FMAT_INFO_ROBUST_SCORE || key == EPI_FMAT_INFO_ROBUST_THRESHOLD) && !est->has_robust))

@@ -60,8 +60,8 @@ static const epi__rparam_spec epi__recon_params[EPI__RNPARAM] = {
 
 static int epi__recon_param_index(epi_recon_param p)
 {
-    int k = (int)p - (int)EPI_RECON_FOCAL_METHOD;
-    return (k >= 0 && k < EPI__RNPARAM) ? k : -1;
+    long long k = (long long)p - (long long)EPI_RECON_FOCAL_METHOD; /* in long long: no overflow for any key */
+    return (k >= 0 && k < EPI__RNPARAM) ? (int)k : -1;
 }
 
 epi_recon *epi_recon_create(void)
@@ -531,7 +531,7 @@ epi_status epi_recon_run(epi_recon *rec, const double *x1, const double *x2, siz
 
 epi_status epi_recon_get_info(const epi_recon *rec, epi_recon_info key, double *value_out)
 {
-    int k = (int)key - (int)EPI_RECON_INFO_F1;
+    long long k = (long long)key - (long long)EPI_RECON_INFO_F1; /* in long long: no overflow for any key */
     if (rec == NULL || value_out == NULL || k < 0 || k >= EPI__RNINFO)
         return EPI_E_INVALID_ARG;
     if (!rec->has_result)
