@@ -217,7 +217,8 @@ typedef enum epi_fmat_param {
     EPI_FMAT_CENTERING = 106,  /* enum epi_fmat_centering, default CENTROID */
     EPI_FMAT_CENTER_X = 107,   /* px, used with EPI_FMAT_CENTER_GIVEN, default 0 */
     EPI_FMAT_CENTER_Y = 108,   /* px, used with EPI_FMAT_CENTER_GIVEN, default 0 */
-    EPI_FMAT_HOMOGRAPHY_CHECK = 109, /* 1 = warn with EPI_W_HOMOGRAPHY (default), 0 = off */
+    EPI_FMAT_HOMOGRAPHY_CHECK = 109, /* 1 = warn with EPI_W_HOMOGRAPHY (default), 0 = off; made only by the
+                                        methods that minimise J: ML_OPTIMAL, LM7, EFNS, HYBRID, GOLD_STANDARD */
     /* robust estimation (docs/robust.md) */
     EPI_FMAT_ROBUST = 120,            /* enum epi_fmat_robust, default NONE */
     EPI_FMAT_ROBUST_THRESHOLD = 121,  /* inlier threshold on the Sampson distance, px, default 3 (keeps 99.7% of

@@ -52,6 +52,14 @@ static const epi__param_spec epi__fmat_params[EPI__NPARAM] = {
     /* ROBUST_DEGENERACY_CHECK */ { 0, 1, 1, 1 },
 };
 
+/* the methods whose result is (near) the constrained minimum of J */
+static int epi__fmat_minimises_J(int method)
+{
+    return method == EPI_FMAT_METHOD_ML_OPTIMAL || method == EPI_FMAT_METHOD_LM7 ||
+           method == EPI_FMAT_METHOD_EFNS || method == EPI_FMAT_METHOD_HYBRID ||
+           method == EPI_FMAT_METHOD_GOLD_STANDARD;
+}
+
 static int epi__fmat_param_index(epi_fmat_param p)
 {
     /* in long long: a key near INT_MIN must not overflow the subtraction */
@@ -307,7 +315,12 @@ static epi_status epi__fmat_fit(epi_fmat *est, const double *x1, const double *x
     r->homography = 0;
     if (epi__accum_ml(&d, r->u, r->M, NULL, &r->J) < 0 || !isfinite(r->J))
         return epi__fail(&est->msg, EPI_E_NUMERICAL, "the residual of the result is not finite");
-    if (EPI__P(est, EPI_FMAT_HOMOGRAPHY_CHECK) != 0.0 && epi__fmat_homography_screen(ls_eval)) {
+    /* The test compares J_H with the noise estimated from J: it needs the
+     * minimum of J, which the SVD-corrected methods (LS, TAUBIN, ML_SVD and
+     * CFNS, which ends like ML_SVD) do not reach: their larger J made
+     * the test fire on 2% of two-planes estimates (bench/accuracy). */
+    if (EPI__P(est, EPI_FMAT_HOMOGRAPHY_CHECK) != 0.0 && epi__fmat_minimises_J(method) &&
+        epi__fmat_homography_screen(ls_eval)) {
         EPI_FAIL_IF(epi__fmat_homography_residual(&d, &r->J_H) < 0, &est->msg, EPI_E_NUMERICAL,
                     "the homography test failed numerically");
         r->homography = epi__fmat_prefers_homography(r->J, r->J_H, n);

@@ -216,16 +216,18 @@ def test_not_converged_is_a_warning_with_the_result():
 
 
 def test_planar_scene_warns_about_a_homography():
+    # (the test is made by the methods that minimise J, EFNS among them)
     s = make_scene(n=60, noise=0.5, seed=9, planar=True)
     with pytest.warns(epipolar.HomographyWarning, match="homography") as rec:
-        r = epipolar.find_fundamental(s.x1, s.x2, method="ls")
+        r = epipolar.find_fundamental(s.x1, s.x2, method="efns")
     assert r.homography_preferred is True and r.status == epipolar.lib.EPI_W_HOMOGRAPHY
     assert rec[0].message.message == r.message
-    # the check can be switched off
+    # the check can be switched off (a planar scene may still not converge)
     with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        r = epipolar.find_fundamental(s.x1, s.x2, method="ls", homography_check=False)
-    assert r.status == 0 and r.message == ""
+        warnings.simplefilter("ignore", epipolar.NotConvergedWarning)
+        warnings.simplefilter("error", epipolar.HomographyWarning)
+        r = epipolar.find_fundamental(s.x1, s.x2, method="efns", homography_check=False)
+    assert r.status != epipolar.lib.EPI_W_HOMOGRAPHY and r.homography_preferred is False
     # noise-free points on a plane do not determine F at all
     s = make_scene(n=60, seed=9, planar=True)
     with pytest.raises(epipolar.DegenerateConfigurationError, match="homography"):
