@@ -143,6 +143,55 @@ enum epi_status_code {
  *  ("unknown status" for values that are not defined). */
 EPI_API const char *epi_status_message(epi_status s);
 
+/* ----------------------------------------------------------------------
+ * Statuses by function (docs/reliability.md has the table; the tests and
+ * fuzz targets check every returned status against it). For every
+ * function: NULL pointers and unknown keys give EPI_E_INVALID_ARG first,
+ * then EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW (before any element is read),
+ * EPI_E_NONFINITE, EPI_E_ALIASING (an output overlapping an input or
+ * another output), then the data. On failure (< 0) no output is written
+ * and the handle holds no result; on a warning (> 0) all are written.
+ *
+ *   epi_fmat_set_param, _get_param, _param_bounds,
+ *   epi_recon_set_param, _get_param, _param_bounds,
+ *   epi_recon_set_image_size ........ OK, INVALID_ARG
+ *   epi_fmat_estimate ............... OK, W_NOT_CONVERGED, W_HOMOGRAPHY,
+ *       INVALID_ARG, NO_MEMORY, NONFINITE, OVERFLOW, NUMERICAL, ALIASING,
+ *       TOO_FEW_POINTS, DEGENERATE
+ *   epi_fmat_get_info, _inliers ..... OK, INVALID_ARG, NO_RESULT
+ *   epi_fmat_covariance ............. OK, INVALID_ARG, NUMERICAL, NO_RESULT
+ *   epi_kcr_bound ................... OK, INVALID_ARG, NONFINITE, OVERFLOW,
+ *       NUMERICAL, ALIASING, TOO_FEW_POINTS, DEGENERATE
+ *   epi_sampson_errors .............. OK, INVALID_ARG, NONFINITE, OVERFLOW,
+ *       NUMERICAL, ALIASING, DEGENERATE (F = 0, or a point without
+ *       epipolar lines)
+ *   epi_seven_point ................. OK, INVALID_ARG, NONFINITE, NUMERICAL,
+ *       ALIASING, DEGENERATE
+ *   epi_recon_set_principal_points,
+ *   epi_recon_set_world_frame ....... OK, INVALID_ARG, NONFINITE
+ *   epi_recon_get_principal_points .. OK, INVALID_ARG, NO_PRINCIPAL_POINT
+ *   epi_recon_run ................... OK, W_NOT_CONVERGED, W_HOMOGRAPHY,
+ *       W_FOCAL_UNCERTAIN, W_POINTS_BEHIND, INVALID_ARG, NO_MEMORY,
+ *       NONFINITE, OVERFLOW, NUMERICAL, TOO_FEW_POINTS, DEGENERATE,
+ *       NO_PRINCIPAL_POINT, FOCAL_IMAGINARY, FIXATING, SYMMETRIC,
+ *       PURE_ROTATION, PLANAR_SCENE, PURE_TRANSLATION, ADVANCING_CAMERA
+ *   epi_recon_get_info, _fundamental, _pose, _points, _corrected_points,
+ *   _errors, _in_front .............. OK, INVALID_ARG, NO_RESULT
+ *   epi_focal_free, _equalised ...... OK, INVALID_ARG, NONFINITE, NUMERICAL,
+ *       ALIASING, FOCAL_IMAGINARY, FIXATING, SYMMETRIC, PURE_TRANSLATION,
+ *       ADVANCING_CAMERA
+ *   epi_focal_fixed ................. OK, INVALID_ARG, NONFINITE, NUMERICAL,
+ *       ALIASING, FOCAL_IMAGINARY, SYMMETRIC, PURE_TRANSLATION
+ *   epi_motion_from_fmat ............ OK, INVALID_ARG, NONFINITE, OVERFLOW,
+ *       NUMERICAL, ALIASING, DEGENERATE
+ *   epi_triangulate_optimal ......... OK, W_NOT_CONVERGED, INVALID_ARG,
+ *       NONFINITE, OVERFLOW, NUMERICAL, ALIASING
+ *   epi_triangulate_points .......... OK, W_POINTS_BEHIND, INVALID_ARG,
+ *       NONFINITE, OVERFLOW, NUMERICAL, ALIASING
+ *   epi_fundamental_from_pose ....... OK, INVALID_ARG, NONFINITE, NUMERICAL,
+ *       ALIASING
+ * ---------------------------------------------------------------------- */
+
 /* ======================================================================
  * Fundamental matrix: epi_fmat
  *
