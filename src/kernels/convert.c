@@ -89,45 +89,54 @@ void epi__frame_u_to_F(const epi__frame *fr, const double u[9], double F_out[9])
     memcpy(F_out, F, sizeof F);
 }
 
-void epi__frame_F_to_u(const epi__frame *fr, const double F[9], double u_out[9])
+/* Fp = T1^-T F^T T2^-1 without normalisation */
+static void epi__F_to_u_raw(const epi__frame *fr, const double F[9], double u[9])
 {
-    double T1i[9], T2i[9], T1it[9], Ft[9], tmp[9], u[9];
+    double T1i[9], T2i[9], T1it[9], Ft[9], tmp[9];
     epi__frame_Tinv(fr->c1x, fr->c1y, fr->f0, T1i);
     epi__frame_Tinv(fr->c2x, fr->c2y, fr->f0, T2i);
     epi__mat3_transpose(T1i, T1it);
     epi__mat3_transpose(F, Ft);
     epi__mat3_mul(T1it, Ft, tmp);
     epi__mat3_mul(tmp, T2i, u);
+}
+
+void epi__frame_F_to_u(const epi__frame *fr, const double F[9], double u_out[9])
+{
+    double u[9];
+    epi__F_to_u_raw(fr, F, u);
     epi__normalize9(u);
     memcpy(u_out, u, sizeof u);
 }
 
-void epi__frame_cov_to_F(const epi__frame *fr, const double u[9], const double Vu[81], double VF_out[81])
+/* Covariance through y = N[A x] with A linear (given by map): to first
+ * order dy = (I - y y^T) A dx / |A x|, so V_y = J V_x J^T. */
+static void epi__cov_through(void (*map)(const epi__frame *, const double *, double *), const epi__frame *fr,
+                             const double x[9], const double Vx[81], double Vy_out[81])
 {
-    /* F = N[A u]: dF = (I - F F^T) A du / |A u| */
-    double A[81], e[9], col[9], f[9], J[81], JV[81], nrm;
+    double A[81], e[9], col[9], y[9], J[81], JV[81], nrm;
     int i, j, k;
-    for (k = 0; k < 9; k++) {
+    for (k = 0; k < 9; k++) { /* A, column by column */
         memset(e, 0, sizeof e);
         e[k] = 1.0;
-        epi__u_to_F_raw(fr, e, col);
+        map(fr, e, col);
         for (i = 0; i < 9; i++)
             A[9 * i + k] = col[i];
     }
-    epi__u_to_F_raw(fr, u, f);
-    nrm = epi__normalize9(f);
+    map(fr, x, y);
+    nrm = epi__normalize9(y);
     for (i = 0; i < 9; i++)
         for (j = 0; j < 9; j++) {
             double s = 0.0;
             for (k = 0; k < 9; k++)
-                s += ((i == k ? 1.0 : 0.0) - f[i] * f[k]) * A[9 * k + j];
+                s += ((i == k ? 1.0 : 0.0) - y[i] * y[k]) * A[9 * k + j];
             J[9 * i + j] = s / nrm;
         }
     for (i = 0; i < 9; i++)
         for (j = 0; j < 9; j++) {
             double s = 0.0;
             for (k = 0; k < 9; k++)
-                s += J[9 * i + k] * Vu[9 * k + j];
+                s += J[9 * i + k] * Vx[9 * k + j];
             JV[9 * i + j] = s;
         }
     for (i = 0; i < 9; i++)
@@ -135,6 +144,19 @@ void epi__frame_cov_to_F(const epi__frame *fr, const double u[9], const double V
             double s = 0.0;
             for (k = 0; k < 9; k++)
                 s += JV[9 * i + k] * J[9 * j + k];
-            VF_out[9 * i + j] = s;
+            Vy_out[9 * i + j] = s;
         }
+}
+
+void epi__frame_F_to_u_cov(const epi__frame *fr, const double F[9], const double *VF, double u_out[9],
+                           double *Vu_out)
+{
+    epi__frame_F_to_u(fr, F, u_out);
+    if (VF != NULL && Vu_out != NULL)
+        epi__cov_through(epi__F_to_u_raw, fr, F, VF, Vu_out);
+}
+
+void epi__frame_cov_to_F(const epi__frame *fr, const double u[9], const double Vu[81], double VF_out[81])
+{
+    epi__cov_through(epi__u_to_F_raw, fr, u, Vu, VF_out); /* F = N[A u] */
 }

@@ -49,6 +49,10 @@ epi_status epi__frame_init(epi__msg *msg, epi__frame *fr, const double *x1, cons
 void epi__frame_u_to_F(const epi__frame *fr, const double u[9], double F_out[9]);
 /** Paper u (unit norm) from a user F. */
 void epi__frame_F_to_u(const epi__frame *fr, const double F[9], double u_out[9]);
+/** Paper u from a user F and, if VF and Vu_out are not NULL, its covariance
+ *  from the covariance VF of F (first order). */
+void epi__frame_F_to_u_cov(const epi__frame *fr, const double F[9], const double *VF, double u_out[9],
+                           double *Vu_out);
 /** Covariance of the user F from the covariance of u (first order). */
 void epi__frame_cov_to_F(const epi__frame *fr, const double u[9], const double Vu[81], double VF_out[81]);
 /** Make the entry of largest magnitude positive. */

@@ -18,63 +18,6 @@ enum { EPI__FOCAL_FREE = EPI_FOCAL_FREE, EPI__FOCAL_EQUALISED = EPI_FOCAL_EQUALI
        EPI__FOCAL_FIXED = EPI_FOCAL_FIXED };
 
 /* --------------------------------------------------------------------- */
-/* Frame conversion of F and of its covariance                            */
-/* --------------------------------------------------------------------- */
-
-/* Fp = T1^-T F^T T2^-1 without normalisation (convert.c): with
- * T^-1 = [f0 0 cx; 0 f0 cy; 0 0 1]. */
-static void epi__F_to_u_raw(const epi__frame *fr, const double F[9], double u[9])
-{
-    double T1i[9] = { 0 }, T2i[9] = { 0 }, T1it[9], Ft[9], tmp[9];
-    T1i[0] = T1i[4] = fr->f0; T1i[2] = fr->c1x; T1i[5] = fr->c1y; T1i[8] = 1.0;
-    T2i[0] = T2i[4] = fr->f0; T2i[2] = fr->c2x; T2i[5] = fr->c2y; T2i[8] = 1.0;
-    epi__mat3_transpose(T1i, T1it);
-    epi__mat3_transpose(F, Ft);
-    epi__mat3_mul(T1it, Ft, tmp);
-    epi__mat3_mul(tmp, T2i, u);
-}
-
-void epi__recon_F_to_u(const epi__frame *fr, const double F[9], const double *VF, double u_out[9],
-                       double *Vu_out)
-{
-    double A[81], e[9], col[9], u[9], J[81], JV[81], nrm;
-    int i, j, k;
-    epi__F_to_u_raw(fr, F, u);
-    nrm = epi__normalize9(u);
-    memcpy(u_out, u, sizeof u);
-    if (VF == NULL || Vu_out == NULL)
-        return;
-    for (k = 0; k < 9; k++) { /* the linear map, column by column */
-        memset(e, 0, sizeof e);
-        e[k] = 1.0;
-        epi__F_to_u_raw(fr, e, col);
-        for (i = 0; i < 9; i++)
-            A[9 * i + k] = col[i];
-    }
-    for (i = 0; i < 9; i++) /* J = (I - u u^T) A / |A F| */
-        for (j = 0; j < 9; j++) {
-            double s = 0.0;
-            for (k = 0; k < 9; k++)
-                s += ((i == k ? 1.0 : 0.0) - u[i] * u[k]) * A[9 * k + j];
-            J[9 * i + j] = s / nrm;
-        }
-    for (i = 0; i < 9; i++)
-        for (j = 0; j < 9; j++) {
-            double s = 0.0;
-            for (k = 0; k < 9; k++)
-                s += J[9 * i + k] * VF[9 * k + j];
-            JV[9 * i + j] = s;
-        }
-    for (i = 0; i < 9; i++)
-        for (j = 0; j < 9; j++) {
-            double s = 0.0;
-            for (k = 0; k < 9; k++)
-                s += JV[9 * i + k] * J[9 * j + k];
-            Vu_out[9 * i + j] = s;
-        }
-}
-
-/* --------------------------------------------------------------------- */
 /* The invariants of F that every formula uses                            */
 /* --------------------------------------------------------------------- */
 
@@ -404,7 +347,7 @@ epi_status epi__focal_compute(epi__msg *msg, int method, const double F[9], cons
     fr.f0 = (f0_guess > 0.0 && isfinite(f0_guess)) ? f0_guess : 1.0;
 
     /* pass 1, for conditioning only: f0 = the focal length it finds */
-    epi__recon_F_to_u(&fr, F, NULL, u, NULL);
+    epi__frame_F_to_u_cov(&fr, F, NULL, u, NULL);
     epi__diagnose(u, NULL, dg, &dgn);
     if (epi__focal_at(method, u, fr.f0, dgn.fixating_strict, fg) == EPI_OK) {
         double fm = sqrt(fg[0] * fg[1]);
@@ -413,7 +356,7 @@ epi_status epi__focal_compute(epi__msg *msg, int method, const double F[9], cons
     }
 
     /* pass 2 */
-    epi__recon_F_to_u(&fr, F, VF, u, VF != NULL ? Vu : NULL);
+    epi__frame_F_to_u_cov(&fr, F, VF, u, VF != NULL ? Vu : NULL);
     if (!epi__all_finite(u, 9) || epi__norm9(u) == 0.0)
         return epi__fail(msg, EPI_E_NUMERICAL, "F is zero or not finite in the principal-point frame");
     epi__diagnose(u, VF != NULL ? Vu : NULL, dg, &dgn);

@@ -238,7 +238,7 @@ epi_status epi_motion_from_fmat(const double F[9], const double f[2], const doub
     fr.c1x = pp1[0]; fr.c1y = pp1[1];
     fr.c2x = pp2[0]; fr.c2y = pp2[1];
     fr.f0 = sqrt(f[0] * f[1]); /* E of (4.23) is then O(1) in every entry */
-    epi__recon_F_to_u(&fr, F, NULL, u, NULL);
+    epi__frame_F_to_u_cov(&fr, F, NULL, u, NULL);
     if (!epi__all_finite(u, 9))
         return EPI_E_NUMERICAL;
     EPI_TRY(epi__motion_u(&fr, u, f, x1, x2, n, Rp, tp));

@@ -32,11 +32,8 @@ typedef struct epi__degen {
 #define EPI__DEGEN_Z_DEFAULT 3.0
 #define EPI__DEGEN_TOL_DEFAULT 1e-9
 
-/** Paper-frame F and its covariance from a user F (any scale) and its
- *  covariance (81, or NULL): u = N[A F] with A the linear map of convert.c,
- *  V[u] = J V[F] J^T, J = (I - u u^T) A / |A F|. Vu_out may be NULL. */
-void epi__recon_F_to_u(const epi__frame *fr, const double F[9], const double *VF, double u_out[9],
-                       double *Vu_out);
+/* The paper-frame F and its covariance come from epi__frame_F_to_u_cov
+ * (src/kernels/convert.c, the one place of the conversion). */
 
 /** Focal lengths for method FREE, EQUALISED or FIXED from the user F:
  *  chooses f0 (a first pass at @p f0_guess, then f0 = the focal length

@@ -229,7 +229,7 @@ static epi_status epi__recon_solve(const epi_recon *rec, const double F[9], cons
     fr.c1x = rec->pp1[0]; fr.c1y = rec->pp1[1];
     fr.c2x = rec->pp2[0]; fr.c2y = rec->pp2[1];
     fr.f0 = sqrt(c->f[0] * c->f[1]);
-    epi__recon_F_to_u(&fr, F, NULL, u, NULL);
+    epi__frame_F_to_u_cov(&fr, F, NULL, u, NULL);
     st = epi__motion_u(&fr, u, c->f, x1, x2, n, Rp, tp);
     if (st < 0)
         return epi__fail(&c->msg, st, "motion: the essential matrix has rank < 2 for f = (%g, %g)", c->f[0], c->f[1]);
@@ -246,7 +246,7 @@ static epi_status epi__recon_solve(const epi_recon *rec, const double F[9], cons
     }
     /* step (1) of 4.5.2: recompute E = t x R, i.e. F for these focal lengths */
     epi__fmat_from_pose(c->R, c->t, c->f, rec->pp1, rec->pp2, FE);
-    epi__recon_F_to_u(&fr, FE, NULL, uE, NULL);
+    epi__frame_F_to_u_cov(&fr, FE, NULL, uE, NULL);
     st = epi__triangulate(&d, uE, (int)EPI__RP(rec, EPI_RECON_MAX_ITER), c->tilde, c->err, &c->E);
     if (st < 0)
         return epi__fail(&c->msg, st, "triangulation: a correction is not finite");
