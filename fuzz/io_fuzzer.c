@@ -52,10 +52,16 @@ static void check_corr(const uint8_t *data, size_t len)
                       code == EPI_CORR_E_NO_MEMORY,
                   "epi_corr_parse returned %d", code);
     EPI_FZ_ASSERT(epi_corr_code_message(code) != NULL && epi_corr_code_message(code)[0] != '\0', "message");
-    for (k = 0; k < len; k++)
-        lines += b[k] == '\n';
-    if (len > 0 && b[len - 1] != '\n')
-        lines++;
+    {
+        /* a leading UTF-8 byte-order mark is skipped by the parser and is
+         * not a line of its own (fuzz/corpora/io/regress-bom-only) */
+        size_t start = (len >= 3 && (unsigned char)b[0] == 0xEF && (unsigned char)b[1] == 0xBB &&
+                        (unsigned char)b[2] == 0xBF) ? 3 : 0;
+        for (k = start; k < len; k++)
+            lines += b[k] == '\n';
+        if (len > start && b[len - 1] != '\n')
+            lines++;
+    }
     EPI_FZ_ASSERT(rep.n_lines == lines, "n_lines %zu, the buffer has %zu", rep.n_lines, lines);
     EPI_FZ_ASSERT(rep.n_stored == (rep.n_errors < EPI_CORR_MAX_ERRORS ? rep.n_errors : EPI_CORR_MAX_ERRORS),
                   "n_stored %zu for %zu errors", rep.n_stored, rep.n_errors);
