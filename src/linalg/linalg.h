@@ -52,15 +52,31 @@ static inline double epi__dot9(const double *a, const double *b)
 
 static inline double epi__norm9(const double *a) { return sqrt(epi__dot9(a, a)); }
 
-/** a /= |a|; returns the old norm (0 leaves a unchanged). */
+/** a /= |a|; returns the old norm (0 leaves a unchanged). Entries far
+ *  from 1 (beyond 2^+-400, e.g. F from a focal length of 1e100 px) are
+ *  first scaled by a power of two, which is exact: their squares would
+ *  underflow into subnormals (a norm off by 1e-8, found by the recon
+ *  fuzzer) or overflow; in range nothing changes, bit for bit. */
 static inline double epi__normalize9(double *a)
 {
-    double nrm = epi__norm9(a);
-    int i;
+    double nrm, big = 0.0;
+    int i, e = 0;
+    for (i = 0; i < 9; i++)
+        if (fabs(a[i]) > big)
+            big = fabs(a[i]);
+    if (big > 0.0 && isfinite(big) && (big < 0x1p-400 || big > 0x1p400)) {
+        e = ilogb(big);
+        for (i = 0; i < 9; i++)
+            a[i] = scalbn(a[i], -e);
+    }
+    nrm = epi__norm9(a);
     if (nrm > 0.0)
         for (i = 0; i < 9; i++)
             a[i] /= nrm;
-    return nrm;
+    else if (e != 0)
+        for (i = 0; i < 9; i++)
+            a[i] = scalbn(a[i], e);
+    return e != 0 ? scalbn(nrm, e) : nrm;
 }
 
 static inline void epi__cross3(const double *a, const double *b, double *out)
