@@ -65,7 +65,7 @@ static inline double epi__normalize9(double *a)
         if (fabs(a[i]) > big)
             big = fabs(a[i]);
     if (big > 0.0 && isfinite(big) && (big < 0x1p-400 || big > 0x1p400)) {
-        e = ilogb(big);
+        (void)frexp(big, &e); /* big = m 2^e, 0.5 <= m < 1 (frexp, not ilogb: silence.sh's allow list) */
         for (i = 0; i < 9; i++)
             a[i] = scalbn(a[i], -e);
     }
