@@ -28,6 +28,12 @@ static const epi_cli_optdef epi_cli_optdefs[] = {
     { "max-iter", 1, C_F | C_R },
     { "tol", 1, C_F | C_R },
     { "no-homography-check", 0, C_F },
+    { "robust", 1, C_F | C_R },
+    { "threshold", 1, C_F | C_R },
+    { "confidence", 1, C_F | C_R },
+    { "max-trials", 1, C_F | C_R },
+    { "no-degeneracy-check", 0, C_F | C_R },
+    { "inliers", 1, C_F | C_R },
     { "vgg", 1, C_F | C_R },
     { "views", 1, C_F | C_R },
     { "principal-point", 1, C_R },
@@ -37,8 +43,9 @@ static const epi_cli_optdef epi_cli_optdefs[] = {
     { "baseline", 1, C_R },
     { "focal-sd-warn", 1, C_R },
     { "sigma", 1, C_D },
-    { "seed", 1, C_D },
+    { "seed", 1, C_ALL },
     { "trials", 1, C_D },
+    { "outliers", 1, C_D },
     { "json", 0, C_ALL },
     { "ply", 1, C_R | C_D },
     { "svg", 1, C_ALL },
@@ -106,8 +113,24 @@ static const char epi_cli_help_fundamental[] =
     "  --max-iter N      iteration limit of every loop (default 100)\n"
     "  --tol T           convergence threshold on the update of F (default 1e-10)\n"
     "  --no-homography-check   do not test whether a homography fits as well\n"
+    "\n"
+    "Robust estimation (mismatched correspondences; see docs/robust.md):\n"
+    "  --robust R        none (default), ransac, msac, lmeds, lo-ransac (recommended)\n"
+    "                    finds the inliers; F is then fitted with --method to them\n"
+    "  --threshold PX    inlier threshold on the Sampson distance (default 3; about\n"
+    "                    3 times the noise of the points; LMedS chooses its own)\n"
+    "  --confidence P    stop once an outlier-free sample was drawn with this\n"
+    "                    probability (default 0.999)\n"
+    "  --max-trials K    samples of 7 at most (default 100000)\n"
+    "  --seed S          seed of the sampling (default 0): same seed, same result\n"
+    "  --no-degeneracy-check   skip the dominant-plane test of new best samples\n"
+    "  --inliers FILE    write the inlier mask: one line per correspondence, 1 or 0,\n"
+    "                    in input order (all 1 without --robust)\n"
+    "\n"
+    "Output:\n"
     "  --json            print the results as JSON instead of text\n"
     "  --svg FILE        write an epipolar-line plot of both images side by side\n"
+    "                    (outliers: hollow dark-red circles)\n"
     "  --image1 IMG, --image2 IMG   draw the plot over these images (PNG/JPEG)\n"
     "  --image-size WxH[,WxH]       image frames of the plot (default: the images'\n"
     "                    own size, or the points' extent)\n"
@@ -117,6 +140,7 @@ static const char epi_cli_help_fundamental[] =
     "Examples:\n"
     "  epipolar fundamental points.txt\n"
     "  epipolar fundamental --method lm7 --init ml-optimal --max-iter 500 points.txt\n"
+    "  epipolar fundamental --robust lo-ransac --threshold 1 --inliers mask.txt matches.txt\n"
     "  epipolar fundamental --vgg merton_college_1 --views 0,1 --svg f.svg --json\n";
 
 static const char epi_cli_help_reconstruct[] =
@@ -140,6 +164,14 @@ static const char epi_cli_help_reconstruct[] =
     "  --focal-sd-warn R warn when a focal length's relative sd exceeds R (default 0.1)\n"
     "  --method M        method of the F step (default gold-standard); see fundamental\n"
     "  --max-iter N, --tol T   iteration limit and tolerance\n"
+    "  --robust R, --threshold PX, --confidence P, --max-trials K, --seed S,\n"
+    "  --no-degeneracy-check   robust estimation as for fundamental: the inliers are\n"
+    "                    found first (with --method, --max-iter, --tol; default EFNS)\n"
+    "                    and only they are reconstructed. The JSON arrays points,\n"
+    "                    point_errors and in_front keep one entry per input\n"
+    "                    correspondence (null for an outlier) next to inlier_mask;\n"
+    "                    the PLY holds the inliers with their input_index\n"
+    "  --inliers FILE    write the inlier mask (see fundamental)\n"
     "  --json            print the results as JSON instead of text\n"
     "  --ply FILE        write the 3-D points and both camera centres (ASCII PLY)\n"
     "  --svg FILE        write the epipolar-line plot (see fundamental)\n"
@@ -150,6 +182,7 @@ static const char epi_cli_help_reconstruct[] =
     "Examples:\n"
     "  epipolar reconstruct --image-size 640x480 points.txt\n"
     "  epipolar reconstruct --principal-point 320,240 --focal 800 --baseline 0.12 points.txt\n"
+    "  epipolar reconstruct --image-size 1024x768 --robust lo-ransac --ply cloud.ply matches.txt\n"
     "  epipolar reconstruct --vgg merton_college_1 --views 0,1 --image-size 1024x768 \\\n"
     "      --svg merton.svg --ply merton.ply\n";
 
@@ -169,8 +202,14 @@ static const char epi_cli_help_demo[] =
     "\n"
     "Options:\n"
     "  --sigma PX        noise standard deviation (default 1)\n"
-    "  --seed N          seed of the noise (default 2008)\n"
+    "  --seed N          seed of the noise (default 2008; with --outliers also of the\n"
+    "                    mismatches and of the sampling)\n"
     "  --trials N        trials for the RMS column (default 300; 0 = skip)\n"
+    "  --outliers P      make this fraction (0 to 0.6, default 0) of the\n"
+    "                    correspondences mismatches (the second point uniform in\n"
+    "                    image 2): every method then runs inside LO-RANSAC with\n"
+    "                    threshold 3 sigma, and the table counts the intact\n"
+    "                    correspondences and the mismatches among its inliers\n"
     "  --json            print the results as JSON instead of text\n"
     "  --svg FILE, --ply FILE   other names for the files; --svg-lines N\n"
     "  --quiet           print nothing but errors (and the JSON with --json)\n"
@@ -178,6 +217,7 @@ static const char epi_cli_help_demo[] =
     "Examples:\n"
     "  epipolar demo\n"
     "  epipolar demo --sigma 2 --trials 1000\n"
+    "  epipolar demo --outliers 0.3 --trials 50\n"
     "  epipolar fundamental epipolar-demo.txt   # the same data, one method\n";
 
 /* ---------------------------------------------------------------- value parsers */
@@ -239,8 +279,23 @@ static int epi_cli_bad_value(const char *opt, const char *val, const char *want)
     return EPI_EXIT_USAGE;
 }
 
-/* Apply one option. @return 0 or an exit code. */
-static int epi_cli_set(epi_cli_opts *o, const char *name, const char *val)
+/* A parameter of robust estimation: a number, then the library's own range
+ * check (epi_fmat_param_bounds), so that the message gives its bounds. */
+static int epi_cli_set_robust(const char *name, const char *val, epi_fmat_param p, double *out)
+{
+    char opt[80];
+    double v;
+    if (epi_cli_parse_double(val, &v) < 0)
+        return epi_cli_bad_value(name, val, "expected a number");
+    snprintf(opt, sizeof opt, "--%s", name);
+    if (epi_cli_check_fmat_param(opt, p, v) != 0)
+        return EPI_EXIT_USAGE;
+    *out = v;
+    return 0;
+}
+
+/* Apply one option of command cmd. @return 0 or an exit code. */
+static int epi_cli_set(epi_cli_opts *o, int cmd, const char *name, const char *val)
 {
     double v[4];
     long l;
@@ -267,6 +322,22 @@ static int epi_cli_set(epi_cli_opts *o, const char *name, const char *val)
             return epi_cli_bad_value(name, val, "expected a positive number");
     } else if (strcmp(name, "no-homography-check") == 0) {
         o->homography_check = 0;
+    } else if (strcmp(name, "robust") == 0) {
+        if ((o->robust = epi_cli_robust_parse(val)) < 0)
+            return epi_cli_bad_value(name, val, "expected none, ransac, msac, lmeds or lo-ransac");
+    } else if (strcmp(name, "threshold") == 0) {
+        return epi_cli_set_robust(name, val, EPI_FMAT_ROBUST_THRESHOLD, &o->threshold);
+    } else if (strcmp(name, "confidence") == 0) {
+        return epi_cli_set_robust(name, val, EPI_FMAT_ROBUST_CONFIDENCE, &o->confidence);
+    } else if (strcmp(name, "max-trials") == 0) {
+        return epi_cli_set_robust(name, val, EPI_FMAT_ROBUST_MAX_TRIALS, &o->max_trials);
+    } else if (strcmp(name, "no-degeneracy-check") == 0) {
+        o->degeneracy_check = 0;
+    } else if (strcmp(name, "inliers") == 0) {
+        o->inliers = val;
+    } else if (strcmp(name, "seed") == 0 && cmd != C_D) {
+        /* the seed of robust sampling; demo's --seed (below) is that of its noise */
+        return epi_cli_set_robust(name, val, EPI_FMAT_SEED, &o->fmat_seed);
     } else if (strcmp(name, "vgg") == 0) {
         o->vgg_dir = val;
     } else if (strcmp(name, "views") == 0) {
@@ -323,6 +394,10 @@ static int epi_cli_set(epi_cli_opts *o, const char *name, const char *val)
         if (epi_cli_parse_int(val, 0, 100000L, &l) < 0)
             return epi_cli_bad_value(name, val, "expected an integer in 0..100000");
         o->trials = (int)l;
+    } else if (strcmp(name, "outliers") == 0) {
+        /* beyond 60% every trial needs tens of thousands of samples: minutes for the table */
+        if (epi_cli_parse_double(val, &o->outliers) < 0 || o->outliers < 0 || o->outliers > 0.6)
+            return epi_cli_bad_value(name, val, "expected a fraction in [0, 0.6]");
     } else if (strcmp(name, "json") == 0) {
         o->json = 1;
     } else if (strcmp(name, "ply") == 0) {
@@ -349,6 +424,8 @@ static void epi_cli_defaults(epi_cli_opts *o)
     o->method = o->init = o->solver = o->focal_method = -1;
     o->f0 = o->max_iter = o->tol = o->focal_sd_warn = -1.0;
     o->homography_check = -1;
+    o->robust = o->degeneracy_check = -1;
+    o->threshold = o->confidence = o->max_trials = o->fmat_seed = -1.0;
     o->sigma = 1.0;
     o->seed = 2008;
     o->trials = 300;
@@ -449,7 +526,7 @@ int main(int argc, char **argv)
                 epi_cli_error("option '--%s' takes no value", name);
                 return EPI_EXIT_USAGE;
             }
-            rc = epi_cli_set(&o, name, val);
+            rc = epi_cli_set(&o, cmd, name, val);
             if (rc != 0)
                 return rc;
         } else if (!only_positional && a[0] == '-' && a[1] != '\0') {
@@ -465,6 +542,21 @@ int main(int argc, char **argv)
                 return EPI_EXIT_USAGE;
             }
             o.file = a;
+        }
+    }
+    /* the parameters of robust estimation mean nothing without it: say so
+     * rather than ignore them */
+    if (cmd != C_D && o.robust <= 0) {
+        const char *lonely = o.threshold >= 0       ? "--threshold"
+                             : o.confidence >= 0    ? "--confidence"
+                             : o.max_trials >= 0    ? "--max-trials"
+                             : o.fmat_seed >= 0     ? "--seed"
+                             : o.degeneracy_check == 0 ? "--no-degeneracy-check"
+                                                       : NULL;
+        if (lonely != NULL) {
+            epi_cli_error("%s applies to robust estimation only: add --robust ransac, msac, lmeds or lo-ransac",
+                          lonely);
+            return EPI_EXIT_USAGE;
         }
     }
     if (cmd == C_F)

@@ -18,12 +18,14 @@
  *   LO-RANSAC  MSAC, and promising new best samples are refined by the fit
  *              function on their inliers (Chum, Matas & Kittler 2003).
  *
- * Search. The points are visited in a random order; a hypothesis is
- * dropped by Wald's sequential test (Matas & Chum 2005) after a few dozen
- * points when it is clearly wrong, and its scoring stops as soon as it can
- * no longer beat the best. A sample that beats every earlier sample is a
- * candidate: it is checked for a dominant plane, refined (LO-RANSAC) and
- * kept if it then beats the best refined one. The search stops when k =
+ * Search. The points are visited in a random order; a hypothesis whose
+ * own sample violates the oriented epipolar constraint is dropped unscored,
+ * the others by Wald's sequential test (Matas & Chum 2005) after a few
+ * dozen points when they are clearly wrong, and scoring stops as soon as a
+ * hypothesis can no longer beat the best. A sample that beats every earlier
+ * sample is a candidate: it is checked for a dominant plane, refined
+ * (LO-RANSAC, from the 31st sample on) and kept if it then beats the best
+ * refined one. The search stops when k =
  * log(1 - confidence) / log(1 - w^7) samples have been drawn for the best's
  * inlier fraction w (w reduced for the sequential test's misses).
  *
@@ -40,7 +42,8 @@
  * flagged on the final inliers by the homography test of homography.c (the
  * caller's EPI_W_HOMOGRAPHY).
  *
- * Final refit (epi__rs_refit): plain refits until the set within t is
+ * Final refit (epi__rs_refit): for hard problems widening and an inner
+ * resampling against bent basins, plain refits until the set within t is
  * stable, then deletion tests against mismatches that the fit absorbs
  * (deleted residuals, group deletion, bounded influence), then the final
  * fit, which is exactly the configured method on the inliers.
@@ -58,6 +61,9 @@
 #define EPI__PP_MAX_TRIALS 1000  /* plane-and-parallax samples per degenerate hypothesis */
 #define EPI__EASY_TRIALS 30.0    /* see epi__rs_hard */
 #define EPI__DELETION_MIN 20     /* fewest inliers for the deletion tests of epi__rs_refit */
+#define EPI__INNER_SAMPLES 20    /* subsets of the inner resampling (epi__rs_inner) */
+#define EPI__INNER_SIZE 14       /* points per subset: twice the minimal sample */
+#define EPI__INNER_MAX 150       /* more inliers than this: no inner resampling */
 
 /* ---------------------------------------------------------------- generator */
 
@@ -141,6 +147,53 @@ static inline double epi__rs_d2(const double G[9], const double *q)
     if (den > 0.0)
         return e * e / den;
     return e == 0.0 ? 0.0 : HUGE_VAL;
+}
+
+/* Oriented epipolar constraint (Chum, Werner & Matas 2004): a scene point
+ * in front of both cameras gives e' x x' = c G x with c > 0, the same sign
+ * for every such point (homogeneous points with last coordinate 1, e' the
+ * left epipole, G^T e' = 0; the signs of G and e' are free, their product
+ * is not). A sample whose seven points get both signs from their own G
+ * would have a point behind a camera: it holds a mismatch or G is wrong,
+ * and is dropped before it is scored (at 70% mismatches most samples
+ * are). Only samples are tested: with the right F, a mismatch near its
+ * epipolar line is on the inliers' side of e' whenever e' lies outside the
+ * image (e' x x' and G x then differ only near e'), so the inlier test
+ * stays the distance alone. The side of a point whose two lines are not
+ * clearly parallel (beyond 60 degrees: only near an epipole, where it is
+ * ill-conditioned) does not count. */
+
+/* +1, -1: the side of point q for G with left epipole e; 0: not clear */
+static int epi__rs_side(const double G[9], const double e[3], const double *q)
+{
+    const double l0 = G[0] * q[0] + G[1] * q[1] + G[2];
+    const double l1 = G[3] * q[0] + G[4] * q[1] + G[5];
+    const double l2 = G[6] * q[0] + G[7] * q[1] + G[8];
+    const double a0 = e[1] - e[2] * q[3];
+    const double a1 = e[2] * q[2] - e[0];
+    const double a2 = e[0] * q[3] - e[1] * q[2];
+    const double v = a0 * l0 + a1 * l1 + a2 * l2;
+    if (4.0 * v * v <= (a0 * a0 + a1 * a1 + a2 * a2) * (l0 * l0 + l1 * l1 + l2 * l2))
+        return 0;
+    return v > 0.0 ? 1 : -1;
+}
+
+static int epi__rs_epipole2(const double G[9], double e[3]);
+
+/* 0 if the points idx[0..k) (on their epipolar lines of G) are clearly on
+ * both sides, else 1 (also for G without an epipole: rank < 2) */
+static int epi__rs_oriented(const epi__rs *s, const double G[9], const size_t *idx, int k)
+{
+    double e[3];
+    int j, front = 0, back = 0;
+    if (epi__rs_epipole2(G, e) < 0)
+        return 1;
+    for (j = 0; j < k; j++) {
+        int side = epi__rs_side(G, e, s->q + 4 * idx[j]);
+        front += side > 0;
+        back += side < 0;
+    }
+    return !(front > 0 && back > 0);
 }
 
 /* k-th smallest of v[0..n) (v is reordered): Hoare's selection */
@@ -515,6 +568,11 @@ static void epi__rs_plane_parallax(epi__rs *s, const double H[9], epi__rs_model 
         epi__mat3_mul(S, H, Gp);
         if (!(epi__normalize9(Gp) > 0.0) || !epi__all_finite(Gp, 9))
             continue;
+        {
+            const size_t pair[2] = { a, b };
+            if (!epi__rs_oriented(s, Gp, pair, 2))
+                continue;
+        }
         pass = s->o->kind == EPI_FMAT_ROBUST_LMEDS ? -1 : epi__rs_sprt(s, Gp, c->score, &sc);
         if (pass == 0)
             continue; /* dropped by the sequential test */
@@ -565,6 +623,81 @@ static epi_status epi__rs_widen(epi__rs *s, double t2, double G[9])
     return EPI_OK;
 }
 
+/* Inner resampling (the inner RANSAC of Chum, Matas & Kittler 2003, once,
+ * before the final refit of a hard problem). A few mismatches of high
+ * leverage can bend the best hypothesis so far that it keeps them (fitted
+ * to a pixel) and pushes the inliers of the opposite region just beyond
+ * t: every refit on its own set then stays in that basin (bench/robust: most
+ * failures at N = 100 with 50% mismatches). Least squares on random
+ * subsets of EPI__INNER_SIZE of its inliers: with a fraction p of
+ * mismatches among them, (1 - p)^14 of the subsets are clean (about 40% at
+ * p = 6%). A subset whose F gives a new inlier set is refitted on that set
+ * (a trial fit) and wins if it scores better than G; the refit goes on
+ * from the winner. Only for at most EPI__INNER_MAX inliers: a mismatch
+ * bends F by its leverage, about 7 / m, and with many inliers the subsets'
+ * fits cost more than they find (bench/robust at N = 1000: no such
+ * failure, 25% more time). */
+static epi_status epi__rs_inner(epi__rs *s, double t2, double G[9])
+{
+    size_t m, i, k, *pool = s->off;
+    double best = epi__rs_score(s, G, HUGE_VAL);
+    int r;
+    m = 0;
+    for (i = 0; i < s->n; i++)
+        if (epi__rs_d2(G, s->q + 4 * i) <= t2)
+            pool[m++] = i;
+    if (m < 2 * EPI__INNER_SIZE || m > EPI__INNER_MAX)
+        return EPI_OK;
+    epi__rs_inliers(s, G, t2, s->m3); /* the incumbent's set */
+    for (r = 0; r < EPI__INNER_SAMPLES; r++) {
+        epi__data d;
+        double u[9], Gk[9], F0[9], F1[9], sc;
+        size_t mk;
+        epi_status st;
+        memset(s->m1, 0, s->n);
+        for (k = 0; k < EPI__INNER_SIZE;) { /* distinct points of the pool */
+            size_t j = pool[epi__rng_below(s->rng, m)];
+            if (!s->m1[j]) {
+                s->m1[j] = 1;
+                k++;
+            }
+        }
+        d.n = epi__rs_compact(s, s->m1);
+        d.x1 = s->xs1;
+        d.x2 = s->xs2;
+        d.fr = *s->fr;
+        d.tilde = NULL;
+        st = epi__fmat_ls_checked(s->msg, &d, u, NULL); /* u in the frame of all points: G = u^T */
+        if (st == EPI_E_NO_MEMORY)
+            return st;
+        if (st < 0) {
+            epi__msg_clear(s->msg);
+            continue;
+        }
+        epi__mat3_transpose(u, Gk);
+        mk = epi__rs_inliers(s, Gk, t2, s->m2);
+        if (mk < 8 || memcmp(s->m2, s->m3, s->n) == 0)
+            continue; /* too few, or the incumbent's set again */
+        epi__rs_compact(s, s->m2);
+        epi__rs_F_from_G(s, Gk, F0);
+        st = s->fit(s->ctx, F0, s->xs1, s->xs2, mk, F1);
+        if (st == EPI_E_NO_MEMORY)
+            return st;
+        if (st < 0) {
+            epi__msg_clear(s->msg);
+            continue;
+        }
+        epi__rs_G_from_F(s, F1, Gk);
+        sc = epi__rs_score(s, Gk, best);
+        if (sc < best) {
+            best = sc;
+            memcpy(G, Gk, sizeof Gk);
+            epi__rs_inliers(s, G, t2, s->m3);
+        }
+    }
+    return EPI_OK;
+}
+
 /* The caller's method on the inliers of the best hypothesis, started from
  * it, while that lowers the score and changes the inlier set. Failures of
  * the fit (a degenerate subset) end it; only running out of memory is
@@ -603,11 +736,34 @@ static epi_status epi__rs_local_opt(epi__rs *s, epi__rs_model *c)
 /* Local optimisation costs a few fits: not for weak candidates, with
  * little more support than a wrong hypothesis gets by chance (the
  * sequential test's delta) or less than half the best's: the next samples
- * will beat them anyway */
+ * will beat them anyway; and not within the first EPI__EASY_TRIALS
+ * samples: an easy problem ends before that, and the final refit does the
+ * same work once (epi__rs_refine_best catches up on the best when the
+ * search goes on). */
 static int epi__rs_lo_worth(const epi__rs *s, const epi__rs_model *c)
 {
     return s->o->kind == EPI_FMAT_ROBUST_LO_RANSAC && (double)c->count >= 5.0 * s->sprt_delta * (double)s->n &&
-           (!s->have || (double)c->count >= 0.5 * (double)s->count);
+           (!s->have || (double)c->count >= 0.5 * (double)s->count) && (double)s->trials > EPI__EASY_TRIALS;
+}
+
+/* The best hypothesis of the first EPI__EASY_TRIALS samples, which were
+ * not refined: refined now that the search goes on (the stopping rule
+ * wants its inlier count), and kept if that lowers its score. */
+static epi_status epi__rs_refine_best(epi__rs *s)
+{
+    epi__rs_model c;
+    memcpy(c.G, s->G, sizeof c.G);
+    c.score = s->score;
+    c.count = s->count;
+    if (!epi__rs_lo_worth(s, &c))
+        return EPI_OK;
+    EPI_TRY(epi__rs_local_opt(s, &c));
+    if (c.score < s->score) {
+        memcpy(s->G, c.G, sizeof c.G);
+        s->score = c.score;
+        s->count = c.count;
+    }
+    return EPI_OK;
 }
 
 /* A sample whose hypothesis beats every earlier sample: guard it, refine
@@ -659,6 +815,19 @@ static epi_status epi__rs_candidate(epi__rs *s, const double G[9], double score,
 
 /* ---------------------------------------------------------------- search */
 
+/* The inlier fraction w of the stopping rule. A right sample passes the
+ * sequential test with probability 1 - 1 / A. LMedS counts its inliers for
+ * the stop within the threshold t: its own 2.5 s grows with a wrong
+ * hypothesis' median and would stop the search at once. */
+static double epi__rs_stop_fraction(const epi__rs *s)
+{
+    double w = (double)(s->o->kind == EPI_FMAT_ROBUST_LMEDS ? epi__rs_inliers(s, s->G, s->t2, NULL) : s->count) /
+               (double)s->n;
+    if (s->o->kind != EPI_FMAT_ROBUST_LMEDS)
+        w *= pow(1.0 - 1.0 / EPI__SPRT_A, 1.0 / 7.0);
+    return w;
+}
+
 static epi_status epi__rs_search(epi__rs *s)
 {
     const epi__robust_opts *o = s->o;
@@ -687,29 +856,26 @@ static epi_status epi__rs_search(epi__rs *s)
             q2[2 * k + 1] = s->q[4 * smp[k] + 3];
         }
         s->trials++;
+        if (s->trials == (long)EPI__EASY_TRIALS + 1 && s->have && o->kind == EPI_FMAT_ROBUST_LO_RANSAC) {
+            EPI_TRY(epi__rs_refine_best(s));
+            if (o->adaptive)
+                needed = epi__trials_needed(o->confidence, epi__rs_stop_fraction(s), 7);
+        }
         m = epi__seven_point_solve(q1, q2, G);
         for (j = 0; j < m; j++) {
             double sc;
-            int pass = o->kind == EPI_FMAT_ROBUST_LMEDS ? -1 : epi__rs_sprt(s, G + 9 * j, s->raw, &sc);
+            int pass;
+            if (!epi__rs_oriented(s, G + 9 * j, smp, 7))
+                continue;
+            pass = o->kind == EPI_FMAT_ROBUST_LMEDS ? -1 : epi__rs_sprt(s, G + 9 * j, s->raw, &sc);
             if (pass == 0)
                 continue;
             if (pass < 0)
                 sc = epi__rs_score(s, G + 9 * j, s->raw);
             if (sc < s->raw) {
                 EPI_TRY(epi__rs_candidate(s, G + 9 * j, sc, smp));
-                if (o->adaptive && s->have) {
-                    /* a right sample passes the sequential test with
-                     * probability 1 - 1 / A. LMedS counts its inliers for
-                     * the stop within the threshold t: its own 2.5 s grows
-                     * with a wrong hypothesis' median and would stop the
-                     * search at once */
-                    double w = (double)(o->kind == EPI_FMAT_ROBUST_LMEDS ? epi__rs_inliers(s, s->G, s->t2, NULL)
-                                                                         : s->count) /
-                               (double)s->n;
-                    if (o->kind != EPI_FMAT_ROBUST_LMEDS)
-                        w *= pow(1.0 - 1.0 / EPI__SPRT_A, 1.0 / 7.0);
-                    needed = epi__trials_needed(o->confidence, w, 7);
-                }
+                if (o->adaptive && s->have)
+                    needed = epi__trials_needed(o->confidence, epi__rs_stop_fraction(s), 7);
             }
         }
     }
@@ -820,8 +986,10 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
     size_t m, i;
     int r, final_next = 0, have_fit = 0;
     memcpy(G, s->G, sizeof G);
-    if (epi__rs_hard(s, s->count))
+    if (epi__rs_hard(s, s->count)) {
         EPI_TRY(epi__rs_widen(s, t2, G));
+        EPI_TRY(epi__rs_inner(s, t2, G));
+    }
     m = epi__rs_inliers(s, G, t2, fit);
     /* 1. plain refits (trial fits, started from G) until the set within t is stable */
     for (r = 0; r < EPI__REFIT_MAX; r++) {

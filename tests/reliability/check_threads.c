@@ -14,7 +14,7 @@
 
 #define NPROB 200
 #define NTHREADS 8
-#define NRES 24 /* F (9), status, 14 info values or recon results */
+#define NRES 25 /* F (9), status, 14 info values or recon results, the inlier mask's fingerprint */
 
 typedef struct problem {
     size_t n;
@@ -93,6 +93,17 @@ static void solve(const problem *p, double *out)
         if (out[9] >= 0)
             for (k = 0; k < 14 && 10 + k < NRES; k++)
                 epi_fmat_get_info(e, (epi_fmat_info)(EPI_FMAT_INFO_RESIDUAL + k), out + 10 + k);
+        if (out[9] >= 0 && p->robust) {
+            /* the mask as sum (i + 1)^2 over the inliers: exact in a double
+             * for n <= 512, and two masks that differ almost never agree */
+            unsigned char mask[512];
+            size_t i;
+            if (epi_fmat_inliers(e, mask, p->n) != EPI_OK)
+                out[24] = -1.0;
+            else
+                for (i = 0; i < p->n; i++)
+                    out[24] += mask[i] ? (double)((i + 1) * (i + 1)) : 0.0;
+        }
         epi_fmat_free(e);
     }
 }

@@ -35,6 +35,14 @@ typedef struct epi_cli_opts {
     double max_iter;      /* < 0: default */
     double tol;           /* < 0: default */
     int homography_check; /* -1 default, 0 off */
+    /* robust estimation (docs/robust.md); each < 0: not given, the library's default */
+    int robust;           /* enum epi_fmat_robust */
+    double threshold;     /* px, Sampson distance */
+    double confidence;
+    double max_trials;
+    double fmat_seed;     /* --seed of fundamental and reconstruct (demo: seed) */
+    int degeneracy_check; /* -1 default, 0 off */
+    const char *inliers;  /* --inliers FILE: the mask, one "1"/"0" line per correspondence */
     /* reconstruction */
     int n_pp;             /* 0, 1 (both images) or 2 principal points given */
     double pp[4];         /* cx1, cy1, cx2, cy2 */
@@ -49,6 +57,7 @@ typedef struct epi_cli_opts {
     double sigma;
     unsigned long seed;
     int trials;
+    double outliers;      /* fraction of the correspondences made mismatches */
     /* outputs */
     int json;
     const char *ply;
@@ -84,6 +93,9 @@ const char *epi_cli_init_name(int init);
 int epi_cli_init_parse(const char *s);
 const char *epi_cli_solver_name(int solver);
 int epi_cli_solver_parse(const char *s);
+const char *epi_cli_robust_name(int r);          /* "lo-ransac", ... */
+const char *epi_cli_robust_title(int r);         /* "LO-RANSAC", ... */
+int epi_cli_robust_parse(const char *s);
 const char *epi_cli_focal_name(int fm);
 int epi_cli_focal_parse(const char *s);
 const char *epi_cli_status_name(epi_status s);   /* "EPI_OK", ... */
@@ -113,6 +125,8 @@ void epi_json_null(epi_json *j, const char *key);
 void epi_json_mat(epi_json *j, const char *key, const double *m, int rows, int cols);
 void epi_json_vec(epi_json *j, const char *key, const double *v, size_t n);
 void epi_json_status(epi_json *j, const char *key, epi_status s, const char *detail);
+/** An array of 0/1 (mask[i] != 0), many to a line. */
+void epi_json_mask(epi_json *j, const char *key, const unsigned char *mask, size_t n);
 
 /* ---------------------------------------------------------------- geometry helpers */
 
@@ -143,6 +157,7 @@ typedef struct epi_svg_data {
     double size1[2], size2[2];
     const char *image1, *image2; /* NULL: draw the frames only */
     int max_lines;          /* lines drawn per image; 0 = all */
+    const unsigned char *inlier; /* n flags, or NULL (all inliers): outliers are drawn hollow, without lines */
     const char *title;
     const char *subtitle;
 } epi_svg_data;
@@ -152,10 +167,12 @@ typedef struct epi_svg_data {
 int epi_cli_write_svg(const char *path, const epi_svg_data *d);
 
 /** Write the 3-D points and the two camera centres as ASCII PLY.
- *  front (optional, n) marks points in front of both cameras.
+ *  front (optional, n) marks points in front of both cameras; index
+ *  (optional, n) adds a vertex property input_index: the 0-based input
+ *  correspondence of each point (-1 for the camera centres).
  *  @return 0 or -1 (message printed). */
-int epi_cli_write_ply(const char *path, const double *X, size_t n, const int *front, const double R[9],
-                      const double t[3], const char *comment);
+int epi_cli_write_ply(const char *path, const double *X, size_t n, const int *front, const size_t *index,
+                      const double R[9], const double t[3], const char *comment);
 
 /* ---------------------------------------------------------------- demo scene */
 
@@ -174,6 +191,7 @@ typedef struct epi_demo_rng {
 } epi_demo_rng;
 void epi_demo_rng_seed(epi_demo_rng *r, unsigned long seed);
 double epi_demo_gauss(epi_demo_rng *r);
+double epi_demo_uniform(epi_demo_rng *r); /* in (0, 1) */
 
 /* ---------------------------------------------------------------- commands */
 
@@ -182,9 +200,10 @@ int epi_cli_reconstruct(const epi_cli_opts *o);
 int epi_cli_demo(const epi_cli_opts *o);
 
 /** Write the --svg plot for an input and its F (frames from --image-size,
- *  the images' own size, or the points' extent). @return 0 or EPI_EXIT_OUTPUT. */
-int epi_cli_svg_for(const epi_cli_opts *o, const epi_cli_input *in, const double F[9], const char *title,
-                    const char *subtitle);
+ *  the images' own size, or the points' extent); inlier (NULL: all) marks
+ *  the outliers of robust estimation. @return 0 or EPI_EXIT_OUTPUT. */
+int epi_cli_svg_for(const epi_cli_opts *o, const epi_cli_input *in, const double F[9], const unsigned char *inlier,
+                    const char *title, const char *subtitle);
 /** Print a 3x3 matrix, one row per line, each line starting with indent. */
 void epi_cli_print_mat(FILE *f, const char *indent, const double *m);
 
@@ -212,8 +231,39 @@ void epi_cli_recon_result_free(epi_cli_recon_result *r);
 /** The human-readable result block (focal lengths, R, t, errors). */
 void epi_cli_recon_print(FILE *f, const epi_cli_recon_result *r);
 
-/** Apply the fundamental-matrix options to a handle. @return 0 or exit code. */
+/** Apply the fundamental-matrix options (robust ones included) to a handle.
+ *  @return 0 or exit code. */
 int epi_cli_apply_fmat_opts(epi_fmat *e, const epi_cli_opts *o);
+/** Check a value against the library's range for parameter p; on failure
+ *  print "OPT VALUE: why (allowed: lo to hi)". @return 0 or EPI_EXIT_USAGE. */
+int epi_cli_check_fmat_param(const char *opt, epi_fmat_param p, double v);
+
+/* Robust estimation as the tools report it: the parameters of the handle,
+ * and after a successful estimate its results and inlier mask. */
+typedef struct epi_cli_robust {
+    int method;           /* enum epi_fmat_robust; NONE: the rest is unused */
+    double threshold_param, confidence, max_trials, seed, degeneracy_check;
+    int have_result;
+    size_t n;
+    double inliers, trials, score, threshold, degenerate_samples;
+    unsigned char *mask;  /* n flags (owned) */
+} epi_cli_robust;
+
+/** Read the robust parameters of e (call before or after the estimate). */
+void epi_cli_robust_params(const epi_fmat *e, epi_cli_robust *rb);
+/** After a successful estimate of n correspondences: the results and the
+ *  mask. @return 0 or EPI_EXIT_FAILED (message printed). */
+int epi_cli_robust_results(const epi_fmat *e, size_t n, epi_cli_robust *rb);
+void epi_cli_robust_free(epi_cli_robust *rb);
+/** "robust": {...} and "inlier_mask": [...] (nothing when robust is off). */
+void epi_cli_robust_json(epi_json *j, const epi_cli_robust *rb);
+/** The text lines "Robust ..." (nothing when robust is off). */
+void epi_cli_robust_print(FILE *f, const epi_cli_robust *rb, const char *uses);
+/** After a failure with status st: what to do about it with robust estimation on. */
+void epi_cli_robust_advice(FILE *f, const epi_cli_robust *rb, epi_status st);
+/** Write the --inliers file: "1" or "0" per line (mask NULL: all "1").
+ *  @return 0 or EPI_EXIT_OUTPUT (message printed). */
+int epi_cli_write_mask(const char *path, const unsigned char *mask, size_t n);
 
 /** Print "epipolar: " + message to stderr. */
 void epi_cli_error(const char *fmt, ...)

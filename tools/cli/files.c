@@ -198,10 +198,12 @@ static int epi_cli_cmp_double(const void *a, const void *b)
 
 int epi_cli_write_svg(const char *path, const epi_svg_data *d)
 {
-    const double gap = 24, top = 78, bottom = 40, margin = 12;
+    /* one more legend line for the outliers of robust estimation */
+    const double gap = 24, top = 78, bottom = d->inlier != NULL ? 58 : 40, margin = 12;
     double W = margin + d->size1[0] + gap + d->size2[0] + margin;
     double H = top + (d->size1[1] > d->size2[1] ? d->size1[1] : d->size2[1]) + bottom;
     double *err = NULL, *sorted = NULL, scale, median = 0;
+    size_t n_in = 0, n_out;
     /* marks grow with the image so that they stay visible when it is shown whole */
     double big = d->size1[0] > d->size2[0] ? d->size1[0] : d->size2[0], u = big > 600 ? big / 600 : 1.0;
     size_t i, step;
@@ -217,11 +219,20 @@ int epi_cli_write_svg(const char *path, const epi_svg_data *d)
         epi_cli_error("%s: cannot compute the residuals for the plot", path);
         return -1;
     }
-    for (i = 0; i < d->n; i++)
-        err[i] = sqrt(err[i] > 0 ? err[i] : 0); /* Sampson distance, px */
-    memcpy(sorted, err, d->n * sizeof(double));
-    qsort(sorted, d->n, sizeof(double), epi_cli_cmp_double);
-    median = sorted[d->n / 2];
+    /* Sampson distance, px; the colour scale from the inliers alone (the
+     * outliers' distances say nothing about the noise) */
+    for (i = 0; i < d->n; i++) {
+        err[i] = sqrt(err[i] > 0 ? err[i] : 0);
+        if (d->inlier == NULL || d->inlier[i])
+            sorted[n_in++] = err[i];
+    }
+    n_out = d->n - n_in;
+    if (n_in == 0) { /* no inlier: scale by all points */
+        memcpy(sorted, err, d->n * sizeof(double));
+        n_in = d->n;
+    }
+    qsort(sorted, n_in, sizeof(double), epi_cli_cmp_double);
+    median = sorted[n_in / 2];
     free(sorted);
     /* red at 3 robust standard deviations (median |z| = 0.6745 sigma), at least 0.5 px */
     scale = 3.0 * median / 0.6745;
@@ -275,6 +286,8 @@ int epi_cli_write_svg(const char *path, const epi_svg_data *d)
             const double *F = d->F, *p = panel == 0 ? d->x2 + 2 * i : d->x1 + 2 * i;
             double l[3], seg[4] = { 0.0, 0.0, 0.0, 0.0 };
             char col[16];
+            if (d->inlier != NULL && !d->inlier[i])
+                continue; /* an outlier's line would only clutter the plot */
             if (panel == 0) { /* line in image 1: F^T x2 */
                 l[0] = F[0] * p[0] + F[3] * p[1] + F[6];
                 l[1] = F[1] * p[0] + F[4] * p[1] + F[7];
@@ -294,6 +307,14 @@ int epi_cli_write_svg(const char *path, const epi_svg_data *d)
         for (i = 0; i < d->n; i++) {
             const double *p = panel == 0 ? d->x1 + 2 * i : d->x2 + 2 * i;
             char col[16];
+            if (d->inlier != NULL && !d->inlier[i]) {
+                /* hollow and dark red: visible over any image, and told apart from a red inlier */
+                fprintf(f,
+                        "<circle class=\"outlier\" cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"none\" stroke=\"#a00000\" "
+                        "stroke-width=\"%.2f\"><title>#%zu: %.3g px, outlier</title></circle>\n",
+                        p[0], p[1], 3.2 * u, 1.4 * u, i + 1, err[i]);
+                continue;
+            }
             epi_cli_colour(err[i] / scale, col, sizeof col);
             fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"%s\"><title>#%zu: %.3g px</title></circle>\n",
                     p[0], p[1], ((i % step) == 0 ? 3.2 : 2.2) * u, col, i + 1, err[i]);
@@ -318,9 +339,14 @@ int epi_cli_write_svg(const char *path, const epi_svg_data *d)
             fprintf(f, "<rect x=\"%.0f\" y=\"%.0f\" width=\"14\" height=\"12\" fill=\"%s\"/>\n", x + 118 + 14 * k,
                     y - 10, col);
         }
-        fprintf(f, "<text x=\"%.0f\" y=\"%.0f\">0 to %.2f px and more (median %.3f px). Lines: the epipolar line of "
+        fprintf(f, "<text x=\"%.0f\" y=\"%.0f\">0 to %.2f px and more (median %.3f px%s). Lines: the epipolar line of "
                    "the corresponding point%s.</text>\n",
-                x + 118 + 14 * 11 + 6, y, scale, median, step > 1 ? " (a subset; every point is drawn)" : "");
+                x + 118 + 14 * 11 + 6, y, scale, median, d->inlier ? " of the inliers" : "",
+                step > 1 ? " (a subset; every point is drawn)" : "");
+        if (d->inlier != NULL)
+            fprintf(f, "<text x=\"%.0f\" y=\"%.0f\">Hollow dark-red circles: the %zu outliers of robust estimation "
+                       "(no lines drawn).</text>\n",
+                    x, y + 16, n_out);
         fprintf(f, "</g>\n");
     }
     fprintf(f, "</svg>\n");
@@ -335,8 +361,8 @@ int epi_cli_write_svg(const char *path, const epi_svg_data *d)
 
 /* ---------------------------------------------------------------- PLY */
 
-int epi_cli_write_ply(const char *path, const double *X, size_t n, const int *front, const double R[9],
-                      const double t[3], const char *comment)
+int epi_cli_write_ply(const char *path, const double *X, size_t n, const int *front, const size_t *index,
+                      const double R[9], const double t[3], const char *comment)
 {
     FILE *f = fopen(path, "w");
     double C2[3];
@@ -357,16 +383,24 @@ int epi_cli_write_ply(const char *path, const double *X, size_t n, const int *fr
     fprintf(f, "comment vertices 0..%zu: points (grey: in front of both cameras, red: behind one);"
                " vertex %zu: camera 1 centre (green); vertex %zu: camera 2 centre (blue)\n",
             n ? n - 1 : 0, n, n + 1);
+    if (index != NULL)
+        fprintf(f, "comment the inliers only; input_index: the 0-based input correspondence of each point "
+                   "(-1: a camera centre)\n");
     fprintf(f, "element vertex %zu\n", n + 2);
     fprintf(f, "property float x\nproperty float y\nproperty float z\n");
     fprintf(f, "property uchar red\nproperty uchar green\nproperty uchar blue\n");
+    if (index != NULL)
+        fprintf(f, "property int input_index\n");
     fprintf(f, "end_header\n");
     for (i = 0; i < n; i++) {
         int ok = front == NULL || front[i];
-        fprintf(f, "%.9g %.9g %.9g %s\n", X[3 * i], X[3 * i + 1], X[3 * i + 2], ok ? "200 200 200" : "230 40 40");
+        fprintf(f, "%.9g %.9g %.9g %s", X[3 * i], X[3 * i + 1], X[3 * i + 2], ok ? "200 200 200" : "230 40 40");
+        if (index != NULL)
+            fprintf(f, " %zu", index[i]);
+        fputc('\n', f);
     }
-    fprintf(f, "0 0 0 40 220 40\n");
-    fprintf(f, "%.9g %.9g %.9g 60 110 255\n", C2[0], C2[1], C2[2]);
+    fprintf(f, "0 0 0 40 220 40%s\n", index != NULL ? " -1" : "");
+    fprintf(f, "%.9g %.9g %.9g 60 110 255%s\n", C2[0], C2[1], C2[2], index != NULL ? " -1" : "");
     rc = ferror(f) ? -1 : 0;
     if (fclose(f) != 0)
         rc = -1;

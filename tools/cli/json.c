@@ -171,3 +171,16 @@ void epi_json_status(epi_json *j, const char *key, epi_status s, const char *det
     epi_json_str(j, "advice", epi_cli_status_advice(s));
     epi_json_obj_end(j);
 }
+
+void epi_json_mask(epi_json *j, const char *key, const unsigned char *mask, size_t n)
+{
+    size_t i;
+    epi_json_member(j, key);
+    fputc('[', j->f);
+    for (i = 0; i < n; i++) {
+        if (i)
+            fputs(i % 32 ? ", " : ",\n    ", j->f);
+        fputc(mask[i] ? '1' : '0', j->f);
+    }
+    fputc(']', j->f);
+}

@@ -30,6 +30,13 @@ static const epi_cli_name epi_cli_solvers[] = {
     { EPI_FMAT_SOLVER_HEIV, "heiv", "HEIV" },
     { EPI_FMAT_SOLVER_PGN, "pgn", "projective Gauss-Newton" },
 };
+static const epi_cli_name epi_cli_robusts[] = {
+    { EPI_FMAT_ROBUST_NONE, "none", "none" },
+    { EPI_FMAT_ROBUST_RANSAC, "ransac", "RANSAC" },
+    { EPI_FMAT_ROBUST_MSAC, "msac", "MSAC" },
+    { EPI_FMAT_ROBUST_LMEDS, "lmeds", "LMedS" },
+    { EPI_FMAT_ROBUST_LO_RANSAC, "lo-ransac", "LO-RANSAC" },
+};
 static const epi_cli_name epi_cli_focals[] = {
     { EPI_FOCAL_AUTO, "auto", "auto" },
     { EPI_FOCAL_FREE, "free", "free" },
@@ -98,6 +105,21 @@ const char *epi_cli_init_name(int i) { return epi_cli_rev(epi_cli_inits, EPI_CLI
 int epi_cli_init_parse(const char *s) { return epi_cli_lookup(epi_cli_inits, EPI_CLI_COUNT(epi_cli_inits), s); }
 const char *epi_cli_solver_name(int s) { return epi_cli_rev(epi_cli_solvers, EPI_CLI_COUNT(epi_cli_solvers), s, 0); }
 int epi_cli_solver_parse(const char *s) { return epi_cli_lookup(epi_cli_solvers, EPI_CLI_COUNT(epi_cli_solvers), s); }
+const char *epi_cli_robust_name(int r) { return epi_cli_rev(epi_cli_robusts, EPI_CLI_COUNT(epi_cli_robusts), r, 0); }
+const char *epi_cli_robust_title(int r) { return epi_cli_rev(epi_cli_robusts, EPI_CLI_COUNT(epi_cli_robusts), r, 1); }
+int epi_cli_robust_parse(const char *s)
+{
+    int v = epi_cli_lookup(epi_cli_robusts, EPI_CLI_COUNT(epi_cli_robusts), s);
+    if (v < 0 && s != NULL) { /* spellings without the dash, and "off" */
+        if (epi_cli_same(s, "loransac"))
+            v = EPI_FMAT_ROBUST_LO_RANSAC;
+        else if (epi_cli_same(s, "lmed"))
+            v = EPI_FMAT_ROBUST_LMEDS;
+        else if (epi_cli_same(s, "off"))
+            v = EPI_FMAT_ROBUST_NONE;
+    }
+    return v;
+}
 const char *epi_cli_focal_name(int f) { return epi_cli_rev(epi_cli_focals, EPI_CLI_COUNT(epi_cli_focals), f, 0); }
 int epi_cli_focal_parse(const char *s)
 {

@@ -23,8 +23,10 @@ void epi_cli_recon_result_free(epi_cli_recon_result *r)
     r->front = NULL;
 }
 
-int epi_cli_recon_compute(const epi_cli_opts *o, const double *x1, const double *x2, size_t n, const double pp1[2],
-                          const double pp2[2], epi_cli_recon_result *r)
+/* A handle with the options' parameters and principal points; r gets them
+ * (and n). @return 0 or an exit code (message printed). */
+static int epi_cli_recon_setup(const epi_cli_opts *o, size_t n, const double pp1[2], const double pp2[2],
+                               epi_cli_recon_result *r, epi_recon **rec_out)
 {
     epi_recon *rec;
     struct {
@@ -80,6 +82,17 @@ int epi_cli_recon_compute(const epi_cli_opts *o, const double *x1, const double 
     }
     epi_recon_get_param(rec, EPI_RECON_FOCAL_METHOD, &r->focal_method);
     epi_recon_get_param(rec, EPI_RECON_FMAT_METHOD, &r->fmat_method);
+    *rec_out = rec;
+    return 0;
+}
+
+int epi_cli_recon_compute(const epi_cli_opts *o, const double *x1, const double *x2, size_t n, const double pp1[2],
+                          const double pp2[2], epi_cli_recon_result *r)
+{
+    epi_recon *rec = NULL;
+    int rc = epi_cli_recon_setup(o, n, pp1, pp2, r, &rec);
+    if (rc != 0)
+        return rc;
     r->t0 = epi_cli_now();
     r->st = epi_recon_run(rec, x1, x2, n);
     r->seconds = epi_cli_now() - r->t0;
@@ -198,12 +211,17 @@ static void epi_cli_vgg_truth(const epi_cli_input *in, epi_cli_truth *g)
     g->ok = 1;
 }
 
+/* With robust estimation the reconstruction holds the inliers only, in
+ * input order: the per-point arrays of the JSON keep one entry per input
+ * correspondence, null for an outlier, so that entry i is always input
+ * correspondence i. */
 static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli_recon_result *r,
-                               const epi_cli_truth *g, const char *pp_source)
+                               const epi_cli_truth *g, const char *pp_source, const epi_cli_robust *rb)
 {
     epi_json j;
     double d[3];
-    size_t i;
+    size_t i, k;
+    const unsigned char *mask = (rb->method != EPI_FMAT_ROBUST_NONE && rb->have_result) ? rb->mask : NULL;
     epi_json_begin(&j, out);
     epi_json_str(&j, "tool", "epipolar");
     epi_json_str(&j, "version", epi_version_string());
@@ -226,6 +244,7 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
     epi_json_str(&j, "principal_point_source", pp_source);
     epi_json_obj_end(&j);
     epi_json_status(&j, "status", r->st, r->detail);
+    epi_cli_robust_json(&j, rb);
     if (r->st >= 0) {
         unsigned long bits = (r->warnings >= 0 && r->warnings < 1e9) ? (unsigned long)r->warnings : 0;
         int w;
@@ -260,19 +279,50 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
         epi_json_num(&j, "reprojection_rms", r->n ? sqrt(r->E / (double)r->n) : NAN);
         epi_json_int(&j, "n_in_front", (long)r->n_front);
         epi_json_num(&j, "seconds", r->seconds);
-        epi_json_arr(&j, "points");
-        for (i = 0; i < r->n; i++) {
-            epi_json_key(&j, NULL);
-            fprintf(out, "[%.17g, %.17g, %.17g]", r->X[3 * i], r->X[3 * i + 1], r->X[3 * i + 2]);
+        if (mask == NULL) {
+            epi_json_arr(&j, "points");
+            for (i = 0; i < r->n; i++) {
+                epi_json_key(&j, NULL);
+                fprintf(out, "[%.17g, %.17g, %.17g]", r->X[3 * i], r->X[3 * i + 1], r->X[3 * i + 2]);
+            }
+            epi_json_arr_end(&j);
+            epi_json_vec(&j, "point_errors", r->err, r->n);
+            epi_json_arr(&j, "in_front");
+            for (i = 0; i < r->n; i++) {
+                epi_json_key(&j, NULL);
+                fputs(r->front[i] ? "true" : "false", out);
+            }
+            epi_json_arr_end(&j);
+        } else {
+            /* k runs over the reconstructed inliers as i runs over the input */
+            epi_json_arr(&j, "points");
+            for (i = k = 0; i < in->n; i++) {
+                epi_json_key(&j, NULL);
+                if (mask[i] && k < r->n) {
+                    fprintf(out, "[%.17g, %.17g, %.17g]", r->X[3 * k], r->X[3 * k + 1], r->X[3 * k + 2]);
+                    k++;
+                } else {
+                    fputs("null", out);
+                }
+            }
+            epi_json_arr_end(&j);
+            epi_json_arr(&j, "point_errors");
+            for (i = k = 0; i < in->n; i++) {
+                if (mask[i] && k < r->n)
+                    epi_json_num(&j, NULL, r->err[k++]);
+                else
+                    epi_json_null(&j, NULL);
+            }
+            epi_json_arr_end(&j);
+            epi_json_arr(&j, "in_front");
+            for (i = k = 0; i < in->n; i++) {
+                if (mask[i] && k < r->n)
+                    epi_json_bool(&j, NULL, r->front[k++]);
+                else
+                    epi_json_null(&j, NULL);
+            }
+            epi_json_arr_end(&j);
         }
-        epi_json_arr_end(&j);
-        epi_json_vec(&j, "point_errors", r->err, r->n);
-        epi_json_arr(&j, "in_front");
-        for (i = 0; i < r->n; i++) {
-            epi_json_key(&j, NULL);
-            fputs(r->front[i] ? "true" : "false", out);
-        }
-        epi_json_arr_end(&j);
     }
     if (g != NULL && g->ok) {
         epi_json_obj(&j, "ground_truth");
@@ -304,14 +354,45 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
     epi_json_end(&j);
 }
 
+/* Robust estimation of F on every correspondence; its inlier mask chooses
+ * what the reconstruction gets (epi_recon has no robust step of its own).
+ * *st: the estimate's status. @return 0 or an exit code. */
+static int epi_cli_robust_step(const epi_cli_opts *o, const epi_cli_input *in, epi_cli_robust *rb, epi_status *st,
+                               char *detail, size_t cap)
+{
+    double F[9];
+    epi_fmat *e = epi_fmat_create();
+    int rc;
+    if (e == NULL) {
+        epi_cli_error("out of memory");
+        return EPI_EXIT_FAILED;
+    }
+    rc = epi_cli_apply_fmat_opts(e, o);
+    if (rc == 0) {
+        epi_cli_robust_params(e, rb);
+        *st = epi_fmat_estimate(e, in->x1, in->x2, in->n, F);
+        snprintf(detail, cap, "%s", epi_fmat_last_message(e));
+        if (*st >= 0)
+            rc = epi_cli_robust_results(e, in->n, rb);
+    }
+    epi_fmat_free(e);
+    return rc;
+}
+
 int epi_cli_reconstruct(const epi_cli_opts *o)
 {
     epi_cli_input in;
     epi_cli_recon_result r;
     epi_cli_truth g;
     double pp[4], isz[4];
+    epi_cli_robust rb;
     const char *pp_source = "none";
-    int rc, have_pp = 0, v, show;
+    const double *ux1, *ux2; /* the correspondences reconstructed: all, or the inliers (rx1, rx2) */
+    double *rx1 = NULL, *rx2 = NULL;
+    size_t *index = NULL, m; /* index[k]: the input correspondence of reconstructed point k */
+    int rc, rc_mask, have_pp = 0, v, show, robust_failed = 0;
+    memset(&rb, 0, sizeof rb);
+    memset(&r, 0, sizeof r);
     /* option conflicts first: a usage error is reported before any input is read */
     if (o->n_focal > 0 && o->focal_method >= 0 && o->focal_method != EPI_FOCAL_KNOWN) {
         epi_cli_error("--focal gives known focal lengths; it cannot be combined with --focal-method %s",
@@ -325,6 +406,9 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
     rc = epi_cli_load_input(o, &in);
     if (rc != 0)
         return rc;
+    ux1 = in.x1;
+    ux2 = in.x2;
+    m = in.n;
     show = !o->json && !o->quiet;
     /* principal points: given, or the centre of the image size (given, or
      * read from the image files), as epi_recon_set_image_size defines it */
@@ -354,19 +438,87 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
             have_pp = 1;
         }
     }
-    rc = epi_cli_recon_compute(o, in.x1, in.x2, in.n, have_pp ? pp : NULL, have_pp ? pp + 2 : NULL, &r);
-    if (rc != 0) {
-        epi_cli_input_free(&in);
-        return rc;
+    if (o->robust > 0) {
+        epi_status fst = EPI_OK;
+        char fdetail[512];
+        rc = epi_cli_robust_step(o, &in, &rb, &fst, fdetail, sizeof fdetail);
+        if (rc == 0 && fst < 0) {
+            /* nothing to reconstruct: report the robust step's failure as the run's */
+            epi_recon *rec = NULL;
+            rc = epi_cli_recon_setup(o, 0, have_pp ? pp : NULL, have_pp ? pp + 2 : NULL, &r, &rec);
+            epi_recon_free(rec);
+            r.st = fst;
+            /* which step failed, unless the library's message says so already
+             * (its messages are far shorter than either buffer) */
+            snprintf(r.detail, sizeof r.detail, "%s%.480s",
+                     strncmp(fdetail, "robust", 6) == 0 ? "" : "robust estimation of F: ",
+                     fdetail[0] ? fdetail : epi_status_message(fst));
+            robust_failed = 1;
+        } else if (rc == 0) {
+            size_t i, k = 0;
+            /* the reconstruction's own homography test diagnoses planar scenes */
+            if (fst > 0 && fst != EPI_W_HOMOGRAPHY)
+                epi_cli_warn("robust estimation of F: %s [%s]", fdetail[0] ? fdetail : epi_status_message(fst),
+                             epi_cli_status_name(fst));
+            for (i = 0; i < in.n; i++)
+                k += rb.mask[i] != 0;
+            rx1 = (double *)malloc(2 * k * sizeof(double) + 1);
+            rx2 = (double *)malloc(2 * k * sizeof(double) + 1);
+            index = (size_t *)malloc(k * sizeof(size_t) + 1);
+            if (rx1 == NULL || rx2 == NULL || index == NULL) {
+                epi_cli_error("out of memory");
+                rc = EPI_EXIT_FAILED;
+            } else {
+                for (i = k = 0; i < in.n; i++)
+                    if (rb.mask[i]) {
+                        memcpy(rx1 + 2 * k, in.x1 + 2 * i, 2 * sizeof(double));
+                        memcpy(rx2 + 2 * k, in.x2 + 2 * i, 2 * sizeof(double));
+                        index[k++] = i;
+                    }
+                ux1 = rx1;
+                ux2 = rx2;
+                m = k;
+            }
+        }
+        if (rc != 0) {
+            free(rx1);
+            free(rx2);
+            free(index);
+            epi_cli_robust_free(&rb);
+            epi_cli_input_free(&in);
+            return rc;
+        }
+    }
+    if (!robust_failed) {
+        rc = epi_cli_recon_compute(o, ux1, ux2, m, have_pp ? pp : NULL, have_pp ? pp + 2 : NULL, &r);
+        if (rc != 0) {
+            free(rx1);
+            free(rx2);
+            free(index);
+            epi_cli_robust_free(&rb);
+            epi_cli_input_free(&in);
+            return rc;
+        }
     }
     epi_cli_vgg_truth(&in, &g);
     if (o->json)
-        epi_cli_recon_json(stdout, &in, &r, &g, pp_source);
+        epi_cli_recon_json(stdout, &in, &r, &g, pp_source, &rb);
+    /* the mask is the robust step's result: written even when the reconstruction then fails */
+    rc_mask = 0;
+    if (o->inliers != NULL && !robust_failed)
+        rc_mask = epi_cli_write_mask(o->inliers, rb.have_result ? rb.mask : NULL, in.n);
     if (r.st < 0) {
         epi_cli_error("%s: %s [%s]", in.source, r.detail[0] ? r.detail : epi_status_message(r.st),
                       epi_cli_status_name(r.st));
         if (epi_cli_status_advice(r.st)[0])
             fprintf(stderr, "  what to do: %s\n", epi_cli_status_advice(r.st));
+        if (robust_failed)
+            epi_cli_robust_advice(stderr, &rb, r.st);
+        free(rx1);
+        free(rx2);
+        free(index);
+        epi_cli_recon_result_free(&r);
+        epi_cli_robust_free(&rb);
         epi_cli_input_free(&in);
         return EPI_EXIT_FAILED;
     }
@@ -376,6 +528,7 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
         printf("Principal pts  (%.2f, %.2f) and (%.2f, %.2f) px  (%s)\n", r.pp1[0], r.pp1[1], r.pp2[0], r.pp2[1],
                pp_source);
         printf("Status         %s (%s)\n", epi_status_message(r.st), epi_cli_status_name(r.st));
+        epi_cli_robust_print(stdout, &rb, "only the inliers are reconstructed");
         epi_cli_recon_print(stdout, &r);
         if (g.ok) {
             double tu[3], tn = sqrt(r.t[0] * r.t[0] + r.t[1] * r.t[1] + r.t[2] * r.t[2]);
@@ -390,19 +543,25 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
                    epi_cli_rotation_angle_between(r.R, g.R), epi_cli_angle_between(tu, g.t));
         }
     }
-    rc = 0;
+    rc = rc_mask;
+    if (o->inliers != NULL && rc_mask == 0 && show)
+        printf("Wrote          %s (the inlier mask)\n", o->inliers);
     if (o->ply != NULL) {
         char comment[4400];
-        int *front = (int *)malloc(in.n * sizeof(int) + 1);
+        int *front = (int *)malloc(m * sizeof(int) + 1);
         size_t i;
         if (front == NULL) {
             epi_cli_error("out of memory");
             rc = EPI_EXIT_FAILED;
         } else {
-            for (i = 0; i < in.n; i++)
+            for (i = 0; i < m; i++)
                 front[i] = r.front[i];
-            snprintf(comment, sizeof comment, "epipolar reconstruct: %s", in.source);
-            if (epi_cli_write_ply(o->ply, r.X, in.n, front, r.R, r.t, comment) < 0)
+            if (index != NULL)
+                snprintf(comment, sizeof comment, "epipolar reconstruct: %s, the %zu inliers of %zu (%s)", in.source,
+                         m, in.n, epi_cli_robust_title(rb.method));
+            else
+                snprintf(comment, sizeof comment, "epipolar reconstruct: %s", in.source);
+            if (epi_cli_write_ply(o->ply, r.X, m, front, index, r.R, r.t, comment) < 0)
                 rc = EPI_EXIT_OUTPUT;
             else if (show)
                 printf("Wrote          %s\n", o->ply);
@@ -412,13 +571,23 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
     if (o->svg != NULL) {
         char title[4400], sub[256];
         snprintf(title, sizeof title, "epipolar reconstruct: %s", in.source);
-        snprintf(sub, sizeof sub, "%s, %zu points, f1 = %.1f px, f2 = %.1f px, reprojection %.3g px RMS",
-                 epi_cli_method_title((int)r.fmat_method), in.n, r.f1, r.f2, sqrt(r.E / (double)in.n));
-        if (epi_cli_svg_for(o, &in, r.F, title, sub) != 0)
+        if (index != NULL)
+            snprintf(sub, sizeof sub, "%s on the %zu of %zu inliers (%s), f1 = %.1f px, f2 = %.1f px, reprojection "
+                     "%.3g px RMS",
+                     epi_cli_method_title((int)r.fmat_method), m, in.n, epi_cli_robust_title(rb.method), r.f1, r.f2,
+                     sqrt(r.E / (double)m));
+        else
+            snprintf(sub, sizeof sub, "%s, %zu points, f1 = %.1f px, f2 = %.1f px, reprojection %.3g px RMS",
+                     epi_cli_method_title((int)r.fmat_method), in.n, r.f1, r.f2, sqrt(r.E / (double)in.n));
+        if (epi_cli_svg_for(o, &in, r.F, index != NULL ? rb.mask : NULL, title, sub) != 0)
             rc = EPI_EXIT_OUTPUT;
         else if (show)
             printf("Wrote          %s\n", o->svg);
     }
+    free(rx1);
+    free(rx2);
+    free(index);
+    epi_cli_robust_free(&rb);
     epi_cli_recon_result_free(&r);
     epi_cli_input_free(&in);
     if (fflush(stdout) != 0 || ferror(stdout)) {

@@ -23,7 +23,7 @@ static unsigned long long epi_demo_next(epi_demo_rng *r)
     return r->s * 0x2545F4914F6CDD1Dull;
 }
 
-static double epi_demo_uniform(epi_demo_rng *r)
+double epi_demo_uniform(epi_demo_rng *r)
 {
     return ((double)(epi_demo_next(r) >> 11) + 0.5) * (1.0 / 9007199254740992.0); /* (0, 1) */
 }

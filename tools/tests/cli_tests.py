@@ -746,11 +746,348 @@ def test_vgg_merton():
     for im in images:
         target = os.path.normpath(os.path.join(WORK, im.get("href")))
         check(os.path.exists(target), "SVG image reference %s does not resolve" % im.get("href"))
+    # robust estimation on clean real data keeps (nearly) every correspondence and the same pose
+    jr, _ = run_json(["reconstruct", "--vgg", d, "--views", "0,1", "--image-size", "1024x768", "--robust", "lo-ransac",
+                      "--threshold", "1"])
+    check(jr["robust"]["inliers"] >= 0.97 * 484 and len(jr["points"]) == 484
+          and jr["ground_truth"]["rotation_error_deg"] < 2.0, "Merton with --robust: %d inliers, R %g deg off"
+          % (jr["robust"]["inliers"], jr["ground_truth"]["rotation_error_deg"]))
     # the JPEG size is read from the files when --image-size is not given
     js2, _ = run_json(["reconstruct", "--vgg", d, "--views", "0,1"])
     check(js2["options"]["principal_point1"] == [511.5, 383.5]
           and js2["options"]["principal_point_source"] == "centre of the image files",
           "pp from the JPEG headers: %s" % js2["options"])
+
+
+# ---------------------------------------------------------------- robust estimation (--robust)
+
+def scene_F(s):
+    """The true F of a Scene: K2^-T [t]x R K1^-1, x2^T F x1 = 0 in pixels."""
+    def k_inv(f):
+        return [1 / f, 0, -s.pp[0] / f, 0, 1 / f, -s.pp[1] / f, 0, 0, 1]
+    t = s.t
+    tx = [0, -t[2], t[1], t[2], 0, -t[0], -t[1], t[0], 0]
+    return mat_mul(transpose(k_inv(s.f[1])), mat_mul(mat_mul(tx, s.R), k_inv(s.f[0])))
+
+
+def with_mismatches(s, fraction, seed, min_px=10.0):
+    """The scene's noisy correspondences with a fraction of them made mismatches: the second point replaced
+    by a uniform point of image 2 at least min_px (Sampson distance) from the true epipolar geometry.
+    Returns (lines, intact) with intact[i] False for a mismatch."""
+    rng = random.Random(seed)
+    F = scene_F(s)
+    n = len(s.nx1)
+    bad = set(rng.sample(range(n), int(round(fraction * n))))
+    lines, intact = [], []
+    for i, (p, q) in enumerate(zip(s.nx1, s.nx2)):
+        if i in bad:
+            while True:
+                q = [float("%.6f" % rng.uniform(0, 2 * s.pp[0])), float("%.6f" % rng.uniform(0, 2 * s.pp[1]))]
+                if math.sqrt(sampson(F, p, q)) > min_px:
+                    break
+        lines.append("%.6f %.6f %.6f %.6f" % (p[0], p[1], q[0], q[1]))
+        intact.append(i not in bad)
+    return lines, intact
+
+
+def read_corr(lines):
+    x1 = [[float(v) for v in l.split()[:2]] for l in lines]
+    x2 = [[float(v) for v in l.split()[2:]] for l in lines]
+    return x1, x2
+
+
+def mask_quality(mask, intact):
+    """(share of the intact correspondences flagged inliers, mismatches flagged inliers)"""
+    found = sum(1 for m, g in zip(mask, intact) if m and g)
+    false = sum(1 for m, g in zip(mask, intact) if m and not g)
+    return found / float(sum(intact)), false
+
+
+def read_mask(path):
+    with open(path) as fh:
+        text = fh.read()
+    check(text.endswith("\n") and all(l in ("0", "1") for l in text.splitlines()),
+          "%s: not one 0/1 per line: %r" % (path, text[:200]))
+    return [int(l) for l in text.splitlines()]
+
+
+def test_robust_fundamental():
+    s = Scene(n=100, sigma=0.5, seed=41)
+    lines, intact = with_mismatches(s, 0.3, seed=7)
+    path = tmpfile("rf.txt", "\n".join(lines) + "\n")
+    x1, x2 = read_corr(lines)
+    n = len(lines)
+    mask_path = os.path.join(WORK, "rf.mask")
+    args = ["fundamental", "--robust", "lo-ransac", "--threshold", "3", "--seed", "1"]
+    js, err = run_json(args + ["--inliers", mask_path, path])
+    check(js["status"]["code"] >= 0, "status %s" % js["status"])
+    rb, mask = js["robust"], js["inlier_mask"]
+    check(rb["method"] == "lo-ransac" and rb["threshold"] == 3 and rb["parameters"]["seed"] == 1
+          and rb["parameters"]["threshold"] == 3, "robust block %s" % rb)
+    check(len(mask) == n and set(mask) <= {0, 1}, "inlier_mask: %d entries %s" % (len(mask), sorted(set(mask))))
+    k = sum(mask)
+    check(rb["inliers"] == k and rb["outliers"] == n - k and rb["trials"] >= 1,
+          "inliers %s, outliers %s, trials %s; the mask has %d" % (rb["inliers"], rb["outliers"], rb["trials"], k))
+    found, false = mask_quality(mask, intact)
+    check(found >= 0.95 and false <= 2, "the mask keeps %.1f%% of the intact correspondences and %d mismatches"
+          % (100 * found, false))
+    # the mask is the --inliers file, line by line
+    check(read_mask(mask_path) == mask, "--inliers file differs from the JSON mask")
+    # what the numbers mean: every inlier within t of F, every point beyond t an outlier, the score
+    # (LO-RANSAC: sum of min(d^2, t^2) over all n) and the residual (over the inliers) recomputed from F
+    F, errs = f_checks(js, x1, x2, "robust F")
+    t2 = 9.0
+    check(all(e <= t2 * (1 + 1e-9) for e, m in zip(errs, mask) if m), "an inlier is beyond the threshold")
+    check(all(not m for e, m in zip(errs, mask) if e > t2 * (1 + 1e-9)), "a point beyond the threshold is an inlier")
+    score = sum(min(e, t2) for e in errs)
+    check(abs(score - rb["score"]) <= 1e-6 * score, "score %r, recomputed %r" % (rb["score"], score))
+    J = sum(e for e, m in zip(errs, mask) if m)
+    check(abs(J - js["residual"]) <= 1e-6 * J and abs(js["sigma"] - math.sqrt(J / (k - 7))) <= 1e-6 * js["sigma"],
+          "residual %g / sigma %g are not those of the inliers (%g)" % (js["residual"], js["sigma"], J))
+    check(0.35 < js["sigma"] < 0.65, "sigma %g for noise 0.5" % js["sigma"])
+    check(len(js["sampson_errors"]) == n, "sampson_errors cover %d points" % len(js["sampson_errors"]))
+    # F is the plain estimate on the inliers, bit for bit (docs/robust.md)
+    sub = tmpfile("rf_inliers.txt", "\n".join(l for l, m in zip(lines, mask) if m) + "\n")
+    plain, _ = run_json(["fundamental", sub])
+    check(plain["F"] == js["F"], "F differs from the plain estimate on the inliers")
+    # close to the truth: the intact points are near its epipolar lines
+    check(sum(1 for g, e in zip(intact, errs) if g and e > (6 * 0.5) ** 2) <= 1, "F misses intact points")
+    # the same seed: byte-identical output; another seed: still the right inliers
+    rc1, out1, _ = run(args + ["--json", path])
+    rc2, out2, _ = run(args + ["--json", path])
+    check(rc1 == rc2 == 0 and out1 == out2, "the same seed gave different output")
+    js3, _ = run_json(["fundamental", "--robust", "lo-ransac", "--threshold", "3", "--seed", "99", path])
+    found3, false3 = mask_quality(js3["inlier_mask"], intact)
+    check(found3 >= 0.95 and false3 <= 2, "seed 99: %.1f%%, %d mismatches" % (100 * found3, false3))
+    # the text output reports inliers k of n, trials, threshold, score; the same --inliers file
+    mask_txt = os.path.join(WORK, "rf_text.mask")
+    rc, out, err = run(args + ["--inliers", mask_txt, path])
+    check(rc == 0, "text: exit %d\n%s" % (rc, err))
+    m = re.search(r"^Robust +LO-RANSAC: (\d+) of (\d+) correspondences are inliers", out, re.M)
+    check(m and int(m.group(1)) == k and int(m.group(2)) == n, "text output lacks the inlier count:\n%s" % out)
+    m = re.search(r"^ +(\d+) trials of 7, threshold (\S+) px .*score (\S+) ", out, re.M)
+    check(m and int(m.group(1)) == rb["trials"] and float(m.group(2)) == 3
+          and abs(float(m.group(3)) - rb["score"]) <= 1e-5 * rb["score"], "text: trials/threshold/score:\n%s" % out)
+    check(read_mask(mask_txt) == mask, "text run: --inliers differs")
+    # the other estimators: the parameters reach the library, and the results are consistent
+    for meth, kind in (("ransac", "inlier count"), ("msac", "sum of min"), ("lmeds", "median")):
+        jm, _ = run_json(["fundamental", "--robust", meth, "--threshold", "3", "--seed", "1", path])
+        rm = jm["robust"]
+        check(rm["method"] == meth and rm["score_kind"].startswith(kind) and rm["inliers"] == sum(jm["inlier_mask"]),
+              "%s: %s" % (meth, rm))
+        found_m, false_m = mask_quality(jm["inlier_mask"], intact)
+        check(found_m >= 0.9 and false_m <= 3, "%s: %.1f%% intact, %d mismatches" % (meth, 100 * found_m, false_m))
+        if meth == "ransac":
+            check(rm["score"] == rm["inliers"], "RANSAC's score is its inlier count: %s" % rm)
+        if meth == "lmeds":  # its own threshold, 2.5 robust sigma of noise 0.5 px
+            check(0.5 < rm["threshold"] < 3.0 and rm["threshold"] != 3, "LMedS threshold %g" % rm["threshold"])
+    # (3 samples may find too few inliers: exit 0 or 1, the JSON either way)
+    rc, out, err = run(["fundamental", "--robust", "ransac", "--max-trials", "3", "--confidence", "0.5",
+                        "--no-degeneracy-check", "--json", path])
+    check(rc in (0, 1), "--max-trials 3: exit %d\n%s" % (rc, err))
+    jt = json.loads(out)
+    p = jt["robust"]["parameters"]
+    check(p["max_trials"] == 3 and p["confidence"] == 0.5 and p["degeneracy_check"] is False,
+          "parameters not applied: %s" % p)
+    if jt["status"]["code"] >= 0:
+        check(jt["robust"]["trials"] <= 3 and jt["robust"]["degenerate_samples"] == 0,
+              "--max-trials 3: %s" % jt["robust"])
+    # the SVG marks the outliers and draws lines for inliers only
+    svg = os.path.join(WORK, "rf.svg")
+    rc, out, err = run(args + ["--svg", svg, "--svg-lines", "0", path])
+    root, circles, lines_svg, _ = svg_parts(svg)
+    hollow = [c for c in circles if c.get("class") == "outlier"]
+    check(len(circles) == 2 * n and len(hollow) == 2 * (n - k) and all(c.get("fill") == "none" for c in hollow),
+          "SVG: %d circles, %d outliers marked (expected %d)" % (len(circles), len(hollow), 2 * (n - k)))
+    check(0 < len(lines_svg) <= 2 * k, "SVG: %d lines for %d inliers" % (len(lines_svg), k))
+    # without --robust (or with --robust none): no robust fields, the output as before
+    rc_a, plain_a, _ = run(["fundamental", "--json", path])
+    rc_b, plain_b, _ = run(["fundamental", "--robust", "none", "--json", path])
+    ja = json.loads(plain_a)
+    check("robust" not in ja and "inlier_mask" not in ja, "robust fields without --robust: %s" % sorted(ja))
+    check(plain_a == plain_b, "--robust none changes the output")
+    rc, out, err = run(["fundamental", path])
+    check("Robust" not in out and "inliers" not in out, "text without --robust mentions robust:\n%s" % out)
+    # --inliers without --robust: every correspondence is an inlier
+    all_path = os.path.join(WORK, "rf_all.mask")
+    rc, out, err = run(["fundamental", "--inliers", all_path, path])
+    check(rc == 0 and read_mask(all_path) == [1] * n, "--inliers without --robust")
+    # an unwritable --inliers file: exit 4, and a failed estimate writes none
+    rc, out, err = run(args + ["--inliers", os.path.join(WORK, "no-such-dir", "m.txt"), path])
+    check(rc == 4 and "cannot write" in err, "unwritable --inliers: exit %d\n%s" % (rc, err))
+    gone = os.path.join(WORK, "rf_failed.mask")
+    rc, out, err = run(["fundamental", "--robust", "ransac", "--threshold", "1e-9", "--inliers", gone, path])
+    check(rc == 1 and "EPI_E_DEGENERATE" in err and "--threshold" in err and not os.path.exists(gone),
+          "threshold 1e-9: exit %d\n%s" % (rc, err))
+
+
+def test_robust_usage():
+    f = Scene(n=20).write(os.path.join(WORK, "ru.txt"))
+    cases = [
+        # (arguments, the option the message must name, its allowed range if any)
+        (["--robust", "bogus"], "--robust", None),
+        (["--robust", "lo-ransac", "--threshold", "-1"], "--threshold", "allowed: 1e-12 to 1e+12"),
+        (["--robust", "lo-ransac", "--threshold", "0"], "--threshold", "allowed: 1e-12 to 1e+12"),
+        (["--robust", "lo-ransac", "--threshold", "abc"], "--threshold", None),
+        (["--robust", "msac", "--confidence", "2"], "--confidence", "allowed: 0 to 1"),
+        (["--robust", "msac", "--confidence", "-0.5"], "--confidence", "allowed: 0 to 1"),
+        (["--robust", "ransac", "--max-trials", "0"], "--max-trials", "allowed: 1 to 1e+09"),
+        (["--robust", "ransac", "--max-trials", "2.5"], "--max-trials", "allowed: 1 to 1e+09"),
+        (["--robust", "ransac", "--seed", "-1"], "--seed", "allowed: 0 to 9007199254740991"),
+        (["--robust", "ransac", "--seed", "1.5"], "--seed", "allowed: 0 to 9007199254740991"),
+        (["--robust"], "--robust", None),
+        (["--threshold", "3"], "--threshold", None),  # without --robust
+        (["--robust", "none", "--seed", "4"], "--seed", None),
+        (["--no-degeneracy-check"], "--no-degeneracy-check", None),
+        (["--no-degeneracy-check=1", "--robust", "msac"], "--no-degeneracy-check", None),
+    ]
+    for cmd in ("fundamental", "reconstruct"):
+        for extra, opt, bounds in cases:
+            args = [cmd] + extra + ([f] if extra != ["--robust"] else [])
+            rc, out, err = run(args)
+            check(rc == 2, "%s: exit %d, expected 2 (usage)\nstderr: %s" % (args, rc, err))
+            check(out == "", "%s: wrote to stdout: %r" % (args, out[:200]))
+            check(err.startswith("epipolar: error:") and opt in err, "%s: the message does not name %s: %r"
+                  % (args, opt, err))
+            check(bounds is None or bounds in err, "%s: no '%s' in %r" % (args, bounds, err))
+    for args in (["demo", "--robust", "lo-ransac"], ["demo", "--inliers", "m.txt"], ["demo", "--threshold", "3"]):
+        rc, out, err = run(args)
+        check(rc == 2 and "does not apply" in err, "%s: exit %d\n%s" % (args, rc, err))
+    # the names: any case, '_' for '-'; the help lists every option
+    js, _ = run_json(["fundamental", "--robust", "LO_RANSAC", f])
+    check(js["robust"]["method"] == "lo-ransac", "--robust LO_RANSAC: %s" % js.get("robust"))
+    for cmd in ("fundamental", "reconstruct"):
+        rc, out, err = run([cmd, "--help"])
+        for opt in ("--robust", "--threshold", "--confidence", "--max-trials", "--seed", "--no-degeneracy-check",
+                    "--inliers", "lo-ransac"):
+            check(opt in out, "%s --help lacks %s" % (cmd, opt))
+
+
+def test_robust_reconstruct():
+    s = Scene(n=100, sigma=0.3, seed=21)
+    lines, intact = with_mismatches(s, 0.3, seed=8)
+    path = tmpfile("rr.txt", "\n".join(lines) + "\n")
+    n = len(lines)
+    ply, svg, mask_path = (os.path.join(WORK, "rr." + e) for e in ("ply", "svg", "mask"))
+    args = ["reconstruct", "--principal-point", "320,240", "--robust", "lo-ransac", "--threshold", "2", "--seed", "1"]
+    js, err = run_json(args + ["--ply", ply, "--svg", svg, "--inliers", mask_path, path])
+    check(js["status"]["code"] >= 0, "status %s" % js["status"])
+    mask = js["inlier_mask"]
+    k = sum(mask)
+    check(len(mask) == n and js["robust"]["inliers"] == k and js["robust"]["method"] == "lo-ransac",
+          "robust %s, mask of %d" % (js["robust"], len(mask)))
+    found, false = mask_quality(mask, intact)
+    check(found >= 0.95 and false <= 2, "the mask keeps %.1f%% of the intact correspondences and %d mismatches"
+          % (100 * found, false))
+    check(read_mask(mask_path) == mask, "--inliers file differs from the JSON mask")
+    # one entry per input correspondence, null exactly for the outliers
+    for key in ("points", "point_errors", "in_front"):
+        arr = js[key]
+        check(len(arr) == n and all((v is None) == (m == 0) for v, m in zip(arr, mask)),
+              "%s: %d entries, nulls not at the outliers" % (key, len(arr)))
+    check(js["n_in_front"] == k and all(v for v in js["in_front"] if v is not None), "%d in front" % js["n_in_front"])
+    # the reconstruction is right
+    f1, sd1 = js["focal"]["f1"], js["focal"]["f1_sd"]
+    check(0 < sd1 < 0.05 * f1 and abs(f1 - 800) < 4 * sd1, "f1 = %g +- %g (truth 800)" % (f1, sd1))
+    check(rot_angle_deg(flat(js["R"]), s.R) < 1.5, "R is %g deg off" % rot_angle_deg(flat(js["R"]), s.R))
+    check(vec_angle_deg(js["t"], s.t_unit) < 2.0, "t is %g deg off" % vec_angle_deg(js["t"], s.t_unit))
+    tn = math.sqrt(sum(v * v for v in s.t))
+    worst = max(math.sqrt(sum((a * tn - b) ** 2 for a, b in zip(P, X))) / X[2]
+                for P, X, g in zip(js["points"], s.X, intact) if P is not None and g)
+    check(worst < 0.05, "3-D points off by %g of their depth" % worst)
+    # it is the reconstruction of the inliers alone: the same as reconstructing them without --robust
+    sub = tmpfile("rr_inliers.txt", "\n".join(l for l, m in zip(lines, mask) if m) + "\n")
+    plain, _ = run_json(["reconstruct", "--principal-point", "320,240", sub])
+    check(plain["fundamental"]["F"] == js["fundamental"]["F"] and plain["R"] == js["R"] and plain["t"] == js["t"]
+          and plain["focal"] == js["focal"], "not the reconstruction of the inliers")
+    check(plain["points"] == [P for P in js["points"] if P is not None], "3-D points differ from the inliers' own")
+    # PLY: the inliers with their input index, then the camera centres (-1)
+    nv, verts = read_ply(ply)
+    with open(ply) as fh:
+        header = fh.read().split("end_header")[0]
+    check("property int input_index" in header and nv == k + 2, "PLY: %d vertices, header\n%s" % (nv, header))
+    idx = [int(v[6]) for v in verts]
+    check(idx[:k] == [i for i, m in enumerate(mask) if m] and idx[k:] == [-1, -1], "PLY input_index %s" % idx)
+    check(all(abs(a - b) <= 1e-6 * (1 + abs(b)) for v in verts[:k] for a, b in zip(v[:3], js["points"][int(v[6])])),
+          "PLY points differ from the JSON points of their input index")
+    _, circles, _, _ = svg_parts(svg)
+    check(sum(1 for c in circles if c.get("class") == "outlier") == 2 * (n - k), "SVG outliers not marked")
+    # text: the robust step, and the points reconstructed
+    rc, out, err = run(args + [path])
+    check(rc == 0 and re.search(r"^Robust +LO-RANSAC: %d of %d correspondences are inliers" % (k, n), out, re.M)
+          and "only the inliers are reconstructed" in out and "%d of %d points" % (k, k) in out,
+          "text output:\n%s\n%s" % (out, err))
+    # without --robust the PLY and JSON are as before (no index, all points)
+    jp, _ = run_json(["reconstruct", "--principal-point", "320,240", "--ply", ply, sub])
+    with open(ply) as fh:
+        check("input_index" not in fh.read(), "PLY without --robust has input_index")
+    check("robust" not in jp and "inlier_mask" not in jp, "robust fields without --robust")
+    # a failing robust step: exit 1, its status in the JSON, no mask written
+    gone = os.path.join(WORK, "rr_failed.mask")
+    jf, err = run_json(args[:-4] + ["--robust", "msac", "--threshold", "1e-9", "--inliers", gone, path], expect_rc=1)
+    check(jf["status"]["name"] == "EPI_E_DEGENERATE" and "robust" in jf["status"]["detail"]
+          and jf["robust"]["method"] == "msac" and "inlier_mask" not in jf and not os.path.exists(gone)
+          and "--threshold" in err, "failed robust step: %s\n%s" % (jf["status"], err))
+
+
+def test_robust_demo():
+    d = os.path.join(WORK, "demo")
+    os.makedirs(d, exist_ok=True)
+    js, err = run_json(["demo", "--outliers", "0.3", "--trials", "20"], cwd=d)
+    sc = js["scene"]
+    n, bad = sc["n"], sc["mismatched"]
+    n_intact = n - len(bad)
+    check(sc["outliers"] == 0.3 and len(bad) == round(0.3 * n) and len(set(bad)) == len(bad)
+          and all(0 <= i < n for i in bad), "mismatched %s of %d" % (bad, n))
+    check(js["robust"]["method"] == "lo-ransac" and js["robust"]["threshold"] == 3, "robust %s" % js["robust"])
+    rows = {m["method"]: m for m in js["methods"]}
+    for m, r in rows.items():
+        check(r["status"]["code"] >= 0 and r["failures"] == 0, "%s: %s, %d failures" % (m, r["status"], r["failures"]))
+        mask = r["inlier_mask"]
+        check(len(mask) == n and r["inliers"] == sum(mask) == r["intact_inliers"] + r["false_inliers"]
+              and r["false_inliers"] == sum(mask[i] for i in bad), "%s: inlier counts %s" % (m, r["inliers"]))
+    # the optimal methods find the intact correspondences and reach the bound of the intact ones
+    for m in ("ml-optimal", "lm7", "efns", "hybrid", "gold-standard"):
+        r = rows[m]
+        check(r["intact_inliers"] >= 0.95 * n_intact and r["false_inliers"] <= 2,
+              "%s: %d of %d intact, %d false" % (m, r["intact_inliers"], n_intact, r["false_inliers"]))
+        check(0.7 < r["rms_kcr_ratio"] < 1.5, "%s: RMS / KCR = %g with mismatches" % (m, r["rms_kcr_ratio"]))
+    rec = js["reconstruction"]
+    check(rec["status"]["code"] >= 0 and rec["n_points"] == rows["efns"]["inliers"]
+          and rec["n_in_front"] == rec["n_points"], "demo reconstruction %s, %s points" % (rec["status"], rec["n_points"]))
+    check(rec["known_focal"]["rotation_error_deg"] < 1.0 and rec["known_focal"]["translation_error_deg"] < 2.0,
+          "known focal: %s" % rec["known_focal"])
+    # the written data: mismatches listed, and the same robust estimate from the command line
+    txt = os.path.join(d, "epipolar-demo.txt")
+    with open(txt) as fh:
+        listed = [l for l in fh if "mismatches" in l]
+    check(len(listed) == 1 and [int(v) for v in listed[0].split(":")[-1].split()] == bad,
+          "epipolar-demo.txt lists %s" % listed)
+    one, _ = run_json(["fundamental", "--robust", "lo-ransac", "--threshold", "3", "--seed", "2008", txt])
+    dist = min(math.sqrt(sum((a - b) ** 2 for a, b in zip(flat(one["F"]), flat(rows["efns"]["F"])))),
+               math.sqrt(sum((a + b) ** 2 for a, b in zip(flat(one["F"]), flat(rows["efns"]["F"])))))
+    check(dist < 1e-6 and one["inlier_mask"] == rows["efns"]["inlier_mask"],
+          "fundamental --robust on epipolar-demo.txt: F %g off, masks %s" % (dist, one["inlier_mask"] ==
+                                                                           rows["efns"]["inlier_mask"]))
+    nv, verts = read_ply(os.path.join(d, "epipolar-demo.ply"))
+    idx = [int(v[6]) for v in verts]
+    check(nv == rec["n_points"] + 2 and idx[:-2] == [i for i, m in enumerate(rows["efns"]["inlier_mask"]) if m],
+          "PLY: %d vertices, input_index %s" % (nv, idx))
+    _, circles, _, _ = svg_parts(os.path.join(d, "epipolar-demo.svg"))
+    check(sum(1 for c in circles if c.get("class") == "outlier") == 2 * (n - rows["efns"]["inliers"]),
+          "demo SVG: outliers not marked")
+    rc, out, err = run(["demo", "--outliers", "0.3", "--trials", "0"], cwd=d)
+    check(rc == 0 and "%d of them mismatched" % len(bad) in out and re.search(r"^  EFNS .* %d +%d$" % (
+        rows["efns"]["intact_inliers"], rows["efns"]["false_inliers"]), out, re.M), "demo text:\n%s" % out)
+    # the threshold follows the noise; without --outliers nothing of this
+    js2, _ = run_json(["demo", "--outliers", "0.1", "--sigma", "2", "--trials", "0"], cwd=d)
+    check(js2["robust"]["threshold"] == 6, "threshold for sigma 2: %s" % js2["robust"])
+    js3, _ = run_json(["demo", "--trials", "0"], cwd=d)
+    check("robust" not in js3 and "mismatched" not in js3["scene"] and "inlier_mask" not in js3["methods"][0],
+          "robust fields without --outliers")
+    for args in (["demo", "--outliers", "0.7"], ["demo", "--outliers", "-0.1"], ["fundamental", "--outliers", "0.1"]):
+        rc, out, err = run(args, cwd=d)
+        check(rc == 2 and ("--outliers" in err or "does not apply" in err), "%s: exit %d\n%s" % (args, rc, err))
 
 
 TESTS = {name[5:]: fn for name, fn in globals().items() if name.startswith("test_")}
