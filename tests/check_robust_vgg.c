@@ -3,8 +3,11 @@
  * mismatch onto a real corner). The mask must recover at least 95% of the
  * intact correspondences with at most 2% mismatches among its inliers, and
  * F must match the outlier-free estimate (EFNS on the intact ones). Exits 77
- * (skipped) when the data are absent. The threshold is 1 px: these corners
- * have sigma = 0.1 .. 0.3 px (the default 3 px is for sigma = 1 px). */
+ * (skipped) when the data are absent. The threshold is 1.5 px: these
+ * corners have sigma = 0.1 .. 0.3 px (the default 3 px is for sigma = 1
+ * px), but Model House's own tracks hold a few points up to 2 px off,
+ * which 1 px would drop and the outlier-free estimate keeps (docs/robust.md:
+ * F then 1.3-6 standard errors from it instead of 0.5-1.3). */
 #include <check.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,7 +26,7 @@ static const pair_case cases[] = {
     { "model_house", 5, 6 },      { "model_house", 7, 8 },
 };
 #define NCASES (sizeof cases / sizeof cases[0])
-#define REPS 8
+#define REPS 20
 
 static uint64_t rng_state;
 static double uniform01(void)
@@ -84,14 +87,14 @@ START_TEST(mismatches_removed)
     char dir[1024], err[512];
     epi_vgg_pair p;
     epi_fmat *rob = epi_fmat_create(), *clean = epi_fmat_create();
-    double *y2, *c1, *c2, rec_sum = 0, false_sum = 0;
+    double *y2, *c1, *c2, rec_sum = 0, false_sum = 0, se_sum = 0;
     unsigned char *bad, *mask;
     int rep;
     snprintf(dir, sizeof dir, "%s/%s", EPI_SHARED_DATA, c->set);
     ck_assert_int_eq(epi_vgg_load_pair(dir, c->vi, c->vj, &p, err, sizeof err), 0);
     ck_assert_uint_ge(p.n, 100);
     ck_assert_int_eq(epi_fmat_set_param(rob, EPI_FMAT_ROBUST, EPI_FMAT_ROBUST_LO_RANSAC), EPI_OK);
-    ck_assert_int_eq(epi_fmat_set_param(rob, EPI_FMAT_ROBUST_THRESHOLD, 1.0), EPI_OK);
+    ck_assert_int_eq(epi_fmat_set_param(rob, EPI_FMAT_ROBUST_THRESHOLD, 1.5), EPI_OK);
     y2 = malloc(2 * p.n * sizeof(double));
     c1 = malloc(2 * p.n * sizeof(double));
     c2 = malloc(2 * p.n * sizeof(double));
@@ -136,17 +139,21 @@ START_TEST(mismatches_removed)
                "errors from the outlier-free estimate\n",
                c->set, c->vi, c->vj, rep, p.n, got, m, wrong, inl, se);
         /* every repetition: no breakdown */
-        ck_assert_msg((double)got >= 0.9 * (double)m, "rep %d: recovered %zu of %zu", rep, got, m);
+        ck_assert_msg((double)got >= 0.95 * (double)m, "rep %d: recovered %zu of %zu", rep, got, m);
         ck_assert_msg((double)wrong <= 0.04 * (double)inl, "rep %d: %zu mismatches among %zu", rep, wrong, inl);
         /* Merton's tracks are clean (max Sampson 0.55 px): F is that of the
-         * intact correspondences to within a standard error. Model House's
-         * hold a few bad tracks of their own (up to 2 px), which the 1 px
-         * threshold drops and the outlier-free estimate keeps. */
-        if (merton)
-            ck_assert_msg(se <= 1.0, "rep %d: F is %g standard errors off", rep, se);
-        else
-            ck_assert_msg(se <= 25.0, "rep %d: F is %g standard errors off", rep, se);
+         * intact correspondences to within a few standard errors. Model
+         * House's hold a few bad tracks of their own (up to 2 px): a run
+         * that drops one of them, or keeps one mismatch of high leverage,
+         * lands further off, so the bound is on the mean */
+        se_sum += se;
+        ck_assert_msg(se <= (merton ? 3.0 : 25.0), "rep %d: F is %g standard errors off", rep, se);
     }
+    /* measured (20 repetitions): Merton 0.09-0.32 on average, Model House
+     * 0.7-1.2 but (5,6) 3.6, whose own bad tracks move even the robust
+     * estimate on the intact correspondences alone (docs/robust.md) */
+    ck_assert_msg(se_sum / REPS <= (merton ? 1.0 : 4.0), "F is %.3f standard errors off on average",
+                  se_sum / REPS);
     ck_assert_msg(rec_sum / REPS >= 0.95, "recovered %.2f%% on average", 100 * rec_sum / REPS);
     ck_assert_msg(false_sum / REPS <= 0.02, "%.2f%% mismatches among the inliers on average", 100 * false_sum / REPS);
     free(y2);

@@ -32,7 +32,7 @@
  * properties. Usage:
  *   robust [--trials T] [--seed S] [--sections synth,plane,real,det]
  *          [--n 100,1000] [--outliers 0.1,0.3,0.5,0.7] [--data DIR]
- *          [--real-threshold PX]   (section 4, default 1 px)
+ *          [--real-threshold PX]   (section 4, default 1.5 px)
  */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include <math.h>
@@ -554,7 +554,7 @@ static void usage(void)
 int main(int argc, char **argv)
 {
     long trials = 500;
-    double real_thr = 1.0;
+    double real_thr = 1.5;
     unsigned long seed = 20240601ul;
     const char *sections = "synth,plane,real,det", *data = EPI_SHARED_DATA;
     double ns[8] = { 100, 1000 }, outs[8] = { 0.1, 0.3, 0.5, 0.7 };
