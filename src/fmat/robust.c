@@ -24,8 +24,7 @@
  * dozen points when they are clearly wrong, and scoring stops as soon as a
  * hypothesis can no longer beat the best. A sample that beats every earlier
  * sample is a candidate: it is checked for a dominant plane, refined
- * (LO-RANSAC, from the 31st sample on) and kept if it then beats the best
- * refined one. The search stops when k =
+ * (LO-RANSAC) and kept if it then beats the best refined one. The search stops when k =
  * log(1 - confidence) / log(1 - w^7) samples have been drawn for the best's
  * inlier fraction w (w reduced for the sequential test's misses).
  *
@@ -736,34 +735,15 @@ static epi_status epi__rs_local_opt(epi__rs *s, epi__rs_model *c)
 /* Local optimisation costs a few fits: not for weak candidates, with
  * little more support than a wrong hypothesis gets by chance (the
  * sequential test's delta) or less than half the best's: the next samples
- * will beat them anyway; and not within the first EPI__EASY_TRIALS
- * samples: an easy problem ends before that, and the final refit does the
- * same work once (epi__rs_refine_best catches up on the best when the
- * search goes on). */
+ * will beat them anyway. (Refining only after the first 30 samples saved
+ * a fifth of the time at 10% mismatches but lost a fifth of the successes
+ * on scenes with 90% of the inliers on one plane, bench/robust section 3:
+ * the plane-and-parallax candidates need the refined best to compete
+ * with.) */
 static int epi__rs_lo_worth(const epi__rs *s, const epi__rs_model *c)
 {
     return s->o->kind == EPI_FMAT_ROBUST_LO_RANSAC && (double)c->count >= 5.0 * s->sprt_delta * (double)s->n &&
-           (!s->have || (double)c->count >= 0.5 * (double)s->count) && (double)s->trials > EPI__EASY_TRIALS;
-}
-
-/* The best hypothesis of the first EPI__EASY_TRIALS samples, which were
- * not refined: refined now that the search goes on (the stopping rule
- * wants its inlier count), and kept if that lowers its score. */
-static epi_status epi__rs_refine_best(epi__rs *s)
-{
-    epi__rs_model c;
-    memcpy(c.G, s->G, sizeof c.G);
-    c.score = s->score;
-    c.count = s->count;
-    if (!epi__rs_lo_worth(s, &c))
-        return EPI_OK;
-    EPI_TRY(epi__rs_local_opt(s, &c));
-    if (c.score < s->score) {
-        memcpy(s->G, c.G, sizeof c.G);
-        s->score = c.score;
-        s->count = c.count;
-    }
-    return EPI_OK;
+           (!s->have || (double)c->count >= 0.5 * (double)s->count);
 }
 
 /* A sample whose hypothesis beats every earlier sample: guard it, refine
@@ -856,11 +836,6 @@ static epi_status epi__rs_search(epi__rs *s)
             q2[2 * k + 1] = s->q[4 * smp[k] + 3];
         }
         s->trials++;
-        if (s->trials == (long)EPI__EASY_TRIALS + 1 && s->have && o->kind == EPI_FMAT_ROBUST_LO_RANSAC) {
-            EPI_TRY(epi__rs_refine_best(s));
-            if (o->adaptive)
-                needed = epi__trials_needed(o->confidence, epi__rs_stop_fraction(s), 7);
-        }
         m = epi__seven_point_solve(q1, q2, G);
         for (j = 0; j < m; j++) {
             double sc;
