@@ -24,9 +24,10 @@
  * dozen points when they are clearly wrong, and scoring stops as soon as a
  * hypothesis can no longer beat the best. A sample that beats every earlier
  * sample is a candidate: it is checked for a dominant plane, refined
- * (LO-RANSAC) and kept if it then beats the best refined one. The search stops when k =
- * log(1 - confidence) / log(1 - w^7) samples have been drawn for the best's
- * inlier fraction w (w reduced for the sequential test's misses).
+ * (LO-RANSAC) and kept if it then beats the best refined one. The search
+ * stops when k = log(1 - confidence) / log(1 - w^7) samples have been
+ * drawn for the best's inlier fraction w (w reduced for the sequential
+ * test's misses).
  *
  * Degeneracy guard (DEGENSAC, Chum, Werner & Matas 2005): when five or more
  * of the seven sample points lie on one plane, the sample's F is consistent
