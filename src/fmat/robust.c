@@ -639,16 +639,17 @@ static epi_status epi__rs_widen(epi__rs *s, double t2, double G[9])
  * failure, 25% more time). */
 static epi_status epi__rs_inner(epi__rs *s, double t2, double G[9])
 {
-    size_t m, i, k, *pool = s->off;
-    double best = epi__rs_score(s, G, HUGE_VAL);
+    size_t m = 0, i, k, *pool = s->off;
+    double best;
     int r;
-    m = 0;
-    for (i = 0; i < s->n; i++)
-        if (epi__rs_d2(G, s->q + 4 * i) <= t2)
+    for (i = 0; i < s->n; i++) { /* the incumbent's set, as a mask (m3) and a list (pool) */
+        s->m3[i] = epi__rs_d2(G, s->q + 4 * i) <= t2;
+        if (s->m3[i])
             pool[m++] = i;
+    }
     if (m < 2 * EPI__INNER_SIZE || m > EPI__INNER_MAX)
         return EPI_OK;
-    epi__rs_inliers(s, G, t2, s->m3); /* the incumbent's set */
+    best = epi__rs_score(s, G, HUGE_VAL);
     for (r = 0; r < EPI__INNER_SAMPLES; r++) {
         epi__data d;
         double u[9], Gk[9], F0[9], F1[9], sc;

@@ -311,21 +311,6 @@ static int epi__null2(const double *q1, const double *q2, double N1[9], double N
     return epi__null2_complete(A, big, N1, N2);
 }
 
-/* cof u, 0-based eq. (9) of 000 (as epi__cofactor, inlined: the robust
- * loop forms two per sample) */
-static inline void epi__7pt_cofactor(const double u[9], double c[9])
-{
-    c[0] = u[4] * u[8] - u[7] * u[5];
-    c[1] = u[5] * u[6] - u[8] * u[3];
-    c[2] = u[3] * u[7] - u[6] * u[4];
-    c[3] = u[7] * u[2] - u[1] * u[8];
-    c[4] = u[8] * u[0] - u[2] * u[6];
-    c[5] = u[6] * u[1] - u[0] * u[7];
-    c[6] = u[1] * u[5] - u[4] * u[2];
-    c[7] = u[2] * u[3] - u[5] * u[0];
-    c[8] = u[0] * u[4] - u[3] * u[1];
-}
-
 static inline double epi__cubic_eval(const double c[4], double t)
 {
     return ((c[3] * t + c[2]) * t + c[1]) * t + c[0];
@@ -401,8 +386,8 @@ int epi__seven_point_solve(const double *q1, const double *q2, double G_out[27])
     int m, k, i, count = 0;
     if (epi__null2(q1, q2, N1, N2) < 0)
         return 0;
-    epi__7pt_cofactor(N1, cof1);
-    epi__7pt_cofactor(N2, cof2);
+    epi__cofactor(N1, cof1);
+    epi__cofactor(N2, cof2);
     /* the root at t = infinity (G = Q) of one parametrisation is t = 0 of
      * the other: taking the larger of det N1, det N2 as the leading
      * coefficient keeps every root finite */

@@ -2,20 +2,6 @@
  * an estimate / the KCR bound (eq. 12). */
 #include "kernels.h"
 
-void epi__cofactor(const double u[9], double c[9])
-{
-    /* eq. (9), 0-based: the cofactor matrix of F in the order of eq. (3) */
-    c[0] = u[4] * u[8] - u[7] * u[5];
-    c[1] = u[5] * u[6] - u[8] * u[3];
-    c[2] = u[3] * u[7] - u[6] * u[4];
-    c[3] = u[7] * u[2] - u[1] * u[8];
-    c[4] = u[8] * u[0] - u[2] * u[6];
-    c[5] = u[6] * u[1] - u[0] * u[7];
-    c[6] = u[1] * u[5] - u[4] * u[2];
-    c[7] = u[2] * u[3] - u[5] * u[0];
-    c[8] = u[0] * u[4] - u[3] * u[1];
-}
-
 double epi__det9(const double u[9]) { return epi__det3(u); }
 
 void epi__tangent_projector(const double u[9], double P[81])

@@ -131,8 +131,21 @@ double epi__residual(const epi__data *d, const double u[9]);
 
 /* --- constraint geometry and covariances (cov.c) ---------------------- */
 
-/** Cofactor vector of u, eq. (9) before normalisation (= grad det). */
-void epi__cofactor(const double u[9], double c_out[9]);
+/** Cofactor vector of u, eq. (9) before normalisation (= grad det); inline:
+ *  the 7-point solver forms two per robust sample. */
+static inline void epi__cofactor(const double u[9], double c[9])
+{
+    /* eq. (9), 0-based: the cofactor matrix of F in the order of eq. (3) */
+    c[0] = u[4] * u[8] - u[7] * u[5];
+    c[1] = u[5] * u[6] - u[8] * u[3];
+    c[2] = u[3] * u[7] - u[6] * u[4];
+    c[3] = u[7] * u[2] - u[1] * u[8];
+    c[4] = u[8] * u[0] - u[2] * u[6];
+    c[5] = u[6] * u[1] - u[0] * u[7];
+    c[6] = u[1] * u[5] - u[4] * u[2];
+    c[7] = u[2] * u[3] - u[5] * u[0];
+    c[8] = u[0] * u[4] - u[3] * u[1];
+}
 /** det of the 3x3 matrix u. */
 double epi__det9(const double u[9]);
 /** P_U = I - u u^T - u+ u+^T (eq. 11), u+ the unit cofactor vector. */
