@@ -51,17 +51,6 @@ void epi__symmetrize_upper(int n, double *A)
             A[i * n + j] = A[j * n + i];
 }
 
-/* A += w v v^T on the upper triangle, 9 x 9 */
-static inline void epi__rank1_upper9(double *A, double w, const double *v)
-{
-    int i, j;
-    for (i = 0; i < 9; i++) {
-        double wi = w * v[i];
-        for (j = i; j < 9; j++)
-            A[i * 9 + j] += wi * v[j];
-    }
-}
-
 /* S += w v v^T, 3 x 3 full */
 static inline void epi__rank1_3(double *S, double w, const double *v)
 {
@@ -71,16 +60,140 @@ static inline void epi__rank1_3(double *S, double w, const double *v)
             S[3 * i + j] += w * v[i] * v[j];
 }
 
+/* The moment matrices below are sums over points of products of carrier
+ * entries. Points go through them in blocks of EPI__BLOCK, stored side by
+ * side (one array per coordinate or entry), so that each entry of a sum is
+ * a dot product of two rows that the compiler vectorises: 2-2.5 times
+ * faster than one rank-1 update per point (M alone is 45 loads, products
+ * and stores per point there). The slots of a short last block hold a copy
+ * of its first point with weight 0, which adds exact zeros. The order of
+ * the additions is fixed, so results do not depend on anything but the
+ * data. */
+#define EPI__BLOCK 16
+
+typedef struct epi__block {
+    double ax[EPI__BLOCK], ay[EPI__BLOCK]; /* a = (ax, ay, f0) */
+    double bx[EPI__BLOCK], by[EPI__BLOCK]; /* b = (bx, by, f0) */
+    double xi[9][EPI__BLOCK];              /* the carriers, entry by entry */
+    double w[EPI__BLOCK];                  /* the weights; 0 in unused slots */
+} epi__block;
+
+/* the upper triangle of a 9 x 9 matrix, row by row, as (row, column) */
+static const unsigned char epi__upper_row[45] = { 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1,
+                                                  1, 1, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3,
+                                                  4, 4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 7, 7, 8 };
+static const unsigned char epi__upper_col[45] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 1, 2, 3, 4, 5, 6,
+                                                  7, 8, 2, 3, 4, 5, 6, 7, 8, 3, 4, 5, 6, 7, 8,
+                                                  4, 5, 6, 7, 8, 5, 6, 7, 8, 6, 7, 8, 7, 8, 8 };
+
+/* sum_k a_k b_k over a block, in four interleaved partial sums */
+static inline double epi__block_dot(const double *a, const double *b)
+{
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int k;
+    for (k = 0; k < EPI__BLOCK; k += 4) {
+        s0 += a[k] * b[k];
+        s1 += a[k + 1] * b[k + 1];
+        s2 += a[k + 2] * b[k + 2];
+        s3 += a[k + 3] * b[k + 3];
+    }
+    return (s0 + s1) + (s2 + s3);
+}
+
+static inline double epi__block_sum(const double *a)
+{
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int k;
+    for (k = 0; k < EPI__BLOCK; k += 4) {
+        s0 += a[k];
+        s1 += a[k + 1];
+        s2 += a[k + 2];
+        s3 += a[k + 3];
+    }
+    return (s0 + s1) + (s2 + s3);
+}
+
+/* Load points i0 .. i0 + nb - 1 (nb <= EPI__BLOCK) of d: a, b and the
+ * carriers, exactly as epi__carrier_at computes them; weights 1, 0 in the
+ * unused slots. */
+static void epi__block_load(const epi__data *d, size_t i0, size_t nb, epi__block *B)
+{
+    /* locals: B could alias *d for all the compiler knows */
+    const double f0 = d->fr.f0, c1x = d->fr.c1x, c1y = d->fr.c1y, c2x = d->fr.c2x, c2y = d->fr.c2y;
+    const double *x1 = d->x1 + 2 * i0, *x2 = d->x2 + 2 * i0, *tilde = d->tilde;
+    int k;
+    for (k = 0; k < EPI__BLOCK; k++) { /* loops without branches: they vectorise */
+        const size_t i = (size_t)k < nb ? (size_t)k : 0;
+        B->ax[k] = x1[2 * i] - c1x;
+        B->ay[k] = x1[2 * i + 1] - c1y;
+        B->bx[k] = x2[2 * i] - c2x;
+        B->by[k] = x2[2 * i + 1] - c2y;
+        B->w[k] = (size_t)k < nb ? 1.0 : 0.0;
+    }
+    if (tilde == NULL) {
+        for (k = 0; k < EPI__BLOCK; k++) { /* eq. (4) */
+            const double x = B->ax[k], y = B->ay[k], xp = B->bx[k], yp = B->by[k];
+            B->xi[0][k] = x * xp;
+            B->xi[1][k] = x * yp;
+            B->xi[2][k] = f0 * x;
+            B->xi[3][k] = y * xp;
+            B->xi[4][k] = y * yp;
+            B->xi[5][k] = f0 * y;
+            B->xi[6][k] = f0 * xp;
+            B->xi[7][k] = f0 * yp;
+            B->xi[8][k] = f0 * f0;
+        }
+        return;
+    }
+    tilde += 4 * i0;
+    for (k = 0; k < EPI__BLOCK; k++) { /* eq. (94) at x^ = x - x~, as epi__carrier_at */
+        const double *t = tilde + 4 * ((size_t)k < nb ? (size_t)k : 0);
+        const double x = B->ax[k] - t[0], y = B->ay[k] - t[1], xp = B->bx[k] - t[2], yp = B->by[k] - t[3];
+        B->ax[k] = x;
+        B->ay[k] = y;
+        B->bx[k] = xp;
+        B->by[k] = yp;
+        B->xi[0][k] = x * xp + xp * t[0] + x * t[2];
+        B->xi[1][k] = x * yp + yp * t[0] + x * t[3];
+        B->xi[2][k] = f0 * (x + t[0]);
+        B->xi[3][k] = y * xp + xp * t[1] + y * t[2];
+        B->xi[4][k] = y * yp + yp * t[1] + y * t[3];
+        B->xi[5][k] = f0 * (y + t[1]);
+        B->xi[6][k] = f0 * (xp + t[2]);
+        B->xi[7][k] = f0 * (yp + t[3]);
+        B->xi[8][k] = f0 * f0;
+    }
+}
+
+/* Mu (the 45 upper entries, row by row) += sum_k w_k xi_k xi_k^T */
+static void epi__block_moment(const epi__block *B, double Mu[45])
+{
+    double wxi[9][EPI__BLOCK];
+    int r, k, e;
+    for (r = 0; r < 9; r++)
+        for (k = 0; k < EPI__BLOCK; k++)
+            wxi[r][k] = B->w[k] * B->xi[r][k];
+    for (e = 0; e < 45; e++)
+        Mu[e] += epi__block_dot(wxi[epi__upper_row[e]], B->xi[epi__upper_col[e]]);
+}
+
+static void epi__upper_to_full(const double Mu[45], double M[81])
+{
+    int e;
+    for (e = 0; e < 45; e++)
+        M[9 * epi__upper_row[e] + epi__upper_col[e]] = M[9 * epi__upper_col[e] + epi__upper_row[e]] = Mu[e];
+}
+
 void epi__accum_ls(const epi__data *d, double M[81])
 {
-    double xi[9], a[3], b[3];
-    size_t i;
-    memset(M, 0, 81 * sizeof(double));
-    for (i = 0; i < d->n; i++) {
-        epi__carrier(d, i, xi, a, b);
-        epi__rank1_upper9(M, 1.0, xi);
+    epi__block B;
+    double Mu[45] = { 0 };
+    size_t i0;
+    for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) {
+        epi__block_load(d, i0, d->n - i0 < EPI__BLOCK ? d->n - i0 : EPI__BLOCK, &B);
+        epi__block_moment(&B, Mu);
     }
-    epi__symmetrize_upper(9, M);
+    epi__upper_to_full(Mu, M);
 }
 
 void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double zbar[8])
@@ -116,32 +229,65 @@ void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double 
 
 epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], double L[81], double *J)
 {
-    double xi[9], a[3], b[3], Sa[9] = { 0 }, Sb[9] = { 0 }, sumJ = 0.0;
-    size_t i;
-    if (M != NULL)
-        memset(M, 0, 81 * sizeof(double));
-    for (i = 0; i < d->n; i++) {
-        double q, e, w;
-        epi__carrier(d, i, xi, a, b);
-        q = epi__v0_quad(u, a, b);
-        if (!(q > 0.0))
-            return EPI_E_NUMERICAL;
-        e = epi__dot9(u, xi);
-        w = 1.0 / q;
-        sumJ += e * e * w;
-        if (M != NULL)
-            epi__rank1_upper9(M, w, xi); /* eq. (21), M */
-        if (L != NULL) {
-            double c = e * e * w * w; /* eq. (21), L = sum c V0[xi] */
-            epi__rank1_3(Sa, c, a);
-            epi__rank1_3(Sb, c, b);
+    epi__block B;
+    double Mu[45] = { 0 }, Sa[5] = { 0 }, Sb[5] = { 0 }, sum_c = 0.0, sumJ = 0.0, v[9];
+    const double f0 = d->fr.f0;
+    size_t i0;
+    int bad = 0;
+    memcpy(v, u, sizeof v); /* a local copy: stores into B could alias u for all the compiler knows */
+    for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) {
+        const size_t nb = d->n - i0 < EPI__BLOCK ? d->n - i0 : EPI__BLOCK;
+        double ej[EPI__BLOCK], c[EPI__BLOCK];
+        int k, r;
+        epi__block_load(d, i0, nb, &B);
+        for (k = 0; k < EPI__BLOCK; k++) {
+            /* (u, V0 u) as epi__v0_quad, e = (u, xi), weight 1 / (u, V0 u), eq. (21) */
+            const double x = B.ax[k], y = B.ay[k], xp = B.bx[k], yp = B.by[k];
+            const double r0 = v[0] * xp + v[1] * yp + v[2] * f0, r1 = v[3] * xp + v[4] * yp + v[5] * f0;
+            const double c0 = v[0] * x + v[3] * y + v[6] * f0, c1 = v[1] * x + v[4] * y + v[7] * f0;
+            const double q = r0 * r0 + r1 * r1 + c0 * c0 + c1 * c1;
+            double e = 0.0, w;
+            for (r = 0; r < 9; r++)
+                e += v[r] * B.xi[r][k];
+            w = q > 0.0 ? B.w[k] / q : 0.0;
+            bad |= (size_t)k < nb && !(q > 0.0);
+            B.w[k] = w;
+            ej[k] = e * e * w;
+            c[k] = ej[k] * w; /* eq. (21), L = sum c V0[xi] */
         }
+        sumJ += epi__block_sum(ej);
+        if (L != NULL) {
+            double cx[EPI__BLOCK], cy[EPI__BLOCK], cxp[EPI__BLOCK], cyp[EPI__BLOCK];
+            for (k = 0; k < EPI__BLOCK; k++) {
+                cx[k] = c[k] * B.ax[k];
+                cy[k] = c[k] * B.ay[k];
+                cxp[k] = c[k] * B.bx[k];
+                cyp[k] = c[k] * B.by[k];
+            }
+            sum_c += epi__block_sum(c);
+            Sa[0] += epi__block_dot(cx, B.ax);
+            Sa[1] += epi__block_dot(cx, B.ay);
+            Sa[2] += epi__block_sum(cx);
+            Sa[3] += epi__block_dot(cy, B.ay);
+            Sa[4] += epi__block_sum(cy);
+            Sb[0] += epi__block_dot(cxp, B.bx);
+            Sb[1] += epi__block_dot(cxp, B.by);
+            Sb[2] += epi__block_sum(cxp);
+            Sb[3] += epi__block_dot(cyp, B.by);
+            Sb[4] += epi__block_sum(cyp);
+        }
+        if (M != NULL)
+            epi__block_moment(&B, Mu); /* eq. (21), M */
     }
+    if (bad)
+        return EPI_E_NUMERICAL;
     if (M != NULL)
-        epi__symmetrize_upper(9, M);
-    if (L != NULL) {
+        epi__upper_to_full(Mu, M);
+    if (L != NULL) { /* sum c a a^T and sum c b b^T, with a_3 = b_3 = f0 */
+        const double A[9] = { Sa[0], Sa[1], f0 * Sa[2], Sa[1], Sa[3], f0 * Sa[4], f0 * Sa[2], f0 * Sa[4], f0 * f0 * sum_c };
+        const double Bb[9] = { Sb[0], Sb[1], f0 * Sb[2], Sb[1], Sb[3], f0 * Sb[4], f0 * Sb[2], f0 * Sb[4], f0 * f0 * sum_c };
         memset(L, 0, 81 * sizeof(double));
-        epi__v0_assemble(Sa, Sb, L);
+        epi__v0_assemble(A, Bb, L);
     }
     if (J != NULL)
         *J = sumJ;

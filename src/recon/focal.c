@@ -346,10 +346,14 @@ epi_status epi__focal_compute(epi__msg *msg, int method, const double F[9], cons
     fr.c2x = pp2[0]; fr.c2y = pp2[1];
     fr.f0 = (f0_guess > 0.0 && isfinite(f0_guess)) ? f0_guess : 1.0;
 
-    /* pass 1, for conditioning only: f0 = the focal length it finds */
+    /* pass 1, for conditioning only: f0 = the focal length it finds. Not
+     * in a failure mode: the "focal length" found there is any number
+     * (noise-free advancing or translating cameras gave 1e-9..1e-3 px, a
+     * frame in which pass 2 could no longer see the failure mode) */
     epi__frame_F_to_u_cov(&fr, F, NULL, u, NULL);
     epi__diagnose(u, NULL, dg, &dgn);
-    if (epi__focal_at(method, u, fr.f0, dgn.fixating_strict, fg) == EPI_OK) {
+    if (!dgn.pure_translation && !dgn.symmetric && !dgn.advancing &&
+        epi__focal_at(method, u, fr.f0, dgn.fixating_strict, fg) == EPI_OK) {
         double fm = sqrt(fg[0] * fg[1]);
         if (fm > 1e-6 * fr.f0 && fm < 1e6 * fr.f0)
             fr.f0 = fm;
