@@ -61,6 +61,8 @@
 #define EPI__PP_MAX_TRIALS 1000  /* plane-and-parallax samples per degenerate hypothesis */
 #define EPI__EASY_TRIALS 30.0    /* see epi__rs_hard */
 #define EPI__DELETION_MIN 20     /* fewest inliers for the deletion tests of epi__rs_refit */
+#define EPI__LOW_LEVERAGE 3.0    /* h <= 3 x the mean leverage 7 / m: judged as a member of the fit */
+#define EPI__LOW_LEVERAGE_MAX 0.5 /* ... but at most this (fits of 20-40 points) */
 #define EPI__INNER_SAMPLES 20    /* subsets of the inner resampling (epi__rs_inner) */
 #define EPI__INNER_SIZE 14       /* points per subset: twice the minimal sample */
 #define EPI__INNER_MAX 150       /* more inliers than this: no inner resampling */
@@ -870,55 +872,45 @@ static epi_status epi__rs_search(epi__rs *s)
  * KCR bound, 000 eq. 12, at sigma = 1); the h_i of the fit add up to 7. A
  * point outside the fit gets the leverage it would have in it, h / (1 + h)
  * for its h = (xi_i, V xi_i) / (u, V0 u). */
-static epi_status epi__rs_leverage(epi__rs *s, const double G[9], const unsigned char *mask, double t2, double *h)
+static epi_status epi__rs_leverage(epi__rs *s, const double G[9], const unsigned char *mask, double t2c, double *h)
 {
     epi__data d;
-    double u[9], M[81], V[81], xi[9], a[3], b[3];
-    size_t i;
-    int p, q;
-    d.n = s->n;
-    d.x1 = s->x1;
-    d.x2 = s->x2;
+    double u[9], M[81], V[81];
+    size_t i, j, m = 0;
     d.fr = *s->fr;
     d.tilde = NULL;
+    d.x1 = s->xs1;
+    d.x2 = s->xs2;
     epi__mat3_transpose(G, u);
-    memset(M, 0, sizeof M);
-    for (i = 0; i < s->n; i++) {
-        double w, r;
-        if (!mask[i])
-            continue;
-        epi__carrier(&d, s->perm[i], xi, a, b);
-        w = epi__v0_quad(u, a, b);
-        if (!(w > 0.0))
-            return EPI_E_NUMERICAL;
-        r = 1.0 / sqrt(w);
-        for (p = 0; p < 9; p++)
-            xi[p] *= r;
-        for (p = 0; p < 9; p++)
-            for (q = p; q < 9; q++)
-                M[9 * p + q] += xi[p] * xi[q];
-    }
-    epi__symmetrize_upper(9, M);
+    /* M over the fit (the caller's order, as every fit sees it) */
+    d.n = epi__rs_compact(s, mask);
+    if (epi__accum_ml(&d, u, M, NULL, NULL) < 0)
+        return EPI_E_NUMERICAL;
     EPI_TRY(epi__cov_u_from_M(u, M, 1.0, V));
-    for (p = 0; p < 9; p++) /* (xi, V xi) = sum_p xi_p (V_pp xi_p + 2 sum_q>p V_pq xi_q) */
-        for (q = p + 1; q < 9; q++)
-            V[9 * p + q] *= 2.0;
-    for (i = 0; i < s->n; i++) {
-        double w, v = 0.0;
-        if (!mask[i] && epi__rs_d2(G, s->q + 4 * i) > t2 * 1.0000001) {
+    /* the candidates, in the order of s->q: the fit and the points with d^2 <= t2c */
+    for (i = 0; i < s->n; i++)
+        if (mask[i] || epi__rs_d2(G, s->q + 4 * i) <= t2c) {
+            const size_t p = s->perm[i];
+            s->xs1[2 * m] = s->x1[2 * p];
+            s->xs1[2 * m + 1] = s->x1[2 * p + 1];
+            s->xs2[2 * m] = s->x2[2 * p];
+            s->xs2[2 * m + 1] = s->x2[2 * p + 1];
+            s->m4[i] = 1;
+            m++;
+        } else {
+            s->m4[i] = 0;
+        }
+    d.n = m;
+    epi__leverage_forms(&d, u, V, h); /* h[0 .. m-1], then spread out in place from the end */
+    for (i = s->n, j = m; i-- > 0;) {
+        if (!s->m4[i]) {
             h[i] = 1.0; /* not a candidate: its leverage is not used */
             continue;
         }
-        epi__carrier(&d, s->perm[i], xi, a, b);
-        w = epi__v0_quad(u, a, b);
-        for (p = 0; p < 9; p++) {
-            double r = V[10 * p] * xi[p];
-            for (q = p + 1; q < 9; q++)
-                r += V[9 * p + q] * xi[q];
-            v += xi[p] * r;
+        {
+            const double v = h[--j];
+            h[i] = mask[i] ? v : (v < HUGE_VAL ? v / (1.0 + v) : 1.0);
         }
-        v = w > 0.0 ? v / w : HUGE_VAL;
-        h[i] = mask[i] ? v : (v < HUGE_VAL ? v / (1.0 + v) : 1.0);
     }
     return EPI_OK;
 }
@@ -927,13 +919,23 @@ static epi_status epi__rs_leverage(epi__rs *s, const double G[9], const unsigned
  *
  * For a hard problem (epi__rs_hard) the best hypothesis is first widened
  * (epi__rs_widen). Then plain refits on the points within t until that set
- * is stable, and three refinements of "the points within t":
+ * is stable, and four refinements of "the points within t":
  * - Deleted residuals. A mismatch that a sample's F happens to accept can
  *   have so much leverage that the refit bends towards it and keeps it (a
  *   point 20 px off the true F left at 2 px by the fit that includes it).
- *   So a point of the fit counts as an inlier by the distance it would
- *   have from the F fitted without it, d_i / (1 - h_i) to first order; a
- *   point outside the fit by d_i itself.
+ *   So a point of the fit with a leverage above h_low = 3 (7 / m) (at most
+ *   0.5) counts as an inlier by the distance it would have from the F
+ *   fitted without it, d_i / (1 - h_i) to first order; such a point
+ *   outside the fit by d_i itself.
+ * - Points of low leverage (h_i <= h_low) are judged as members of the
+ *   fit: by d_i when in it, by d_i (1 - h_i), the distance they would have
+ *   once in it, when not. Judged by the deleted residual, an inlier whose
+ *   noise puts it near t would be pushed out by the fit without it, and
+ *   that fit moves further away from it: a self-confirming loop that
+ *   missed one or two inliers in a third of the calls at N = 100, and in
+ *   those calls the squared error of F was 40% above the outlier-free
+ *   optimum's (a point of low leverage cannot hide a mismatch: the fit
+ *   moves towards it by a fraction h_i of its distance).
  * - Group deletion. Two or three such mismatches can hold each other in
  *   place, so the points of high leverage, h_i > max(3 * 7 / m, 0.1) (the
  *   usual 3 p / n rule), are deleted together and tested by their distance
@@ -954,7 +956,9 @@ static epi_status epi__rs_leverage(epi__rs *s, const double G[9], const unsigned
  * is stable, the final fit (the configured method exactly as
  * epi_fmat_estimate runs it on these points alone) must leave it stable.
  * Then F is the fit on the mask, every inlier has d_i <= t and every point
- * with d_i > t is an outlier. */
+ * with d_i > t is an outlier. (Should the set not settle within
+ * EPI__REFIT_MAX fits, the mask is the set recomputed from the last F,
+ * without points beyond t.) */
 static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
 {
     double G[9], Gh[9] = { 0 }, F[9] = { 0 }, Fh[9], F0[9];
@@ -993,7 +997,7 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
     memset(s->m3, 0, s->n); /* points a deletion test took out of the fit: they stay out */
     for (r = 0;; r++) {
         size_t nhigh = 0, mnew = 0;
-        double hgroup, hmax;
+        double hgroup, hmax, hlow;
         int tests;
         const int final = final_next || r + 1 >= EPI__REFIT_MAX;
         if (final || !have_fit) {
@@ -1007,10 +1011,14 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
             epi__rs_G_from_F(s, F, G);
         }
         have_fit = 0;
-        EPI_FAIL_IF(epi__rs_leverage(s, G, fit, t2, h) < 0, s->msg, EPI_E_NUMERICAL,
-                    "robust estimation: the leverages of the inliers are not defined");
         hgroup = 21.0 / (double)m > 0.1 ? 21.0 / (double)m : 0.1;
         hmax = 35.0 / (double)m;
+        hlow = EPI__LOW_LEVERAGE * 7.0 / (double)m;
+        if (hlow > EPI__LOW_LEVERAGE_MAX)
+            hlow = EPI__LOW_LEVERAGE_MAX;
+        /* leverages of the fit and of the points that could join it: d (1 - h) <= t */
+        EPI_FAIL_IF(epi__rs_leverage(s, G, fit, t2 / ((1.0 - hlow) * (1.0 - hlow)) * 1.0000001, h) < 0, s->msg,
+                    EPI_E_NUMERICAL, "robust estimation: the leverages of the inliers are not defined");
         /* with fewer than EPI__DELETION_MIN points each holds a good part of
          * the 7 degrees of freedom: the first-order deletion tests would
          * reject inliers, so the set is then the points within t */
@@ -1044,9 +1052,11 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
                 d2 = epi__rs_d2(Gh, s->q + 4 * i); /* deleted with its group */
             } else {
                 d2 = epi__rs_d2(G, s->q + 4 * i);
-                if (fit[i] && tests) {
-                    double keep = 1.0 - h[i]; /* d_(i) = d_i / (1 - h_i) */
+                if (tests && fit[i] && !(h[i] <= hlow)) {
+                    double keep = 1.0 - h[i]; /* deleted residual d_(i) = d_i / (1 - h_i) */
                     d2 = keep > 1e-12 ? d2 / (keep * keep) : (d2 == 0.0 ? 0.0 : HUGE_VAL);
+                } else if (tests && !fit[i] && h[i] <= hlow) {
+                    d2 *= (1.0 - h[i]) * (1.0 - h[i]); /* its distance once in the fit, d_i (1 - h_i) */
                 }
             }
             if (tests && !(h[i] <= hmax)) /* bounded influence */
@@ -1062,8 +1072,16 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
         nfit = tmp;
         m = mnew;
         final_next = memcmp(fit, nfit, s->n) == 0;
-        if ((final_next && final) || r + 1 >= EPI__REFIT_MAX)
-            break; /* stable: F is the final fit on its own inlier set (or the limit: the recomputed set) */
+        if (final_next && final)
+            break; /* stable: F is the final fit on its own inlier set */
+        if (r + 1 >= EPI__REFIT_MAX) { /* the limit: the recomputed set, within t of F */
+            for (i = 0; i < s->n; i++)
+                if (fit[i] && epi__rs_d2(G, s->q + 4 * i) > t2) {
+                    fit[i] = 0;
+                    m--;
+                }
+            break;
+        }
     }
     EPI_FAIL_IF(m < 8, s->msg, EPI_E_DEGENERATE,
                 "robust estimation: only %zu of %zu correspondences are inliers of the final F (threshold %g px)",

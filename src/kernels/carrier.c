@@ -294,6 +294,36 @@ epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], do
     return isfinite(sumJ) ? EPI_OK : EPI_E_NUMERICAL;
 }
 
+void epi__leverage_forms(const epi__data *d, const double u[9], const double V[81], double *out)
+{
+    epi__block B;
+    double W[45], v[9];
+    const double f0 = d->fr.f0;
+    size_t i0;
+    int e;
+    memcpy(v, u, sizeof v);
+    for (e = 0; e < 45; e++) /* (xi, V xi) = sum over the upper triangle, off-diagonal terms twice */
+        W[e] = (epi__upper_row[e] == epi__upper_col[e] ? 1.0 : 2.0) * V[9 * epi__upper_row[e] + epi__upper_col[e]];
+    for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) {
+        const size_t nb = d->n - i0 < EPI__BLOCK ? d->n - i0 : EPI__BLOCK;
+        double acc[EPI__BLOCK] = { 0 };
+        int k;
+        epi__block_load(d, i0, nb, &B);
+        for (e = 0; e < 45; e++) {
+            const double w = W[e], *a = B.xi[epi__upper_row[e]], *b = B.xi[epi__upper_col[e]];
+            for (k = 0; k < EPI__BLOCK; k++)
+                acc[k] += w * a[k] * b[k];
+        }
+        for (k = 0; k < (int)nb; k++) {
+            const double x = B.ax[k], y = B.ay[k], xp = B.bx[k], yp = B.by[k];
+            const double r0 = v[0] * xp + v[1] * yp + v[2] * f0, r1 = v[3] * xp + v[4] * yp + v[5] * f0;
+            const double c0 = v[0] * x + v[3] * y + v[6] * f0, c1 = v[1] * x + v[4] * y + v[7] * f0;
+            const double q = r0 * r0 + r1 * r1 + c0 * c0 + c1 * c1;
+            out[i0 + (size_t)k] = q > 0.0 ? acc[k] / q : HUGE_VAL;
+        }
+    }
+}
+
 double epi__residual(const epi__data *d, const double u[9])
 {
     double J = HUGE_VAL;

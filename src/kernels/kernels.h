@@ -126,6 +126,10 @@ void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double 
 epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], double L[81], double *J);
 /** M, L of eq. (21) and the exact Hessian of J, eqs. (107)-(108) (CFNS, LM7). */
 epi_status epi__accum_hessian(const epi__data *d, const double u[9], double M[81], double L[81], double H[81]);
+/** out[i] = (xi_i, V xi_i) / (u, V0[xi_i] u) for the n points of d (V
+ *  symmetric 9 x 9): the leverage of point i for a fit at u whose
+ *  covariance is V (robust.c). HUGE_VAL where (u, V0 u) vanishes. */
+void epi__leverage_forms(const epi__data *d, const double u[9], const double V[81], double *out);
 /** J of eq. (14) at u (in px^2); a huge value if some (u, V0 u) vanishes. */
 double epi__residual(const epi__data *d, const double u[9]);
 
