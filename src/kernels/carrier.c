@@ -51,15 +51,6 @@ void epi__symmetrize_upper(int n, double *A)
             A[i * n + j] = A[j * n + i];
 }
 
-/* S += w v v^T, 3 x 3 full */
-static inline void epi__rank1_3(double *S, double w, const double *v)
-{
-    int i, j;
-    for (i = 0; i < 3; i++)
-        for (j = 0; j < 3; j++)
-            S[3 * i + j] += w * v[i] * v[j];
-}
-
 /* The moment matrices below are sums over points of products of carrier
  * entries. Points go through them in blocks of EPI__BLOCK, stored side by
  * side (one array per coordinate or entry), so that each entry of a sum is
@@ -198,30 +189,53 @@ void epi__accum_ls(const epi__data *d, double M[81])
 
 void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double zbar[8])
 {
-    double xi[9], a[3], b[3], Sa[9] = { 0 }, Sb[9] = { 0 }, N9[81] = { 0 }, z[8];
-    size_t i;
-    int r, c;
-    memset(zbar, 0, 8 * sizeof(double));
-    memset(M8, 0, 64 * sizeof(double));
-    for (i = 0; i < d->n; i++) { /* first pass: mean of z and sum of V0 (eq. 45, 44) */
-        epi__carrier(d, i, xi, a, b);
+    epi__block B;
+    double zsum[8] = { 0 }, Sa[5] = { 0 }, Sb[5] = { 0 }, Mu[45] = { 0 }, N9[81] = { 0 };
+    const double f0 = d->fr.f0, count = (double)d->n;
+    size_t i0;
+    int r, c, k, e;
+    for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) { /* first pass: mean of z and sum of V0 (eq. 45, 44) */
+        double wx[EPI__BLOCK], wy[EPI__BLOCK], wxp[EPI__BLOCK], wyp[EPI__BLOCK];
+        epi__block_load(d, i0, d->n - i0 < EPI__BLOCK ? d->n - i0 : EPI__BLOCK, &B);
         for (r = 0; r < 8; r++)
-            zbar[r] += xi[r];
-        epi__rank1_3(Sa, 1.0, a);
-        epi__rank1_3(Sb, 1.0, b);
+            zsum[r] += epi__block_dot(B.w, B.xi[r]);
+        for (k = 0; k < EPI__BLOCK; k++) {
+            wx[k] = B.w[k] * B.ax[k];
+            wy[k] = B.w[k] * B.ay[k];
+            wxp[k] = B.w[k] * B.bx[k];
+            wyp[k] = B.w[k] * B.by[k];
+        }
+        Sa[0] += epi__block_dot(wx, B.ax);
+        Sa[1] += epi__block_dot(wx, B.ay);
+        Sa[2] += epi__block_sum(wx);
+        Sa[3] += epi__block_dot(wy, B.ay);
+        Sa[4] += epi__block_sum(wy);
+        Sb[0] += epi__block_dot(wxp, B.bx);
+        Sb[1] += epi__block_dot(wxp, B.by);
+        Sb[2] += epi__block_sum(wxp);
+        Sb[3] += epi__block_dot(wyp, B.by);
+        Sb[4] += epi__block_sum(wyp);
     }
     for (r = 0; r < 8; r++)
-        zbar[r] /= (double)d->n;
-    for (i = 0; i < d->n; i++) { /* second pass: centred moments, stable for large offsets */
-        epi__carrier(d, i, xi, a, b);
+        zbar[r] = zsum[r] / count;
+    for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) { /* second pass: centred moments, stable for large offsets */
+        double z[8][EPI__BLOCK];
+        epi__block_load(d, i0, d->n - i0 < EPI__BLOCK ? d->n - i0 : EPI__BLOCK, &B);
         for (r = 0; r < 8; r++)
-            z[r] = xi[r] - zbar[r];
-        for (r = 0; r < 8; r++)
-            for (c = r; c < 8; c++)
-                M8[8 * r + c] += z[r] * z[c];
+            for (k = 0; k < EPI__BLOCK; k++)
+                z[r][k] = B.w[k] * (B.xi[r][k] - zbar[r]);
+        for (e = 0; e < 45; e++)
+            if (epi__upper_col[e] < 8)
+                Mu[e] += epi__block_dot(z[epi__upper_row[e]], z[epi__upper_col[e]]);
     }
-    epi__symmetrize_upper(8, M8);
-    epi__v0_assemble(Sa, Sb, N9);
+    for (e = 0; e < 45; e++)
+        if (epi__upper_col[e] < 8)
+            M8[8 * epi__upper_row[e] + epi__upper_col[e]] = M8[8 * epi__upper_col[e] + epi__upper_row[e]] = Mu[e];
+    { /* sum a a^T and sum b b^T, with a_3 = b_3 = f0 */
+        const double A[9] = { Sa[0], Sa[1], f0 * Sa[2], Sa[1], Sa[3], f0 * Sa[4], f0 * Sa[2], f0 * Sa[4], f0 * f0 * count };
+        const double Bb[9] = { Sb[0], Sb[1], f0 * Sb[2], Sb[1], Sb[3], f0 * Sb[4], f0 * Sb[2], f0 * Sb[4], f0 * f0 * count };
+        epi__v0_assemble(A, Bb, N9);
+    }
     for (r = 0; r < 8; r++)
         for (c = 0; c < 8; c++)
             N8[8 * r + c] = N9[9 * r + c];
