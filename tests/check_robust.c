@@ -355,6 +355,50 @@ START_TEST(noisy_recovery)
 }
 END_TEST
 
+START_TEST(no_self_confirming_misses)
+{
+    /* An inlier whose noise puts it near t must not be pushed out by a fit
+     * that leaves it out and so moves further away from it. Over 200 noise
+     * draws with sigma = 1 px, as many uniform mismatches as inliers and
+     * t = 3 px (_i: the scene), count the inliers ours misses that the
+     * outlier-free EFNS puts within 0.9 t: missing those is ours, not the
+     * threshold's. The first version, which judged every point of the fit
+     * by its deleted residual, missed 11 (sphere) and 8 (random scene) of
+     * them in the 200 calls; the current one 0 and 1. */
+    const int sc = _i ? EPI_SYNTH_RANDOM : EPI_SYNTH_SPHERE;
+    epi_fmat *e = robust_handle(EPI_FMAT_ROBUST_LO_RANSAC, 5), *p = epi_fmat_create();
+    double F[9], Fc[9], nx1[2 * NMAX], nx2[2 * NMAX];
+    unsigned char mask[NMAX];
+    size_t i, j, n_in, missed_near = 0;
+    int rep;
+    const int reps = 200;
+    for (rep = 0; rep < reps; rep++) {
+        epi_synth_make(&scene, sc, 1200.0);
+        n_in = scene.n;
+        make_data(sc, 1.0, n_in, 0.0, 900 + (uint64_t)rep);
+        for (i = 0, j = 0; i < n_obs; i++)
+            if (truth[i]) {
+                memcpy(nx1 + 2 * j, ox1 + 2 * i, 2 * sizeof(double));
+                memcpy(nx2 + 2 * j, ox2 + 2 * i, 2 * sizeof(double));
+                j++;
+            }
+        ck_assert_int_ge(epi_fmat_estimate(p, nx1, nx2, n_in, Fc), 0);
+        ck_assert_int_ge(epi_fmat_estimate(e, ox1, ox2, n_obs, F), 0);
+        ck_assert_int_eq(epi_fmat_inliers(e, mask, n_obs), EPI_OK);
+        for (i = 0; i < n_obs; i++) {
+            if (truth[i] && !mask[i] && sampson_dist(Fc, ox1 + 2 * i, ox2 + 2 * i) <= 0.9 * 3.0)
+                missed_near++;
+            if (mask[i]) /* and every inlier within t */
+                ck_assert_double_le(sampson_dist(F, ox1 + 2 * i, ox2 + 2 * i), 3.0 * (1.0 + 1e-9));
+        }
+    }
+    ck_assert_msg(missed_near <= 3, "scene %d: %zu inliers within 0.9 t of the outlier-free F missed in %d calls",
+                  sc, missed_near, reps);
+    epi_fmat_free(e);
+    epi_fmat_free(p);
+}
+END_TEST
+
 /* ---------------------------------------------------------------- determinism */
 
 START_TEST(same_seed_same_result)
@@ -741,6 +785,7 @@ static Suite *robust_suite(void)
     tcase_add_loop_test(core, threshold_semantics, 0, 12);
     tcase_add_loop_test(core, robust_score_definition, 0, 4);
     tcase_add_loop_test(core, noisy_recovery, 0, 4);
+    tcase_add_loop_test(core, no_self_confirming_misses, 0, 2);
     tcase_add_loop_test(core, robust_with_every_method, 0, 9);
     tcase_add_test(det, same_seed_same_result);
     tcase_add_test(det, seeds_differ);
