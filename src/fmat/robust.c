@@ -63,6 +63,9 @@
 #define EPI__DELETION_MIN 20     /* fewest inliers for the deletion tests of epi__rs_refit */
 #define EPI__LOW_LEVERAGE 3.0    /* h <= 3 x the mean leverage 7 / m: judged as a member of the fit */
 #define EPI__LOW_LEVERAGE_MAX 0.5 /* ... but at most this (fits of 20-40 points) */
+#define EPI__SINGLE_MAX 8        /* points of high leverage also deleted alone (epi__rs_refit) */
+#define EPI__SINGLE_HMAX 0.7     /* ... those above 5 (7 / m), but at most this */
+#define EPI__SINGLE_STEPS 3      /* trial fits of each such deletion */
 #define EPI__INNER_SAMPLES 20    /* subsets of the inner resampling (epi__rs_inner) */
 #define EPI__INNER_SIZE 14       /* points per subset: twice the minimal sample */
 #define EPI__INNER_MAX 150       /* more inliers than this: no inner resampling */
@@ -915,6 +918,30 @@ static epi_status epi__rs_leverage(epi__rs *s, const double G[9], const unsigned
     return EPI_OK;
 }
 
+/* The squared distance of point i of the fit from the F fitted without it
+ * alone: EPI__SINGLE_STEPS trial fits, each started from the last (one
+ * trial fit moves only part of the way when the point pulled F far). */
+static epi_status epi__rs_deleted_alone(epi__rs *s, unsigned char *fit, size_t m, const double F[9], size_t i,
+                                        double *d2_out)
+{
+    double Fa[9], Fb[9], Gi[9];
+    epi_status st = EPI_OK;
+    int k;
+    fit[i] = 0;
+    epi__rs_compact(s, fit);
+    fit[i] = 1;
+    memcpy(Fa, F, sizeof Fa);
+    for (k = 0; k < EPI__SINGLE_STEPS && st >= 0; k++) {
+        st = s->fit(s->ctx, Fa, s->xs1, s->xs2, m - 1, Fb);
+        memcpy(Fa, Fb, sizeof Fa);
+    }
+    if (st < 0)
+        return st;
+    epi__rs_G_from_F(s, Fa, Gi);
+    *d2_out = epi__rs_d2(Gi, s->q + 4 * i);
+    return EPI_OK;
+}
+
 /* Refit on the inliers until the inlier set is stable; the last fit is F.
  *
  * For a hard problem (epi__rs_hard) the best hypothesis is first widened
@@ -965,9 +992,10 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
     unsigned char *fit = s->m1, *nfit = s->m2, *tmp;
     double *h = s->sel;
     size_t m, i;
-    int r, final_next = 0, have_fit = 0;
+    int r, final_next = 0, have_fit = 0, hard;
     memcpy(G, s->G, sizeof G);
-    if (epi__rs_hard(s, s->count)) {
+    hard = epi__rs_hard(s, s->count);
+    if (hard) {
         EPI_TRY(epi__rs_widen(s, t2, G));
         EPI_TRY(epi__rs_inner(s, t2, G));
     }
@@ -997,7 +1025,9 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
     memset(s->m3, 0, s->n); /* points a deletion test took out of the fit: they stay out */
     for (r = 0;; r++) {
         size_t nhigh = 0, mnew = 0;
-        double hgroup, hmax, hlow;
+        double hgroup, hmax, hlow, hsingle, single_d2[EPI__SINGLE_MAX];
+        size_t single_idx[EPI__SINGLE_MAX];
+        int nsingle, k;
         int tests;
         const int final = final_next || r + 1 >= EPI__REFIT_MAX;
         if (final || !have_fit) {
@@ -1045,6 +1075,32 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
         } else {
             nhigh = 0;
         }
+        /* In a hard problem of at most EPI__INNER_MAX inliers, the points
+         * of the group above 5 times the mean leverage (at most 0.7) also
+         * alone: a mismatch at the image border next to inliers of high
+         * leverage can pass the group test, whose fit loses those inliers
+         * too (bench/robust, N = 100 with 50% mismatches: a mismatch 9 px
+         * off kept at 0.5 px, 2.63 px from the group's fit against a
+         * threshold of 2.65, 4.2 px from the fit without it alone). Over
+         * 3000 calls at N = 100 with 30 / 50 / 70% mismatches this took
+         * the squared error against the outlier-free optimum's from 1.08 /
+         * 1.21 / 4.1 to 1.06 / 1.15 / 4.0 (as D) and the failures from 22 /
+         * 43 / 319 to 17 / 39 / 308, at no measurable cost; for every point
+         * of the group, or at N = 1000, it cost 20-80% more time. */
+        nsingle = 0;
+        hsingle = hmax < EPI__SINGLE_HMAX ? hmax : EPI__SINGLE_HMAX;
+        if (tests && nhigh > 0 && hard && m <= EPI__INNER_MAX)
+            for (i = 0; i < s->n && nsingle < EPI__SINGLE_MAX; i++)
+                if (fit[i] && !(h[i] <= hsingle)) {
+                    epi_status st = epi__rs_deleted_alone(s, fit, m, F, i, &single_d2[nsingle]);
+                    if (st == EPI_E_NO_MEMORY)
+                        return st;
+                    if (st < 0) {
+                        epi__msg_clear(s->msg);
+                        continue;
+                    }
+                    single_idx[nsingle++] = i;
+                }
         /* the new set */
         for (i = 0; i < s->n; i++) {
             double d2, t2i = t2;
@@ -1059,6 +1115,9 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
                     d2 *= (1.0 - h[i]) * (1.0 - h[i]); /* its distance once in the fit, d_i (1 - h_i) */
                 }
             }
+            for (k = 0; k < nsingle; k++) /* ... and alone */
+                if (single_idx[k] == i && single_d2[k] > d2)
+                    d2 = single_d2[k];
             if (tests && !(h[i] <= hmax)) /* bounded influence */
                 t2i *= hmax / h[i];
             nfit[i] = d2 <= t2i && !s->m3[i];
