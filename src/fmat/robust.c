@@ -1079,9 +1079,10 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
          * of the group above 5 times the mean leverage (at most 0.7) also
          * alone: a mismatch at the image border next to inliers of high
          * leverage can pass the group test, whose fit loses those inliers
-         * too (bench/robust, N = 100 with 50% mismatches: a mismatch 9 px
-         * off kept at 0.5 px, 2.63 px from the group's fit against a
-         * threshold of 2.65, 4.2 px from the fit without it alone). Over
+         * too (a scene of bench/robust_scene.c, N = 100, 50% mismatches:
+         * a mismatch 9 px off kept at 0.5 px, 2.63 px from the group's fit
+         * against a threshold of 2.65, 4.2 px from the fit without it
+         * alone). Over
          * 3000 calls at N = 100 with 30 / 50 / 70% mismatches this took
          * the squared error against the outlier-free optimum's from 1.08 /
          * 1.21 / 4.1 to 1.06 / 1.15 / 4.0 (as D) and the failures from 22 /
