@@ -175,6 +175,40 @@ static void epi__upper_to_full(const double Mu[45], double M[81])
         M[9 * epi__upper_row[e] + epi__upper_col[e]] = M[9 * epi__upper_col[e] + epi__upper_row[e]] = Mu[e];
 }
 
+/* The sums fixing sum c V0[xi] (see kernels.h): Sa += sum c (x^2, x y, x,
+ * y^2, y) over the block, Sb the same for x', y', *sum_c += sum c. */
+static void epi__block_v0_sums(const epi__block *B, const double *c, double Sa[5], double Sb[5], double *sum_c)
+{
+    double cx[EPI__BLOCK], cy[EPI__BLOCK], cxp[EPI__BLOCK], cyp[EPI__BLOCK];
+    int k;
+    for (k = 0; k < EPI__BLOCK; k++) {
+        cx[k] = c[k] * B->ax[k];
+        cy[k] = c[k] * B->ay[k];
+        cxp[k] = c[k] * B->bx[k];
+        cyp[k] = c[k] * B->by[k];
+    }
+    *sum_c += epi__block_sum(c);
+    Sa[0] += epi__block_dot(cx, B->ax);
+    Sa[1] += epi__block_dot(cx, B->ay);
+    Sa[2] += epi__block_sum(cx);
+    Sa[3] += epi__block_dot(cy, B->ay);
+    Sa[4] += epi__block_sum(cy);
+    Sb[0] += epi__block_dot(cxp, B->bx);
+    Sb[1] += epi__block_dot(cxp, B->by);
+    Sb[2] += epi__block_sum(cxp);
+    Sb[3] += epi__block_dot(cyp, B->by);
+    Sb[4] += epi__block_sum(cyp);
+}
+
+/* L += sum c V0[xi] from those sums: sum c a a^T and sum c b b^T with
+ * a_3 = b_3 = f0 */
+static void epi__v0_from_sums(const double Sa[5], const double Sb[5], double sum_c, double f0, double L[81])
+{
+    const double A[9] = { Sa[0], Sa[1], f0 * Sa[2], Sa[1], Sa[3], f0 * Sa[4], f0 * Sa[2], f0 * Sa[4], f0 * f0 * sum_c };
+    const double Bb[9] = { Sb[0], Sb[1], f0 * Sb[2], Sb[1], Sb[3], f0 * Sb[4], f0 * Sb[2], f0 * Sb[4], f0 * f0 * sum_c };
+    epi__v0_assemble(A, Bb, L);
+}
+
 void epi__accum_ls(const epi__data *d, double M[81])
 {
     epi__block B;
@@ -190,31 +224,14 @@ void epi__accum_ls(const epi__data *d, double M[81])
 void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double zbar[8])
 {
     epi__block B;
-    double zsum[8] = { 0 }, Sa[5] = { 0 }, Sb[5] = { 0 }, Mu[45] = { 0 }, N9[81] = { 0 };
-    const double f0 = d->fr.f0, count = (double)d->n;
+    double zsum[8] = { 0 }, Sa[5] = { 0 }, Sb[5] = { 0 }, Mu[45] = { 0 }, N9[81] = { 0 }, count = 0.0;
     size_t i0;
     int r, c, k, e;
     for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) { /* first pass: mean of z and sum of V0 (eq. 45, 44) */
-        double wx[EPI__BLOCK], wy[EPI__BLOCK], wxp[EPI__BLOCK], wyp[EPI__BLOCK];
         epi__block_load(d, i0, d->n - i0 < EPI__BLOCK ? d->n - i0 : EPI__BLOCK, &B);
         for (r = 0; r < 8; r++)
             zsum[r] += epi__block_dot(B.w, B.xi[r]);
-        for (k = 0; k < EPI__BLOCK; k++) {
-            wx[k] = B.w[k] * B.ax[k];
-            wy[k] = B.w[k] * B.ay[k];
-            wxp[k] = B.w[k] * B.bx[k];
-            wyp[k] = B.w[k] * B.by[k];
-        }
-        Sa[0] += epi__block_dot(wx, B.ax);
-        Sa[1] += epi__block_dot(wx, B.ay);
-        Sa[2] += epi__block_sum(wx);
-        Sa[3] += epi__block_dot(wy, B.ay);
-        Sa[4] += epi__block_sum(wy);
-        Sb[0] += epi__block_dot(wxp, B.bx);
-        Sb[1] += epi__block_dot(wxp, B.by);
-        Sb[2] += epi__block_sum(wxp);
-        Sb[3] += epi__block_dot(wyp, B.by);
-        Sb[4] += epi__block_sum(wyp);
+        epi__block_v0_sums(&B, B.w, Sa, Sb, &count);
     }
     for (r = 0; r < 8; r++)
         zbar[r] = zsum[r] / count;
@@ -231,11 +248,7 @@ void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double 
     for (e = 0; e < 45; e++)
         if (epi__upper_col[e] < 8)
             M8[8 * epi__upper_row[e] + epi__upper_col[e]] = M8[8 * epi__upper_col[e] + epi__upper_row[e]] = Mu[e];
-    { /* sum a a^T and sum b b^T, with a_3 = b_3 = f0 */
-        const double A[9] = { Sa[0], Sa[1], f0 * Sa[2], Sa[1], Sa[3], f0 * Sa[4], f0 * Sa[2], f0 * Sa[4], f0 * f0 * count };
-        const double Bb[9] = { Sb[0], Sb[1], f0 * Sb[2], Sb[1], Sb[3], f0 * Sb[4], f0 * Sb[2], f0 * Sb[4], f0 * f0 * count };
-        epi__v0_assemble(A, Bb, N9);
-    }
+    epi__v0_from_sums(Sa, Sb, count, d->fr.f0, N9);
     for (r = 0; r < 8; r++)
         for (c = 0; c < 8; c++)
             N8[8 * r + c] = N9[9 * r + c];
@@ -255,11 +268,9 @@ epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], do
         int k, r;
         epi__block_load(d, i0, nb, &B);
         for (k = 0; k < EPI__BLOCK; k++) {
-            /* (u, V0 u) as epi__v0_quad, e = (u, xi), weight 1 / (u, V0 u), eq. (21) */
-            const double x = B.ax[k], y = B.ay[k], xp = B.bx[k], yp = B.by[k];
-            const double r0 = v[0] * xp + v[1] * yp + v[2] * f0, r1 = v[3] * xp + v[4] * yp + v[5] * f0;
-            const double c0 = v[0] * x + v[3] * y + v[6] * f0, c1 = v[1] * x + v[4] * y + v[7] * f0;
-            const double q = r0 * r0 + r1 * r1 + c0 * c0 + c1 * c1;
+            /* (u, V0 u), e = (u, xi), weight 1 / (u, V0 u), eq. (21) */
+            const double a[3] = { B.ax[k], B.ay[k], f0 }, b[3] = { B.bx[k], B.by[k], f0 };
+            const double q = epi__v0_quad(v, a, b);
             double e = 0.0, w;
             for (r = 0; r < 9; r++)
                 e += v[r] * B.xi[r][k];
@@ -270,26 +281,8 @@ epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], do
             c[k] = ej[k] * w; /* eq. (21), L = sum c V0[xi] */
         }
         sumJ += epi__block_sum(ej);
-        if (L != NULL) {
-            double cx[EPI__BLOCK], cy[EPI__BLOCK], cxp[EPI__BLOCK], cyp[EPI__BLOCK];
-            for (k = 0; k < EPI__BLOCK; k++) {
-                cx[k] = c[k] * B.ax[k];
-                cy[k] = c[k] * B.ay[k];
-                cxp[k] = c[k] * B.bx[k];
-                cyp[k] = c[k] * B.by[k];
-            }
-            sum_c += epi__block_sum(c);
-            Sa[0] += epi__block_dot(cx, B.ax);
-            Sa[1] += epi__block_dot(cx, B.ay);
-            Sa[2] += epi__block_sum(cx);
-            Sa[3] += epi__block_dot(cy, B.ay);
-            Sa[4] += epi__block_sum(cy);
-            Sb[0] += epi__block_dot(cxp, B.bx);
-            Sb[1] += epi__block_dot(cxp, B.by);
-            Sb[2] += epi__block_sum(cxp);
-            Sb[3] += epi__block_dot(cyp, B.by);
-            Sb[4] += epi__block_sum(cyp);
-        }
+        if (L != NULL)
+            epi__block_v0_sums(&B, c, Sa, Sb, &sum_c);
         if (M != NULL)
             epi__block_moment(&B, Mu); /* eq. (21), M */
     }
@@ -297,11 +290,9 @@ epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], do
         return EPI_E_NUMERICAL;
     if (M != NULL)
         epi__upper_to_full(Mu, M);
-    if (L != NULL) { /* sum c a a^T and sum c b b^T, with a_3 = b_3 = f0 */
-        const double A[9] = { Sa[0], Sa[1], f0 * Sa[2], Sa[1], Sa[3], f0 * Sa[4], f0 * Sa[2], f0 * Sa[4], f0 * f0 * sum_c };
-        const double Bb[9] = { Sb[0], Sb[1], f0 * Sb[2], Sb[1], Sb[3], f0 * Sb[4], f0 * Sb[2], f0 * Sb[4], f0 * f0 * sum_c };
+    if (L != NULL) {
         memset(L, 0, 81 * sizeof(double));
-        epi__v0_assemble(A, Bb, L);
+        epi__v0_from_sums(Sa, Sb, sum_c, f0, L);
     }
     if (J != NULL)
         *J = sumJ;
@@ -329,10 +320,8 @@ void epi__leverage_forms(const epi__data *d, const double u[9], const double V[8
                 acc[k] += w * a[k] * b[k];
         }
         for (k = 0; k < (int)nb; k++) {
-            const double x = B.ax[k], y = B.ay[k], xp = B.bx[k], yp = B.by[k];
-            const double r0 = v[0] * xp + v[1] * yp + v[2] * f0, r1 = v[3] * xp + v[4] * yp + v[5] * f0;
-            const double c0 = v[0] * x + v[3] * y + v[6] * f0, c1 = v[1] * x + v[4] * y + v[7] * f0;
-            const double q = r0 * r0 + r1 * r1 + c0 * c0 + c1 * c1;
+            const double a[3] = { B.ax[k], B.ay[k], f0 }, b[3] = { B.bx[k], B.by[k], f0 };
+            const double q = epi__v0_quad(v, a, b);
             out[i0 + (size_t)k] = q > 0.0 ? acc[k] / q : HUGE_VAL;
         }
     }
