@@ -319,18 +319,20 @@ static void real_data(const char *root, unsigned long seed, long reps, double th
            "correspondence (a real corner, as a matcher's mismatch). ours = LO-RANSAC; threshold %g px for "
            "every method (the data have sigma = 0.1 .. 0.3 px). "
            "recovered = true correspondences in the mask / all true; false = mismatches in the mask / mask "
-           "size; dF = distance of F from the outlier-free estimate (EFNS on the correspondences left intact) in "
+           "size; oracle false = the same for the mask of the outlier-free estimate below (every correspondence within "
+           "the threshold of it: the mismatches that no threshold can tell from inliers); dF = distance of F from the outlier-free estimate (EFNS on the correspondences left intact) in "
            "units of that estimate's standard error: sqrt(e^T C^+ e / 7), C its covariance at its own sigma "
            "(0 when the mask is exactly the intact set, about 1 for an independent estimate of the same "
            "precision); dF robust = the same distance from ours on the intact correspondences alone (what the "
            "mismatches change; the intact Model House tracks hold a few of their own outliers, up to 2 px, which "
            "ours drops at 1 px).\n\n",
            reps, thr);
-    printf("| pair | n | ours recovered (min) | ours false (max) | dF mean (max) | dF robust mean (max) |");
+    printf("| pair | n | ours recovered (min) | ours false (max) | oracle false (max) | dF mean (max) | dF robust mean "
+           "(max) |");
 #ifdef EPI_BENCH_OPENCV
     printf(" USAC_ACCURATE recovered (min) | false (max) | dF mean (max) |");
 #endif
-    printf("\n|---|---:|---:|---:|---:|---:|");
+    printf("\n|---|---:|---:|---:|---:|---:|---:|");
 #ifdef EPI_BENCH_OPENCV
     printf("---:|---:|---:|");
 #endif
@@ -342,7 +344,7 @@ static void real_data(const char *root, unsigned long seed, long reps, double th
         epi_fmat_set_param(rob, EPI_FMAT_ROBUST_THRESHOLD, thr);
         double Fc[9], sig = 0, *y2, *c1, *c2, rec[2] = { 0, 0 }, fal[2] = { 0, 0 }, rmin[2] = { 1, 1 };
         double fmax[2] = { 0, 0 };
-        double dfs[2] = { 0, 0 }, dfmax[2] = { 0, 0 }, dr = 0, drmax = 0, Fr[9];
+        double dfs[2] = { 0, 0 }, dfmax[2] = { 0, 0 }, dr = 0, drmax = 0, Fr[9], ofal = 0, ofmax = 0, *e2;
         unsigned char *bad, *mask;
         epi_rs_rng r;
         long rep;
@@ -357,6 +359,7 @@ static void real_data(const char *root, unsigned long seed, long reps, double th
         y2 = malloc(2 * vp.n * sizeof(double));
         c1 = malloc(2 * vp.n * sizeof(double));
         c2 = malloc(2 * vp.n * sizeof(double));
+        e2 = malloc(vp.n * sizeof(double));
         bad = malloc(vp.n);
         mask = malloc(vp.n);
         epi_rs_seed(&r, seed + 1000 * p);
@@ -384,6 +387,18 @@ static void real_data(const char *root, unsigned long seed, long reps, double th
             if (epi_fmat_estimate(clean, c1, c2, i, Fc) < 0 || epi_fmat_estimate(rob, c1, c2, i, Fr) < 0)
                 continue;
             epi_fmat_get_info(clean, EPI_FMAT_INFO_SIGMA, &sig);
+            { /* the oracle's mask: every correspondence within thr of the outlier-free estimate */
+                double in = 0, fin = 0;
+                epi_sampson_errors(Fc, vp.x1, y2, vp.n, e2);
+                for (k = 0; k < vp.n; k++)
+                    if (e2[k] <= thr * thr) {
+                        in++;
+                        fin += bad[k];
+                    }
+                fin = in > 0 ? fin / in : 1.0;
+                ofal += fin;
+                ofmax = fin > ofmax ? fin : ofmax;
+            }
             for (mth = 0; mth < 2; mth++) {
                 double F[9], got = 0, fin = 0, msk = 0, m2;
                 int rc;
@@ -424,9 +439,9 @@ static void real_data(const char *root, unsigned long seed, long reps, double th
                 }
             }
         }
-        printf("| %s (%d,%d) | %zu | %.1f%% (%.1f%%) | %.2f%% (%.2f%%) | %.3f (%.3f) | %.3f (%.3f) |", pairs[p].set,
-               pairs[p].vi, pairs[p].vj, vp.n, 100 * rec[0] / reps, 100 * rmin[0], 100 * fal[0] / reps,
-               100 * fmax[0], dfs[0] / reps, dfmax[0], dr / reps, drmax);
+        printf("| %s (%d,%d) | %zu | %.1f%% (%.1f%%) | %.2f%% (%.2f%%) | %.2f%% (%.2f%%) | %.3f (%.3f) | %.3f (%.3f) |",
+               pairs[p].set, pairs[p].vi, pairs[p].vj, vp.n, 100 * rec[0] / reps, 100 * rmin[0], 100 * fal[0] / reps,
+               100 * fmax[0], 100 * ofal / reps, 100 * ofmax, dfs[0] / reps, dfmax[0], dr / reps, drmax);
 #ifdef EPI_BENCH_OPENCV
         printf(" %.1f%% (%.1f%%) | %.2f%% (%.2f%%) | %.3f (%.3f) |", 100 * rec[1] / reps, 100 * rmin[1],
                100 * fal[1] / reps, 100 * fmax[1], dfs[1] / reps, dfmax[1]);
@@ -437,6 +452,7 @@ static void real_data(const char *root, unsigned long seed, long reps, double th
         free(c2);
         free(bad);
         free(mask);
+        free(e2);
         epi_vgg_free(&vp);
         epi_fmat_free(clean);
         epi_fmat_free(rob);

@@ -42,8 +42,8 @@
  * flagged on the final inliers by the homography test of homography.c (the
  * caller's EPI_W_HOMOGRAPHY).
  *
- * Final refit (epi__rs_refit): for hard problems widening and an inner
- * resampling against bent basins, plain refits until the set within t is
+ * Final refit (epi__rs_refit): widening, and for hard problems an inner
+ * resampling, against bent basins, plain refits until the set within t is
  * stable, then deletion tests against mismatches that the fit absorbs
  * (deleted residuals, group deletion, bounded influence), then the final
  * fit, which is exactly the configured method on the inliers.
@@ -384,8 +384,8 @@ static double epi__trials_needed(double confidence, double w, int m)
 
 /* A hard problem: a hypothesis with @p count inliers still needs more than
  * EPI__EASY_TRIALS samples. Easy ones (few mismatches) stop after a dozen
- * samples anyway and their inliers are clear: the widening would only cost
- * fits there. */
+ * samples anyway and their inliers are clear: the inner resampling and
+ * the single deletions would only cost fits there. */
 static int epi__rs_hard(const epi__rs *s, size_t count)
 {
     return epi__trials_needed(s->o->confidence, (double)count / (double)s->n, 7) > EPI__EASY_TRIALS;
@@ -603,7 +603,12 @@ static void epi__rs_plane_parallax(epi__rs *s, const double H[9], epi__rs_model 
  * just outside t: a hypothesis bent by a dominant plane or by a few
  * mismatches of high leverage can sit in a basin where every fit at t
  * alone keeps the same set (Lebeda, Matas & Chum 2012 shrink the
- * threshold the same way). */
+ * threshold the same way). Easy problems too: with 10% mismatches at
+ * N = 100, one call in twenty settled on a set without an inlier that
+ * the fit on the points within t of the outlier-free optimum keeps
+ * (3000 calls: such calls fell from 160 to 75, and the squared error of
+ * F, summed over the calls, from 1.097 to 1.080 times the outlier-free
+ * optimum's, for 5% more time). */
 static epi_status epi__rs_widen(epi__rs *s, double t2, double G[9])
 {
     static const double widen[3] = { 9.0, 4.0, 2.25 };
@@ -944,8 +949,8 @@ static epi_status epi__rs_deleted_alone(epi__rs *s, unsigned char *fit, size_t m
 
 /* Refit on the inliers until the inlier set is stable; the last fit is F.
  *
- * For a hard problem (epi__rs_hard) the best hypothesis is first widened
- * (epi__rs_widen). Then plain refits on the points within t until that set
+ * The best hypothesis is first widened (epi__rs_widen) and, in a hard
+ * problem (epi__rs_hard), resampled (epi__rs_inner). Then plain refits on the points within t until that set
  * is stable, and four refinements of "the points within t":
  * - Deleted residuals. A mismatch that a sample's F happens to accept can
  *   have so much leverage that the refit bends towards it and keeps it (a
@@ -978,9 +983,10 @@ static epi_status epi__rs_deleted_alone(epi__rs *s, unsigned char *fit, size_t m
  *   synthetic scenes of bench/robust exceed 5 (7 / m) in 0.03% of cases,
  *   most such mismatches do; points that carry the geometry (the few off
  *   a dominant plane) keep most of their inliers, with a tighter t.
- * A point of the fit that fails a test is not readmitted (else it could
- * come and go forever). The trial fits start from the last F; once the set
- * is stable, the final fit (the configured method exactly as
+ * A point of the fit that fails a deletion test while within t of F is
+ * not readmitted (else it could come and go forever); one that fails by
+ * its plain distance may come back. The trial fits start from the last
+ * F; once the set is stable, the final fit (the configured method exactly as
  * epi_fmat_estimate runs it on these points alone) must leave it stable.
  * Then F is the fit on the mask, every inlier has d_i <= t and every point
  * with d_i > t is an outlier. (Should the set not settle within
@@ -995,10 +1001,9 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
     int r, final_next = 0, have_fit = 0, hard;
     memcpy(G, s->G, sizeof G);
     hard = epi__rs_hard(s, s->count);
-    if (hard) {
-        EPI_TRY(epi__rs_widen(s, t2, G));
+    EPI_TRY(epi__rs_widen(s, t2, G));
+    if (hard)
         EPI_TRY(epi__rs_inner(s, t2, G));
-    }
     m = epi__rs_inliers(s, G, t2, fit);
     /* 1. plain refits (trial fits, started from G) until the set within t is stable */
     for (r = 0; r < EPI__REFIT_MAX; r++) {
@@ -1104,11 +1109,12 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
                 }
         /* the new set */
         for (i = 0; i < s->n; i++) {
+            const double d2_plain = epi__rs_d2(G, s->q + 4 * i);
             double d2, t2i = t2;
             if (fit[i] && nhigh > 0 && !(h[i] <= hgroup)) {
                 d2 = epi__rs_d2(Gh, s->q + 4 * i); /* deleted with its group */
             } else {
-                d2 = epi__rs_d2(G, s->q + 4 * i);
+                d2 = d2_plain;
                 if (tests && fit[i] && !(h[i] <= hlow)) {
                     double keep = 1.0 - h[i]; /* deleted residual d_(i) = d_i / (1 - h_i) */
                     d2 = keep > 1e-12 ? d2 / (keep * keep) : (d2 == 0.0 ? 0.0 : HUGE_VAL);
@@ -1122,9 +1128,15 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
             if (tests && !(h[i] <= hmax)) /* bounded influence */
                 t2i *= hmax / h[i];
             nfit[i] = d2 <= t2i && !s->m3[i];
-            /* a point of the fit that fails: banned, or it could come back by its
-             * plain distance, fail again, and the set would never settle */
-            s->m3[i] |= fit[i] && !nfit[i];
+            /* a point of the fit that fails a deletion test (its plain distance
+             * is within t): banned, or it could come back by that distance,
+             * fail again, and the set would never settle. A point that fails
+             * by its plain distance is not: it drifted out as F moved and
+             * comes back if F moves back. (Banning these too, inliers just
+             * beyond t after an early refit were lost for good: 3000 calls at
+             * N = 100 with 50% mismatches missed inliers in 285 calls, now
+             * in 225.) */
+            s->m3[i] |= fit[i] && !nfit[i] && d2_plain <= t2;
             mnew += nfit[i];
         }
         tmp = fit;
