@@ -9,7 +9,7 @@
  * and nearly annihilates it elsewhere, so the midpoint halves the error per
  * step (some 30 iterations for a tolerance of 1e-10). We relax the two parts
  * separately: u <- N[u + (I - (2/3) u+ u+^T)(u' - u)], which cancels the -2
- * along u+ and takes the full step elsewhere (typically 6-13 iterations).
+ * along u+ and takes the full step elsewhere (typically 6-14 iterations).
  * The relaxation operator is invertible, so the fixed points are exactly
  * those of EFNS (u' = u). It is used only near convergence (steps below
  * EPI__EFNS_LOCAL); farther out, and whenever the step stops shrinking, the
@@ -20,8 +20,19 @@
  * the iteration settles on; the split relaxation takes over only once the
  * steps are this small. Using it from the start reached a stationary point
  * other than the minimum in 1% of trials at sigma = 3 px on the two-planes
- * scene (J 20-40% above LM7's), against 0.1% for the midpoint alone. */
-#define EPI__EFNS_LOCAL 1e-3
+ * scene (J 20-40% above LM7's), against 0.1% for the midpoint alone.
+ * Switching at 1e-2 is as safe as at 1e-3: on the two scenes of 000
+ * section 6 at sigma = 0.3-6 px (1000 trials each) every estimate that
+ * converges is the one a switch at 1e-3 gives, to 4e-11, and J exceeds
+ * LM7's in as many trials (none up to 3 px; 5, 17, 22, 33 at 4, 5, 6, 8 px
+ * on the two planes); it saves 2-2.5 of 8-17 iterations there, 1.5 of 7.5
+ * on the scenes of bench/robust. */
+#define EPI__EFNS_LOCAL 1e-2
+/* The single step of a trial fit (robust estimation) keeps the earlier
+ * switch: with the full step above 1e-3 the refit settled on worse inlier
+ * sets (3000 calls at N = 100 with 10% mismatches: squared error 1.080 ->
+ * 1.108 times the outlier-free optimum's). */
+#define EPI__EFNS_LOCAL_TRIAL 1e-3
 
 /* Y = P X P with P = I - c c^T (|c| = 1), in O(81): X - c w^T - w c^T + (c.w) c c^T, w = X c */
 static void epi__efns_project(const double X[81], const double c[9], double Y[81])
@@ -38,6 +49,7 @@ static void epi__efns_project(const double X[81], const double c[9], double Y[81
 epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o, epi__iterinfo *it)
 {
     double M[81], L[81], X[81], Y[81], eval[9], evec[81], c[9], uh[9], un[9], dlt[9];
+    const double local = o->trial ? EPI__EFNS_LOCAL_TRIAL : EPI__EFNS_LOCAL;
     double prev_step = HUGE_VAL;
     int k, i, growing = 0, midpoint = 0;
     it->converged = 0;
@@ -76,7 +88,7 @@ epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const 
         if (growing >= 2)
             midpoint = 1;
         prev_step = step;
-        if (midpoint || step > EPI__EFNS_LOCAL) {
+        if (midpoint || step > local) {
             for (i = 0; i < 9; i++)
                 u[i] += un[i];
         } else {

@@ -170,6 +170,7 @@ static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, const double 
     epi__iterinfo it = { 0, 1 };
     o.max_iter = (int)EPI__P(est, EPI_FMAT_MAX_ITER);
     o.tol = EPI__P(est, EPI_FMAT_TOL);
+    o.trial = warm;
     if (warm) /* a trial fit only ranks and classifies points: one step from a close start */
         o.max_iter = 1;
     o.solver = (int)EPI__P(est, EPI_FMAT_ML_SOLVER);

@@ -13,6 +13,7 @@ typedef struct epi__opts {
     int max_iter;   /* iteration limit of every loop */
     double tol;     /* convergence threshold on |u' - u| */
     int solver;     /* enum epi_fmat_solver */
+    int trial;      /* 1: a trial fit of robust estimation (one step from a close start) */
 } epi__opts;
 
 typedef struct epi__iterinfo {
