@@ -23,43 +23,6 @@
  */
 #include "methods.h"
 
-/* rows r1, r2 of x2 x (H x1) as linear forms in h, their values at h, and
- * the 2x2 S = J J^T of their gradients in (x1, y1, x2, y2) */
-static void epi__homog_rows(const double a[3], const double b[3], const double h[9], double A[2][9],
-                            double r[2], double S[3])
-{
-    double hx1 = h[0] * a[0] + h[1] * a[1] + h[2] * a[2];
-    double hx2 = h[3] * a[0] + h[4] * a[1] + h[5] * a[2];
-    double hx3 = h[6] * a[0] + h[7] * a[1] + h[8] * a[2];
-    double j1[4], j2[4];
-    int k;
-    /* r1 = -f0 (h2.x1) + y2 (h3.x1),  r2 = f0 (h1.x1) - x2 (h3.x1) */
-    for (k = 0; k < 3; k++) {
-        A[0][k] = 0.0;
-        A[0][3 + k] = -b[2] * a[k];
-        A[0][6 + k] = b[1] * a[k];
-        A[1][k] = b[2] * a[k];
-        A[1][3 + k] = 0.0;
-        A[1][6 + k] = -b[0] * a[k];
-    }
-    r[0] = -b[2] * hx2 + b[1] * hx3;
-    r[1] = b[2] * hx1 - b[0] * hx3;
-    j1[0] = -b[2] * h[3] + b[1] * h[6];
-    j1[1] = -b[2] * h[4] + b[1] * h[7];
-    j1[2] = 0.0;
-    j1[3] = hx3;
-    j2[0] = b[2] * h[0] - b[0] * h[6];
-    j2[1] = b[2] * h[1] - b[0] * h[7];
-    j2[2] = -hx3;
-    j2[3] = 0.0;
-    S[0] = S[1] = S[2] = 0.0;
-    for (k = 0; k < 4; k++) {
-        S[0] += j1[k] * j1[k];
-        S[1] += j1[k] * j2[k];
-        S[2] += j2[k] * j2[k];
-    }
-}
-
 /* Weighted normal matrix (weights from h; unweighted if h == NULL) and the
  * Sampson residual of h (if h != NULL). */
 static void epi__homog_accum(const epi__data *d, const double *h, double N[81], double *J)
@@ -72,7 +35,8 @@ static void epi__homog_accum(const epi__data *d, const double *h, double N[81], 
     for (i = 0; i < d->n; i++) {
         double W[3], det;
         epi__carrier(d, i, xi, a, b);
-        epi__homog_rows(a, b, h ? h : zero, A, r, S);
+        epi__homography_rows(a, b, A);
+        epi__homography_sampson_terms(h ? h : zero, a, b, r, S);
         det = S[0] * S[2] - S[1] * S[1];
         if (h != NULL && det > 0.0) { /* W = S^-1 */
             W[0] = S[2] / det;

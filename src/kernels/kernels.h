@@ -58,6 +58,18 @@ void epi__frame_cov_to_F(const epi__frame *fr, const double u[9], const double V
 /** Make the entry of largest magnitude positive. */
 void epi__sign_fix9(double v[9]);
 
+/* --- homographies (homography_terms.c) ---------------------------------- */
+
+/** The two independent rows of b x (H a) = 0 (the first two of the cross
+ *  product) as linear forms in h = (H11, H12, ..., H33), for homogeneous
+ *  a = (x1, y1, w1) in image 1 and b = (x2, y2, w2) in image 2. */
+void epi__homography_rows(const double a[3], const double b[3], double rows[2][9]);
+/** Those rows' values g at H and C = J J^T (C11, C12, C22), J their
+ *  gradients with respect to (x1, y1, x2, y2): the Sampson error of H at
+ *  the correspondence is g^T C^-1 g. */
+void epi__homography_sampson_terms(const double H[9], const double a[3], const double b[3], double g[2],
+                                   double C[3]);
+
 /* --- carriers (carrier.c) -------------------------------------------- */
 
 /** Carrier xi^ of 000 eq. (94) (eq. 4 when t = 0) at x^ = p - t, for the

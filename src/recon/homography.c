@@ -43,17 +43,19 @@ typedef void (*epi__hmodel)(const epi__hctx *c, const double *p, double H[9]);
 
 /* Whitened Sampson residual of one correspondence for H: with the two
  * independent rows g of x' x (H x) = 0 and their Jacobian J with respect to
- * (x, y, x', y'), r = L^-1 g where L L^T = J J^T, so |r|^2 = g^T (J J^T)^-1 g. */
+ * (x, y, x', y') (epi__homography_sampson_terms), r = L^-1 g where
+ * L L^T = J J^T, so |r|^2 = g^T (J J^T)^-1 g. The rows are taken as
+ * (x' (h3.x) - h1.x, y' (h3.x) - h2.x), the kernel's (-g2, g1). */
 static void epi__h_residual(const double H[9], double x, double y, double xp, double yp, double r[2])
 {
-    double p0 = H[0] * x + H[1] * y + H[2];
-    double p1 = H[3] * x + H[4] * y + H[5];
-    double p2 = H[6] * x + H[7] * y + H[8];
-    double g1 = xp * p2 - p0, g2 = yp * p2 - p1;
-    double a0 = xp * H[6] - H[0], a1 = xp * H[7] - H[1]; /* d g1 / d(x, y); d g1 / dx' = p2 */
-    double b0 = yp * H[6] - H[3], b1 = yp * H[7] - H[4]; /* d g2 / d(x, y); d g2 / dy' = p2 */
-    double C11 = a0 * a0 + a1 * a1 + p2 * p2, C12 = a0 * b0 + a1 * b1, C22 = b0 * b0 + b1 * b1 + p2 * p2;
-    double L11, L21, d;
+    const double a[3] = { x, y, 1.0 }, b[3] = { xp, yp, 1.0 };
+    double gk[2], Ck[3], g1, g2, C11, C12, C22, L11, L21, d;
+    epi__homography_sampson_terms(H, a, b, gk, Ck);
+    g1 = -gk[1];
+    g2 = gk[0];
+    C11 = Ck[2];
+    C12 = -Ck[1];
+    C22 = Ck[0];
     if (!(C11 > 1e-300)) {
         r[0] = r[1] = 1e100; /* the point maps to infinity: a very bad fit */
         return;
@@ -210,14 +212,11 @@ static epi_status epi__h_dlt(const epi__hctx *c, double h[9], int *determined_ou
     size_t i;
     int a, b, r;
     for (i = 0; i < c->n; i++) {
-        double rows[2][9];
+        double rows[2][9], a1[3], a2[3];
         epi__h_point(c, i, q);
-        rows[0][0] = 0; rows[0][1] = 0; rows[0][2] = 0;
-        rows[0][3] = -q[0]; rows[0][4] = -q[1]; rows[0][5] = -1.0;
-        rows[0][6] = q[3] * q[0]; rows[0][7] = q[3] * q[1]; rows[0][8] = q[3];
-        rows[1][0] = q[0]; rows[1][1] = q[1]; rows[1][2] = 1.0;
-        rows[1][3] = 0; rows[1][4] = 0; rows[1][5] = 0;
-        rows[1][6] = -q[2] * q[0]; rows[1][7] = -q[2] * q[1]; rows[1][8] = -q[2];
+        a1[0] = q[0]; a1[1] = q[1]; a1[2] = 1.0;
+        a2[0] = q[2]; a2[1] = q[3]; a2[2] = 1.0;
+        epi__homography_rows(a1, a2, rows);
         for (r = 0; r < 2; r++)
             for (a = 0; a < 9; a++)
                 for (b = a; b < 9; b++)
