@@ -58,17 +58,51 @@ void epi__frame_cov_to_F(const epi__frame *fr, const double u[9], const double V
 /** Make the entry of largest magnitude positive. */
 void epi__sign_fix9(double v[9]);
 
-/* --- homographies (homography_terms.c) ---------------------------------- */
+/* --- homographies ------------------------------------------------------ */
 
-/** The two independent rows of b x (H a) = 0 (the first two of the cross
- *  product) as linear forms in h = (H11, H12, ..., H33), for homogeneous
- *  a = (x1, y1, w1) in image 1 and b = (x2, y2, w2) in image 2. */
-void epi__homography_rows(const double a[3], const double b[3], double rows[2][9]);
-/** Those rows' values g at H and C = J J^T (C11, C12, C22), J their
- *  gradients with respect to (x1, y1, x2, y2): the Sampson error of H at
- *  the correspondence is g^T C^-1 g. */
-void epi__homography_sampson_terms(const double H[9], const double a[3], const double b[3], double g[2],
-                                   double C[3]);
+/* The homography x2 ~ H x1 at one correspondence, for the two places that
+ * fit one: the planar-scene test of F estimation (src/fmat/homography.c, in
+ * the kernels' frame) and the failure-mode diagnosis of reconstruction
+ * (src/recon/homography.c, centred pixels over a common scale). With
+ * homogeneous a = (x1, y1, w1) and b = (x2, y2, w2), b x (H a) = 0 has two
+ * independent rows, the first two of the cross product:
+ *     g1 = y2 (h3 . a) - w2 (h2 . a),   g2 = w2 (h1 . a) - x2 (h3 . a)
+ * (h_i the rows of H). Their Sampson error is g^T (J J^T)^-1 g, J the
+ * gradients of g with respect to (x1, y1, x2, y2). Inline: the
+ * reconstruction's Levenberg-Marquardt evaluates it ten times per point
+ * and iteration (a call into another file cost its pipeline 25%). */
+
+/** The rows g1, g2 as linear forms in h = (H11, H12, ..., H33). */
+static inline void epi__homography_rows(const double a[3], const double b[3], double rows[2][9])
+{
+    int k;
+    for (k = 0; k < 3; k++) {
+        rows[0][k] = 0.0;
+        rows[0][3 + k] = -b[2] * a[k];
+        rows[0][6 + k] = b[1] * a[k];
+        rows[1][k] = b[2] * a[k];
+        rows[1][3 + k] = 0.0;
+        rows[1][6 + k] = -b[0] * a[k];
+    }
+}
+
+/** Their values g at H and C = J J^T (C11, C12, C22): the Sampson error of
+ *  H at the correspondence is g^T C^-1 g. */
+static inline void epi__homography_sampson_terms(const double H[9], const double a[3], const double b[3],
+                                                 double g[2], double C[3])
+{
+    const double p1 = H[0] * a[0] + H[1] * a[1] + H[2] * a[2];
+    const double p2 = H[3] * a[0] + H[4] * a[1] + H[5] * a[2];
+    const double p3 = H[6] * a[0] + H[7] * a[1] + H[8] * a[2];
+    /* the gradients of g1 and g2 in (x1, y1, x2, y2); d g1 / d x2 = 0, d g2 / d y2 = 0 */
+    const double j10 = -b[2] * H[3] + b[1] * H[6], j11 = -b[2] * H[4] + b[1] * H[7], j13 = p3;
+    const double j20 = b[2] * H[0] - b[0] * H[6], j21 = b[2] * H[1] - b[0] * H[7], j22 = -p3;
+    g[0] = -b[2] * p2 + b[1] * p3;
+    g[1] = b[2] * p1 - b[0] * p3;
+    C[0] = j10 * j10 + j11 * j11 + j13 * j13;
+    C[1] = j10 * j20 + j11 * j21;
+    C[2] = j20 * j20 + j21 * j21 + j22 * j22;
+}
 
 /* --- carriers (carrier.c) -------------------------------------------- */
 
