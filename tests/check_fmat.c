@@ -122,6 +122,40 @@ START_TEST(optimal_methods_same_minimum)
 }
 END_TEST
 
+START_TEST(efns_finds_the_minimum_at_large_noise)
+{
+    /* Far from convergence EFNS takes the paper's midpoint steps, which
+     * decide the stationary point it settles on (src/fmat/efns.c). On the
+     * two planes at sigma = 4 px EFNS's J exceeds that of LM7 (started from
+     * ML_OPTIMAL, as in HYBRID) by more than 1% in 7 of these 282 converged
+     * draws, the same with the switch to the split relaxation at steps of
+     * 1e-3, 1e-2 or 3e-2; with the split relaxation from the first step, in
+     * 60 of 292. The draws are fixed: the count moves only with the code. */
+    epi_fmat *lm = epi_fmat_create(), *ef = epi_fmat_create();
+    int t, worse = 0, used = 0;
+    epi_fmat_set_param(lm, EPI_FMAT_METHOD, EPI_FMAT_METHOD_LM7);
+    epi_fmat_set_param(lm, EPI_FMAT_INIT, EPI_FMAT_INIT_ML_OPTIMAL);
+    epi_fmat_set_param(ef, EPI_FMAT_METHOD, EPI_FMAT_METHOD_EFNS);
+    for (t = 0; t < 300; t++) {
+        double F[9], J_lm = 0, J_ef = 0, conv = 0;
+        setup_noisy(EPI_SYNTH_TWO_PLANES, 4.0, 1000u + (unsigned)t);
+        if (epi_fmat_estimate(lm, nx1, nx2, scene.n, F) < 0 || epi_fmat_estimate(ef, nx1, nx2, scene.n, F) < 0)
+            continue;
+        epi_fmat_get_info(ef, EPI_FMAT_INFO_CONVERGED, &conv);
+        if (conv != 1.0)
+            continue;
+        epi_fmat_get_info(lm, EPI_FMAT_INFO_RESIDUAL, &J_lm);
+        epi_fmat_get_info(ef, EPI_FMAT_INFO_RESIDUAL, &J_ef);
+        used++;
+        worse += J_ef > 1.01 * J_lm;
+    }
+    epi_fmat_free(lm);
+    epi_fmat_free(ef);
+    ck_assert_msg(used >= 250, "only %d of 300 draws usable", used);
+    ck_assert_msg(worse <= 20, "EFNS above LM7's J in %d of %d draws", worse, used);
+}
+END_TEST
+
 START_TEST(residual_matches_sampson_errors)
 {
     double F[9], J = 0, err[512], sum = 0;
@@ -452,6 +486,7 @@ static Suite *fmat_suite(void)
     tcase_add_loop_test(core, rank_two_with_noise, 0, NMETHODS);
     tcase_add_loop_test(core, ml_solvers_agree, 0, 3);
     tcase_add_loop_test(core, optimal_methods_same_minimum, 0, 3);
+    tcase_add_test(core, efns_finds_the_minimum_at_large_noise);
     tcase_add_test(core, residual_matches_sampson_errors);
     tcase_add_test(core, covariance_properties);
     tcase_add_test(core, kcr_frame_invariant);
