@@ -950,8 +950,9 @@ static epi_status epi__rs_deleted_alone(epi__rs *s, unsigned char *fit, size_t m
 /* Refit on the inliers until the inlier set is stable; the last fit is F.
  *
  * The best hypothesis is first widened (epi__rs_widen) and, in a hard
- * problem (epi__rs_hard), resampled (epi__rs_inner). Then plain refits on the points within t until that set
- * is stable, and four refinements of "the points within t":
+ * problem (epi__rs_hard), resampled (epi__rs_inner). Then plain refits on
+ * the points within t until that set is stable, and four refinements of
+ * "the points within t":
  * - Deleted residuals. A mismatch that a sample's F happens to accept can
  *   have so much leverage that the refit bends towards it and keeps it (a
  *   point 20 px off the true F left at 2 px by the fit that includes it).
@@ -986,8 +987,8 @@ static epi_status epi__rs_deleted_alone(epi__rs *s, unsigned char *fit, size_t m
  * A point of the fit that fails a deletion test while within t of F is
  * not readmitted (else it could come and go forever); one that fails by
  * its plain distance may come back. The trial fits start from the last
- * F; once the set is stable, the final fit (the configured method exactly as
- * epi_fmat_estimate runs it on these points alone) must leave it stable.
+ * F; once the set is stable, the final fit (the configured method exactly
+ * as epi_fmat_estimate runs it on these points alone) must leave it stable.
  * Then F is the fit on the mask, every inlier has d_i <= t and every point
  * with d_i > t is an outlier. (Should the set not settle within
  * EPI__REFIT_MAX fits, the mask is the set recomputed from the last F,
