@@ -139,12 +139,15 @@ static void epi__cov_through(void (*map)(const epi__frame *, const double *, dou
                 s += J[9 * i + k] * Vx[9 * k + j];
             JV[9 * i + j] = s;
         }
+    /* the upper triangle, mirrored: V_y is symmetric to the bit (computed
+     * apart, the two triangles of J V J^T differed in the 8th digit on a
+     * fuzz input with J = 3e67 px^2 and entries near 1e-64) */
     for (i = 0; i < 9; i++)
-        for (j = 0; j < 9; j++) {
+        for (j = i; j < 9; j++) {
             double s = 0.0;
             for (k = 0; k < 9; k++)
                 s += JV[9 * i + k] * J[9 * j + k];
-            Vy_out[9 * i + j] = s;
+            Vy_out[9 * i + j] = Vy_out[9 * j + i] = s;
         }
 }
 
