@@ -1,6 +1,7 @@
 /* Fundamental-matrix estimation on the public API: exact recovery,
  * agreement between independent methods, invariances, and bad input. */
 #include <check.h>
+#include <math.h>
 #include <stdlib.h>
 
 #include "synth.h"
@@ -466,6 +467,36 @@ START_TEST(not_converged_is_a_warning)
 }
 END_TEST
 
+START_TEST(gold_standard_gives_up_on_random_points)
+{
+    /* No F explains points drawn at random in both images: the Gold
+     * Standard's alternation wanders (F moves by 0.1-0.35 a round) and is
+     * stopped after 10 rounds instead of running to EPI_FMAT_MAX_ITER (100),
+     * with the warning and the F of the last round. */
+    double x1[2 * 200], x2[2 * 200], F[9], it = 0, conv = 1;
+    epi_synth_rng r;
+    epi_fmat *e = epi_fmat_create();
+    int i, trial;
+    epi_fmat_set_param(e, EPI_FMAT_METHOD, EPI_FMAT_METHOD_GOLD_STANDARD);
+    epi_fmat_set_param(e, EPI_FMAT_HOMOGRAPHY_CHECK, 0); /* a homography fits such points as badly as F */
+    epi_synth_seed(&r, 99);
+    for (trial = 0; trial < 3; trial++) {
+        for (i = 0; i < 2 * 200; i++) {
+            x1[i] = 600.0 * epi_synth_uniform(&r);
+            x2[i] = 600.0 * epi_synth_uniform(&r);
+        }
+        ck_assert_int_eq(epi_fmat_estimate(e, x1, x2, 200, F), EPI_W_NOT_CONVERGED);
+        epi_fmat_get_info(e, EPI_FMAT_INFO_ITERATIONS, &it);
+        epi_fmat_get_info(e, EPI_FMAT_INFO_CONVERGED, &conv);
+        ck_assert_msg(it == 10.0 && conv == 0.0, "trial %d: %g iterations, converged %g", trial, it, conv);
+        for (i = 0; i < 9; i++)
+            ck_assert(isfinite(F[i]));
+        ck_assert_ptr_nonnull(strstr(epi_fmat_last_message(e), "did not converge (10 iterations, limit 100)"));
+    }
+    epi_fmat_free(e);
+}
+END_TEST
+
 START_TEST(status_messages)
 {
     int s;
@@ -499,6 +530,7 @@ static Suite *fmat_suite(void)
     tcase_add_test(lim, planar_scene_warns);
     tcase_add_test(lim, parameters);
     tcase_add_test(lim, not_converged_is_a_warning);
+    tcase_add_test(lim, gold_standard_gives_up_on_random_points);
     tcase_add_test(lim, status_messages);
     suite_add_tcase(s, core);
     suite_add_tcase(s, inv);

@@ -6,6 +6,16 @@
  * Gauss-Newton, then optimal correction, then 7-parameter LM. */
 #include "methods.h"
 
+/* An alternation that still moves F by more than EPI__GS_STALL_STEP after
+ * EPI__GS_STALL_ITER rounds will not settle. On consistent data (bench/robust
+ * and section 6 scenes, N = 10-1000, sigma = 0.1-6 px, 6400 estimates) the
+ * largest step after round 5 was 3e-4 and after round 10 4e-9; on random
+ * point sets, which no F explains, the steps stay at 0.1-0.35 and the
+ * corrections near 90 px a point while the rounds run to EPI_FMAT_MAX_ITER
+ * (600 ms at N = 1000, against 3 ms for EFNS). */
+#define EPI__GS_STALL_ITER 10
+#define EPI__GS_STALL_STEP 1e-3
+
 /* Update x~ for u (eq. 99) and return E = sum |x~|^2 (001 eq. 4.16). */
 static double epi__gs_update_tilde(const epi__data *d, const double u[9], double *tilde)
 {
@@ -25,7 +35,7 @@ epi_status epi__fmat_gold_standard(epi__msg *msg, const epi__data *d, double u[9
 {
     epi__data dh = *d;
     epi__iterinfo sub;
-    double u0[9], E = 0.0;
+    double u0[9], E = 0.0, step;
     int k, all_converged = 1;
     *method_out = EPI_FMAT_METHOD_GOLD_STANDARD;
     memset(tilde, 0, 4 * d->n * sizeof(double)); /* step 2: x^ = x, x~ = 0 */
@@ -51,10 +61,13 @@ epi_status epi__fmat_gold_standard(epi__msg *msg, const epi__data *d, double u[9
         /* step 5: update x~ (eq. 99); step 6: x^ = x - x~ (eq. 100) */
         E = epi__gs_update_tilde(&dh, u, tilde);
         EPI_FAIL_IF(!isfinite(E), msg, EPI_E_NUMERICAL, "Gold Standard: the reprojection error is not finite");
-        if (k > 1 && epi__u_distance(u, u0) < o->tol) {
+        step = epi__u_distance(u, u0);
+        if (k > 1 && step < o->tol) {
             it->converged = all_converged;
             break;
         }
+        if (k >= EPI__GS_STALL_ITER && step > EPI__GS_STALL_STEP)
+            break; /* not converged: EPI_W_NOT_CONVERGED */
     }
     *E_out = E;
     return EPI_OK;

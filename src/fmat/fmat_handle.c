@@ -444,8 +444,8 @@ epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, 
                          r.converged ? "" : " (the iterations did not converge either)");
     if (!r.converged)
         return epi__fail(&est->msg, EPI_W_NOT_CONVERGED,
-                         "method %d did not converge within %d iterations; the last iterate is returned",
-                         method, (int)EPI__P(est, EPI_FMAT_MAX_ITER));
+                         "method %d did not converge (%d iterations, limit %d); the last iterate is returned",
+                         method, r.iterations, (int)EPI__P(est, EPI_FMAT_MAX_ITER));
     return EPI_OK;
 }
 
