@@ -25,8 +25,8 @@
  * section 6 at sigma = 0.3-6 px (1000 trials each) every estimate that
  * converges is the one a switch at 1e-3 gives, to 4e-11, and J exceeds
  * LM7's in as many trials (none up to 3 px; 5, 17, 22, 33 at 4, 5, 6, 8 px
- * on the two planes); it saves 2-2.5 of 8-17 iterations there, 1.5 of 7.5
- * on the scenes of bench/robust. */
+ * on the two planes); it saves 2-2.5 of 8-17 iterations there (bench/speed
+ * at N = 100: 7.9 -> 6.4). */
 #define EPI__EFNS_LOCAL 1e-2
 /* The single step of a trial fit (robust estimation) keeps the earlier
  * switch: with the full step above 1e-3 the refit settled on worse inlier

@@ -1088,12 +1088,12 @@ static epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
          * too (a scene of bench/robust_scene.c, N = 100, 50% mismatches:
          * a mismatch 9 px off kept at 0.5 px, 2.63 px from the group's fit
          * against a threshold of 2.65, 4.2 px from the fit without it
-         * alone). Over
-         * 3000 calls at N = 100 with 30 / 50 / 70% mismatches this took
-         * the squared error against the outlier-free optimum's from 1.08 /
-         * 1.21 / 4.1 to 1.06 / 1.15 / 4.0 (as D) and the failures from 22 /
-         * 43 / 319 to 17 / 39 / 308, at no measurable cost; for every point
-         * of the group, or at N = 1000, it cost 20-80% more time. */
+         * alone). Over 3000 calls at N = 100 with 30 / 50 / 70% mismatches
+         * this took the squared error against the outlier-free optimum's
+         * from 1.08 / 1.21 / 4.1 to 1.06 / 1.15 / 4.0 (as D) and the
+         * failures from 22 / 43 / 319 to 17 / 39 / 308, at no measurable
+         * cost; for every point of the group, or at N = 1000, it cost
+         * 20-80% more time. */
         nsingle = 0;
         hsingle = hmax < EPI__SINGLE_HMAX ? hmax : EPI__SINGLE_HMAX;
         if (tests && nhigh > 0 && hard && m <= EPI__INNER_MAX)

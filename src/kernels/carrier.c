@@ -104,6 +104,9 @@ static inline double epi__block_sum(const double *a)
     return (s0 + s1) + (s2 + s3);
 }
 
+/* the number of points in the block that starts at i0 */
+static inline size_t epi__block_len(size_t n, size_t i0) { return n - i0 < EPI__BLOCK ? n - i0 : EPI__BLOCK; }
+
 /* Load points i0 .. i0 + nb - 1 (nb <= EPI__BLOCK) of d: a, b and the
  * carriers, exactly as epi__carrier_at computes them; weights 1, 0 in the
  * unused slots. */
@@ -215,7 +218,7 @@ void epi__accum_ls(const epi__data *d, double M[81])
     double Mu[45] = { 0 };
     size_t i0;
     for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) {
-        epi__block_load(d, i0, d->n - i0 < EPI__BLOCK ? d->n - i0 : EPI__BLOCK, &B);
+        epi__block_load(d, i0, epi__block_len(d->n, i0), &B);
         epi__block_moment(&B, Mu);
     }
     epi__upper_to_full(Mu, M);
@@ -228,7 +231,7 @@ void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double 
     size_t i0;
     int r, c, k, e;
     for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) { /* first pass: mean of z and sum of V0 (eq. 45, 44) */
-        epi__block_load(d, i0, d->n - i0 < EPI__BLOCK ? d->n - i0 : EPI__BLOCK, &B);
+        epi__block_load(d, i0, epi__block_len(d->n, i0), &B);
         for (r = 0; r < 8; r++)
             zsum[r] += epi__block_dot(B.w, B.xi[r]);
         epi__block_v0_sums(&B, B.w, Sa, Sb, &count);
@@ -237,7 +240,7 @@ void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double 
         zbar[r] = zsum[r] / count;
     for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) { /* second pass: centred moments, stable for large offsets */
         double z[8][EPI__BLOCK];
-        epi__block_load(d, i0, d->n - i0 < EPI__BLOCK ? d->n - i0 : EPI__BLOCK, &B);
+        epi__block_load(d, i0, epi__block_len(d->n, i0), &B);
         for (r = 0; r < 8; r++)
             for (k = 0; k < EPI__BLOCK; k++)
                 z[r][k] = B.w[k] * (B.xi[r][k] - zbar[r]);
@@ -263,7 +266,7 @@ epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], do
     int bad = 0;
     memcpy(v, u, sizeof v); /* a local copy: stores into B could alias u for all the compiler knows */
     for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) {
-        const size_t nb = d->n - i0 < EPI__BLOCK ? d->n - i0 : EPI__BLOCK;
+        const size_t nb = epi__block_len(d->n, i0);
         double ej[EPI__BLOCK], c[EPI__BLOCK];
         int k, r;
         epi__block_load(d, i0, nb, &B);
@@ -310,7 +313,7 @@ void epi__leverage_forms(const epi__data *d, const double u[9], const double V[8
     for (e = 0; e < 45; e++) /* (xi, V xi) = sum over the upper triangle, off-diagonal terms twice */
         W[e] = (epi__upper_row[e] == epi__upper_col[e] ? 1.0 : 2.0) * V[9 * epi__upper_row[e] + epi__upper_col[e]];
     for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) {
-        const size_t nb = d->n - i0 < EPI__BLOCK ? d->n - i0 : EPI__BLOCK;
+        const size_t nb = epi__block_len(d->n, i0);
         double acc[EPI__BLOCK] = { 0 };
         int k;
         epi__block_load(d, i0, nb, &B);
