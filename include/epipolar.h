@@ -37,7 +37,7 @@
  * ====================================================================== */
 
 #define EPI_VERSION_MAJOR 1 /* CMake reads these three lines */
-#define EPI_VERSION_MINOR 0
+#define EPI_VERSION_MINOR 1
 #define EPI_VERSION_PATCH 0
 #define EPI_VERSION_NUMBER (EPI_VERSION_MAJOR * 10000 + EPI_VERSION_MINOR * 100 + EPI_VERSION_PATCH)
 

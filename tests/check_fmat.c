@@ -2,6 +2,7 @@
  * agreement between independent methods, invariances, and bad input. */
 #include <check.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "synth.h"
@@ -504,7 +505,11 @@ START_TEST(status_messages)
         ck_assert_ptr_nonnull(epi_status_message(s));
     ck_assert_str_eq(epi_status_message(12345), "unknown status");
     ck_assert_int_eq(epi_version_number(), EPI_VERSION_NUMBER);
-    ck_assert_str_eq(epi_version_string(), "1.0.0");
+    {
+        char v[32];
+        snprintf(v, sizeof v, "%d.%d.%d", EPI_VERSION_MAJOR, EPI_VERSION_MINOR, EPI_VERSION_PATCH);
+        ck_assert_str_eq(epi_version_string(), v);
+    }
 }
 END_TEST
 
