@@ -91,6 +91,15 @@ enum epi_status_code {
     EPI_W_FOCAL_UNCERTAIN = 3,
     /** Some reconstructed points lie behind a camera. */
     EPI_W_POINTS_BEHIND = 4,
+    /** The scene is planar: motion and structure were computed from the
+     *  homography of the plane (@since 1.1). */
+    EPI_W_PLANAR_SCENE = 5,
+    /** Pure rotation (no parallax): the rotation was computed from the
+     *  homography; there is no 3-D structure (@since 1.1). */
+    EPI_W_PURE_ROTATION = 6,
+    /** A robust search found a model but its refit on the inliers could not
+     *  be trusted: the best consistent hypothesis is returned (@since 1.1). */
+    EPI_W_UNREFINED = 7,
 
     /** NULL pointer, unknown key, or a value outside its bounds. */
     EPI_E_INVALID_ARG = -1,
@@ -108,7 +117,8 @@ enum epi_status_code {
     /** An output array overlaps an input array. */
     EPI_E_ALIASING = -7,
 
-    /** Fewer than 8 correspondences. */
+    /** Fewer correspondences than the model needs (8 for F, 5 for E, 4 for
+     *  a homography). */
     EPI_E_TOO_FEW_POINTS = -20,
     /** The correspondences do not determine F (identical or collinear
      *  points, a homography fitting exactly, ...). */
@@ -136,7 +146,10 @@ enum epi_status_code {
     EPI_E_PURE_TRANSLATION = -46,
     /** Camera advancing along its optical axis (one viewpoint on the other
      *  camera's optical axis): the free method fails, the fixed one works. */
-    EPI_E_ADVANCING_CAMERA = -47
+    EPI_E_ADVANCING_CAMERA = -47,
+    /** A camera matrix K is invalid: not finite, singular, last row not
+     *  (0, 0, 1), or a focal length not positive (@since 1.1). */
+    EPI_E_INVALID_CAMERA = -48
 };
 
 /** @return a static, never-NULL English sentence for status @p s

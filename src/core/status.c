@@ -23,6 +23,9 @@ const char *epi_status_message(epi_status s)
     case EPI_W_HOMOGRAPHY: return "warning: a homography explains the data about as well as F (planar scene or pure rotation), so F is poorly determined";
     case EPI_W_FOCAL_UNCERTAIN: return "warning: a focal length has a large relative standard deviation; the reconstruction is unreliable";
     case EPI_W_POINTS_BEHIND: return "warning: some reconstructed points lie behind a camera";
+    case EPI_W_PLANAR_SCENE: return "warning: planar scene; motion and structure were computed from the homography of the plane";
+    case EPI_W_PURE_ROTATION: return "warning: pure rotation (no parallax); the rotation was computed from the homography, and there is no 3-D structure";
+    case EPI_W_UNREFINED: return "warning: the refit on the inliers could not be trusted; the best consistent hypothesis of the robust search is returned";
     case EPI_E_INVALID_ARG: return "invalid argument: NULL pointer, unknown key, or value out of range";
     case EPI_E_NO_MEMORY: return "out of memory";
     case EPI_E_NONFINITE: return "an input contains NaN or infinity";
@@ -30,7 +33,7 @@ const char *epi_status_message(epi_status s)
     case EPI_E_NUMERICAL: return "a numerical step failed (decomposition did not converge or a value became non-finite)";
     case EPI_E_NO_RESULT: return "no result: nothing has been computed successfully yet";
     case EPI_E_ALIASING: return "an output array overlaps an input array";
-    case EPI_E_TOO_FEW_POINTS: return "at least 8 correspondences are needed";
+    case EPI_E_TOO_FEW_POINTS: return "too few correspondences: at least 8 are needed for F (5 for E, 4 for a homography)";
     case EPI_E_DEGENERATE: return "the correspondences do not determine the fundamental matrix (degenerate configuration)";
     case EPI_E_NO_PRINCIPAL_POINT: return "the principal points are not set; give them (epi_recon_set_principal_points) or the image size (epi_recon_set_image_size)";
     case EPI_E_FOCAL_IMAGINARY: return "the focal length cannot be computed: the square root of eq. (4.30)/(4.39) has a non-positive argument (noise, or a wrong principal point); try another focal method or give the focal lengths";
@@ -40,6 +43,7 @@ const char *epi_status_message(epi_status s)
     case EPI_E_PLANAR_SCENE: return "planar scene: a homography explains the data, so F is not unique; add points off the plane, or use homography-based reconstruction";
     case EPI_E_PURE_TRANSLATION: return "pure translation (parallel optical axes, no rotation): the focal lengths cannot be computed even if f1 = f2; give the focal lengths";
     case EPI_E_ADVANCING_CAMERA: return "advancing camera (one camera on the other's optical axis): the free focal length method fails; use the fixed focal length method or give the focal lengths";
+    case EPI_E_INVALID_CAMERA: return "a camera matrix is invalid: not finite, singular, last row not (0, 0, 1), or a focal length not positive";
     default: return "unknown status";
     }
 }

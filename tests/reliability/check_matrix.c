@@ -548,8 +548,8 @@ END_TEST
 
 START_TEST(status_messages)
 {
-    static const int codes[] = { 0, 1, 2, 3, 4, -1, -2, -3, -4, -5, -6, -7, -20, -21,
-                                 -40, -41, -42, -43, -44, -45, -46, -47 };
+    static const int codes[] = { 0, 1, 2, 3, 4, 5, 6, 7, -1, -2, -3, -4, -5, -6, -7, -20, -21,
+                                 -40, -41, -42, -43, -44, -45, -46, -47, -48 };
     size_t i, j;
     for (i = 0; i < REL_COUNT(codes); i++) {
         const char *m = epi_status_message(codes[i]);
@@ -558,7 +558,7 @@ START_TEST(status_messages)
         for (j = 0; j < i; j++)
             ck_assert_str_ne(m, epi_status_message(codes[j]));
     }
-    ck_assert_str_eq(epi_status_message(5), "unknown status");
+    ck_assert_str_eq(epi_status_message(8), "unknown status");
     ck_assert_str_eq(epi_status_message(-8), "unknown status");
     ck_assert_str_eq(epi_status_message(INT32_MIN), "unknown status");
     ck_assert_str_eq(epi_status_message(INT32_MAX), "unknown status");

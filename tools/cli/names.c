@@ -137,6 +137,9 @@ const char *epi_cli_status_name(epi_status s)
     case EPI_W_HOMOGRAPHY: return "EPI_W_HOMOGRAPHY";
     case EPI_W_FOCAL_UNCERTAIN: return "EPI_W_FOCAL_UNCERTAIN";
     case EPI_W_POINTS_BEHIND: return "EPI_W_POINTS_BEHIND";
+    case EPI_W_PLANAR_SCENE: return "EPI_W_PLANAR_SCENE";
+    case EPI_W_PURE_ROTATION: return "EPI_W_PURE_ROTATION";
+    case EPI_W_UNREFINED: return "EPI_W_UNREFINED";
     case EPI_E_INVALID_ARG: return "EPI_E_INVALID_ARG";
     case EPI_E_NO_MEMORY: return "EPI_E_NO_MEMORY";
     case EPI_E_NONFINITE: return "EPI_E_NONFINITE";
@@ -154,6 +157,7 @@ const char *epi_cli_status_name(epi_status s)
     case EPI_E_PLANAR_SCENE: return "EPI_E_PLANAR_SCENE";
     case EPI_E_PURE_TRANSLATION: return "EPI_E_PURE_TRANSLATION";
     case EPI_E_ADVANCING_CAMERA: return "EPI_E_ADVANCING_CAMERA";
+    case EPI_E_INVALID_CAMERA: return "EPI_E_INVALID_CAMERA";
     default: return s > 0 ? "EPI_W_UNKNOWN" : "EPI_E_UNKNOWN";
     }
 }

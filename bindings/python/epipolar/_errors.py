@@ -33,11 +33,15 @@ __all__ = [
     "PlanarSceneError",
     "PureTranslationError",
     "AdvancingCameraError",
+    "InvalidCameraError",
     "EpipolarWarning",
     "NotConvergedWarning",
     "HomographyWarning",
     "FocalUncertainWarning",
     "PointsBehindWarning",
+    "PlanarSceneWarning",
+    "PureRotationWarning",
+    "UnrefinedWarning",
     "status_message",
 ]
 
@@ -140,6 +144,11 @@ class AdvancingCameraError(ReconstructionError):
     """EPI_E_ADVANCING_CAMERA: the camera advances along its optical axis."""
 
 
+class InvalidCameraError(ReconstructionError, ValueError):
+    """EPI_E_INVALID_CAMERA: a camera matrix is not finite, singular, has a
+    last row other than (0, 0, 1), or a focal length that is not positive."""
+
+
 class EpipolarWarning(UserWarning):
     """A call succeeded with a warning (status > 0); the result was returned.
 
@@ -174,6 +183,19 @@ class PointsBehindWarning(EpipolarWarning):
     """EPI_W_POINTS_BEHIND: some reconstructed points lie behind a camera."""
 
 
+class PlanarSceneWarning(EpipolarWarning):
+    """EPI_W_PLANAR_SCENE: planar scene; motion and structure come from the homography."""
+
+
+class PureRotationWarning(EpipolarWarning):
+    """EPI_W_PURE_ROTATION: pure rotation; the rotation comes from the homography, no structure."""
+
+
+class UnrefinedWarning(EpipolarWarning):
+    """EPI_W_UNREFINED: the refit on the inliers could not be trusted; the best
+    consistent hypothesis of the robust search is returned."""
+
+
 # C name -> class. Looked up by name so that the table needs no numbers;
 # tests/test_cdef.py checks that every EPI_E_* / EPI_W_* of the header has
 # its own class here (a new status in the header fails that test).
@@ -195,10 +217,14 @@ _BY_NAME: Dict[str, type] = {
     "EPI_E_PLANAR_SCENE": PlanarSceneError,
     "EPI_E_PURE_TRANSLATION": PureTranslationError,
     "EPI_E_ADVANCING_CAMERA": AdvancingCameraError,
+    "EPI_E_INVALID_CAMERA": InvalidCameraError,
     "EPI_W_NOT_CONVERGED": NotConvergedWarning,
     "EPI_W_HOMOGRAPHY": HomographyWarning,
     "EPI_W_FOCAL_UNCERTAIN": FocalUncertainWarning,
     "EPI_W_POINTS_BEHIND": PointsBehindWarning,
+    "EPI_W_PLANAR_SCENE": PlanarSceneWarning,
+    "EPI_W_PURE_ROTATION": PureRotationWarning,
+    "EPI_W_UNREFINED": UnrefinedWarning,
 }
 
 STATUS_NAMES: Dict[int, str] = {
