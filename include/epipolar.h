@@ -206,6 +206,27 @@ EPI_API const char *epi_status_message(epi_status s);
  * ---------------------------------------------------------------------- */
 
 /* ======================================================================
+ * Parameters (every handle)
+ *
+ * Every handle's parameters are doubles keyed by an enum, with a name,
+ * a kind, a default, bounds and a one-line doc that the library reports
+ * (epi_<handle>_param_info); epi_<handle>_param_count and _param_key
+ * enumerate them in header order, and _param_choice names the values of
+ * an ENUM parameter. Names are lower_snake_case ("max_iter", "method";
+ * choices "gold_standard"): the spelling of the bindings and of the CLI
+ * (which writes --max-iter and accepts both - and _). docs/parameters.md
+ * is printed from these tables (`epipolar params --markdown`).
+ * ====================================================================== */
+
+/** Kinds of parameter values (@since 1.1). */
+enum epi_param_kind {
+    EPI_PARAM_REAL = 0,    /* a real in [lo, hi] */
+    EPI_PARAM_INTEGER = 1, /* an integer in [lo, hi] */
+    EPI_PARAM_ENUM = 2,    /* one of the named choices (lo, hi: the smallest and largest) */
+    EPI_PARAM_FLAG = 3     /* 0 or 1 */
+};
+
+/* ======================================================================
  * Fundamental matrix: epi_fmat
  *
  * An estimator handle holds the options (set with epi_fmat_set_param; they
@@ -347,6 +368,29 @@ EPI_API epi_status epi_fmat_get_param(const epi_fmat *est, epi_fmat_param p, dou
 /** Inclusive bounds [*lo_out, *hi_out] of parameter @p p.
  *  @return EPI_OK or EPI_E_INVALID_ARG (NULL pointer, unknown key). */
 EPI_API epi_status epi_fmat_param_bounds(epi_fmat_param p, double *lo_out, double *hi_out);
+
+/** Number of parameters of epi_fmat (@since 1.1). */
+EPI_API size_t epi_fmat_param_count(void);
+
+/** The @p index-th parameter key of epi_fmat in header order, 0 <= index <
+ *  epi_fmat_param_count() (@since 1.1).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, index past the end). */
+EPI_API epi_status epi_fmat_param_key(size_t index, int *key_out);
+
+/** What the library knows of parameter @p p (@since 1.1): its name
+ *  (static, lower_snake_case), kind (enum epi_param_kind), default,
+ *  inclusive bounds and a one-line doc (static). Every output may be NULL.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (unknown key). */
+EPI_API epi_status epi_fmat_param_info(epi_fmat_param p, const char **name_out, int *kind_out, double *default_out,
+                                      double *lo_out, double *hi_out, const char **doc_out);
+
+/** The @p index-th named value of the EPI_PARAM_ENUM parameter @p p
+ *  (@since 1.1): its name (static), value and doc (static). Every output
+ *  may be NULL.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (unknown key, not an ENUM, index past
+ *  the last choice). */
+EPI_API epi_status epi_fmat_param_choice(epi_fmat_param p, size_t index, const char **name_out, double *value_out,
+                                        const char **doc_out);
 
 /** Estimate F from @p n correspondences.
  *  @param x1     n interleaved (x, y) pixel pairs of image 1 (2n doubles)
@@ -531,6 +575,29 @@ EPI_API epi_status epi_recon_get_param(const epi_recon *rec, epi_recon_param p, 
 
 /** Inclusive bounds of parameter @p p. @return EPI_OK or EPI_E_INVALID_ARG. */
 EPI_API epi_status epi_recon_param_bounds(epi_recon_param p, double *lo_out, double *hi_out);
+
+/** Number of parameters of epi_recon (@since 1.1). */
+EPI_API size_t epi_recon_param_count(void);
+
+/** The @p index-th parameter key of epi_recon in header order, 0 <= index <
+ *  epi_recon_param_count() (@since 1.1).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, index past the end). */
+EPI_API epi_status epi_recon_param_key(size_t index, int *key_out);
+
+/** What the library knows of parameter @p p (@since 1.1): its name
+ *  (static, lower_snake_case), kind (enum epi_param_kind), default,
+ *  inclusive bounds and a one-line doc (static). Every output may be NULL.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (unknown key). */
+EPI_API epi_status epi_recon_param_info(epi_recon_param p, const char **name_out, int *kind_out, double *default_out,
+                                      double *lo_out, double *hi_out, const char **doc_out);
+
+/** The @p index-th named value of the EPI_PARAM_ENUM parameter @p p
+ *  (@since 1.1): its name (static), value and doc (static). Every output
+ *  may be NULL.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (unknown key, not an ENUM, index past
+ *  the last choice). */
+EPI_API epi_status epi_recon_param_choice(epi_recon_param p, size_t index, const char **name_out, double *value_out,
+                                        const char **doc_out);
 
 /** Set the principal points (px) of image 1 and image 2. Both NULL unsets
  *  them (the state after create), which makes epi_recon_run fail with

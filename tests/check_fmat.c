@@ -492,7 +492,7 @@ START_TEST(gold_standard_gives_up_on_random_points)
         ck_assert_msg(it == 10.0 && conv == 0.0, "trial %d: %g iterations, converged %g", trial, it, conv);
         for (i = 0; i < 9; i++)
             ck_assert(isfinite(F[i]));
-        ck_assert_ptr_nonnull(strstr(epi_fmat_last_message(e), "did not converge (10 iterations, limit 100)"));
+        ck_assert_ptr_nonnull(strstr(epi_fmat_last_message(e), "did not converge (10 iterations, max_iter 100)"));
     }
     epi_fmat_free(e);
 }

@@ -5,11 +5,18 @@
 
 #include "methods.h"
 
+#define EPI__PARAM_DEF "fmat/fmat_params.def" /* relative to src/ */
+#define EPI__PARAM_TABLE epi__fmat_param_table
+#define EPI__PARAM_HANDLE "epi_fmat"
+#include "../core/param_table.inc"
+
+#define EPI__NPARAM (sizeof epi__fmat_param_table_defs / sizeof epi__fmat_param_table_defs[0])
+
 struct epi_fmat {
     epi__allocator alloc;
     epi__msg msg;
-    /* parameters, indexed by epi__fmat_param_index */
-    double param[17];
+    /* parameters, in the rows of fmat_params.def */
+    double param[EPI__NPARAM];
     /* results of the last successful estimate */
     int has_result;
     double u[9];           /* paper representation of the result */
@@ -24,34 +31,6 @@ struct epi_fmat {
     uint64_t rng;          /* robust sampling, seeded from EPI_FMAT_SEED at every estimate */
 };
 
-typedef struct epi__param_spec {
-    double lo, hi, def;
-    int integer;
-} epi__param_spec;
-
-/* 100..109, then the robust ones 120..126 */
-#define EPI__NPARAM_CORE 10
-#define EPI__NPARAM 17
-static const epi__param_spec epi__fmat_params[EPI__NPARAM] = {
-    /* METHOD */ { 0, 8, EPI_FMAT_METHOD_EFNS, 1 },
-    /* INIT */ { 0, 2, EPI_FMAT_INIT_TAUBIN, 1 },
-    /* ML_SOLVER */ { 0, 2, EPI_FMAT_SOLVER_FNS, 1 },
-    /* F0 */ { 0, 1e15, 0, 0 },
-    /* MAX_ITER */ { 1, 100000, 100, 1 },
-    /* TOL */ { 1e-16, 1, 1e-10, 0 },
-    /* CENTERING */ { 0, 1, EPI_FMAT_CENTER_CENTROID, 1 },
-    /* CENTER_X */ { -1e15, 1e15, 0, 0 },
-    /* CENTER_Y */ { -1e15, 1e15, 0, 0 },
-    /* HOMOGRAPHY_CHECK */ { 0, 1, 1, 1 },
-    /* ROBUST */ { 0, 4, EPI_FMAT_ROBUST_NONE, 1 },
-    /* ROBUST_THRESHOLD */ { 1e-12, 1e12, 3.0, 0 },
-    /* ROBUST_CONFIDENCE */ { 0, 1, 0.999, 0 },
-    /* ROBUST_MAX_TRIALS */ { 1, 1e9, 100000, 1 },
-    /* ROBUST_ADAPTIVE */ { 0, 1, 1, 1 },
-    /* SEED: integers a double holds exactly */ { 0, 9007199254740991.0, 0, 1 },
-    /* ROBUST_DEGENERACY_CHECK */ { 0, 1, 1, 1 },
-};
-
 /* the methods whose result is (near) the constrained minimum of J */
 static int epi__fmat_minimises_J(int method)
 {
@@ -60,26 +39,16 @@ static int epi__fmat_minimises_J(int method)
            method == EPI_FMAT_METHOD_GOLD_STANDARD;
 }
 
-static int epi__fmat_param_index(epi_fmat_param p)
-{
-    /* in long long: a key near INT_MIN must not overflow the subtraction */
-    long long k = (long long)p - (long long)EPI_FMAT_METHOD;
-    if (k >= 0 && k < EPI__NPARAM_CORE)
-        return (int)k;
-    k = (long long)p - (long long)EPI_FMAT_ROBUST;
-    return (k >= 0 && k < EPI__NPARAM - EPI__NPARAM_CORE) ? EPI__NPARAM_CORE + (int)k : -1;
-}
+static int epi__fmat_param_index(epi_fmat_param p) { return epi__param_index(&epi__fmat_param_table, (int)p); }
 
 epi_fmat *epi_fmat_create(void)
 {
     epi_fmat *est = (epi_fmat *)epi__alloc_array(&epi__default_allocator, 1, sizeof(epi_fmat));
-    int k;
     if (est == NULL)
         return NULL;
     memset(est, 0, sizeof *est);
     est->alloc = epi__default_allocator;
-    for (k = 0; k < EPI__NPARAM; k++)
-        est->param[k] = epi__fmat_params[k].def;
+    epi__param_defaults(&epi__fmat_param_table, est->param);
     return est;
 }
 
@@ -95,37 +64,42 @@ void epi_fmat_free(epi_fmat *est)
 
 epi_status epi_fmat_param_bounds(epi_fmat_param p, double *lo_out, double *hi_out)
 {
-    int k = epi__fmat_param_index(p);
-    if (k < 0 || lo_out == NULL || hi_out == NULL)
-        return EPI_E_INVALID_ARG;
-    *lo_out = epi__fmat_params[k].lo;
-    *hi_out = epi__fmat_params[k].hi;
-    return EPI_OK;
+    return epi__param_bounds(&epi__fmat_param_table, (int)p, lo_out, hi_out);
+}
+
+size_t epi_fmat_param_count(void) { return epi__param_count(&epi__fmat_param_table); }
+
+epi_status epi_fmat_param_key(size_t index, int *key_out)
+{
+    return epi__param_key(&epi__fmat_param_table, index, key_out);
+}
+
+epi_status epi_fmat_param_info(epi_fmat_param p, const char **name_out, int *kind_out, double *default_out,
+                               double *lo_out, double *hi_out, const char **doc_out)
+{
+    return epi__param_info(&epi__fmat_param_table, (int)p, name_out, kind_out, default_out, lo_out, hi_out,
+                           doc_out);
+}
+
+epi_status epi_fmat_param_choice(epi_fmat_param p, size_t index, const char **name_out, double *value_out,
+                                 const char **doc_out)
+{
+    return epi__param_choice(&epi__fmat_param_table, (int)p, index, name_out, value_out, doc_out);
 }
 
 epi_status epi_fmat_set_param(epi_fmat *est, epi_fmat_param p, double value)
 {
-    int k = epi__fmat_param_index(p);
     if (est == NULL)
         return EPI_E_INVALID_ARG;
     epi__msg_clear(&est->msg);
-    EPI_FAIL_IF(k < 0, &est->msg, EPI_E_INVALID_ARG, "unknown epi_fmat parameter %d", (int)p);
-    EPI_FAIL_IF(!(value >= epi__fmat_params[k].lo && value <= epi__fmat_params[k].hi), &est->msg,
-                EPI_E_INVALID_ARG, "parameter %d = %g is outside [%g, %g]", (int)p, value,
-                epi__fmat_params[k].lo, epi__fmat_params[k].hi);
-    EPI_FAIL_IF(epi__fmat_params[k].integer && !epi__is_integer(value), &est->msg, EPI_E_INVALID_ARG,
-                "parameter %d must be an integer, got %g", (int)p, value);
-    est->param[k] = value;
-    return EPI_OK;
+    return epi__param_set(&epi__fmat_param_table, est->param, (int)p, value, &est->msg);
 }
 
 epi_status epi_fmat_get_param(const epi_fmat *est, epi_fmat_param p, double *value_out)
 {
-    int k = epi__fmat_param_index(p);
-    if (est == NULL || value_out == NULL || k < 0)
+    if (est == NULL)
         return EPI_E_INVALID_ARG;
-    *value_out = est->param[k];
-    return EPI_OK;
+    return epi__param_get(&epi__fmat_param_table, est->param, (int)p, value_out);
 }
 
 const char *epi_fmat_last_message(const epi_fmat *est)
@@ -444,8 +418,9 @@ epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, 
                          r.converged ? "" : " (the iterations did not converge either)");
     if (!r.converged)
         return epi__fail(&est->msg, EPI_W_NOT_CONVERGED,
-                         "method %d did not converge (%d iterations, limit %d); the last iterate is returned",
-                         method, r.iterations, (int)EPI__P(est, EPI_FMAT_MAX_ITER));
+                         "method \"%s\" did not converge (%d iterations, max_iter %d); the last iterate is returned",
+                         epi__param_choice_name(&epi__fmat_param_table, EPI_FMAT_METHOD, method), r.iterations,
+                         (int)EPI__P(est, EPI_FMAT_MAX_ITER));
     return EPI_OK;
 }
 

@@ -10,13 +10,18 @@
 
 #include "recon.h"
 
-#define EPI__RNPARAM 16
+#define EPI__PARAM_DEF "recon/recon_params.def" /* relative to src/ */
+#define EPI__PARAM_TABLE epi__recon_param_table
+#define EPI__PARAM_HANDLE "epi_recon"
+#include "../core/param_table.inc"
+
+#define EPI__RNPARAM (sizeof epi__recon_param_table_defs / sizeof epi__recon_param_table_defs[0])
 #define EPI__RNINFO 14
 
 struct epi_recon {
     epi__allocator alloc;
     epi__msg msg;
-    double param[EPI__RNPARAM]; /* indexed by key - EPI_RECON_FOCAL_METHOD */
+    double param[EPI__RNPARAM]; /* in the rows of recon_params.def */
     int has_pp;
     double pp1[2], pp2[2];
     int has_world;
@@ -31,49 +36,22 @@ struct epi_recon {
     double info[EPI__RNINFO]; /* indexed by key - EPI_RECON_INFO_F1 */
 };
 
-typedef struct epi__rparam_spec {
-    double lo, hi, def;
-    int integer;
-} epi__rparam_spec;
-
-static const epi__rparam_spec epi__recon_params[EPI__RNPARAM] = {
-    /* FOCAL_METHOD */ { 0, 4, EPI_FOCAL_AUTO, 1 },
-    /* F1 */ { 0, 1e15, 0, 0 },
-    /* F2 */ { 0, 1e15, 0, 0 },
-    /* FMAT_METHOD */ { 0, 8, EPI_FMAT_METHOD_GOLD_STANDARD, 1 },
-    /* MAX_ITER */ { 1, 100000, 100, 1 },
-    /* TOL */ { 1e-16, 1, 1e-10, 0 },
-    /* SCALE */ { 0, 2, EPI_SCALE_UNIT, 1 },
-    /* BASELINE */ { 1e-12, 1e15, 1, 0 },
-    /* POINT_I */ { 0, 1e15, 0, 1 },
-    /* POINT_J */ { 0, 1e15, 1, 1 },
-    /* DISTANCE */ { 1e-12, 1e15, 1, 0 },
-    /* FOCAL_SD_WARN */ { 0, 1e15, 0.1, 0 },
-    /* HOMOGRAPHY_TEST */ { 0, 1, 1, 1 },
-    /* DEGENERACY_Z */ { 0, 100, EPI__DEGEN_Z_DEFAULT, 0 },
-    /* DEGENERACY_TOL */ { 0, 1e-2, EPI__DEGEN_TOL_DEFAULT, 0 },
-    /* REFINE_POSE */ { 0, 1, 1, 1 },
-};
-
-#define EPI__RP(rec, key) ((rec)->param[(key) - EPI_RECON_FOCAL_METHOD])
+#define EPI__RP(rec, key) ((rec)->param[epi__recon_param_index(key)])
 #define EPI__RI(rec, key) ((rec)->info[(key) - EPI_RECON_INFO_F1])
 
 static int epi__recon_param_index(epi_recon_param p)
 {
-    long long k = (long long)p - (long long)EPI_RECON_FOCAL_METHOD; /* in long long: no overflow for any key */
-    return (k >= 0 && k < EPI__RNPARAM) ? (int)k : -1;
+    return epi__param_index(&epi__recon_param_table, (int)p);
 }
 
 epi_recon *epi_recon_create(void)
 {
     epi_recon *rec = (epi_recon *)epi__alloc_array(&epi__default_allocator, 1, sizeof(epi_recon));
-    int k;
     if (rec == NULL)
         return NULL;
     memset(rec, 0, sizeof *rec);
     rec->alloc = epi__default_allocator;
-    for (k = 0; k < EPI__RNPARAM; k++)
-        rec->param[k] = epi__recon_params[k].def;
+    epi__param_defaults(&epi__recon_param_table, rec->param);
     rec->fm = epi_fmat_create();
     if (rec->fm == NULL) {
         epi__release(&rec->alloc, rec);
@@ -96,37 +74,42 @@ void epi_recon_free(epi_recon *rec)
 
 epi_status epi_recon_param_bounds(epi_recon_param p, double *lo_out, double *hi_out)
 {
-    int k = epi__recon_param_index(p);
-    if (k < 0 || lo_out == NULL || hi_out == NULL)
-        return EPI_E_INVALID_ARG;
-    *lo_out = epi__recon_params[k].lo;
-    *hi_out = epi__recon_params[k].hi;
-    return EPI_OK;
+    return epi__param_bounds(&epi__recon_param_table, (int)p, lo_out, hi_out);
+}
+
+size_t epi_recon_param_count(void) { return epi__param_count(&epi__recon_param_table); }
+
+epi_status epi_recon_param_key(size_t index, int *key_out)
+{
+    return epi__param_key(&epi__recon_param_table, index, key_out);
+}
+
+epi_status epi_recon_param_info(epi_recon_param p, const char **name_out, int *kind_out, double *default_out,
+                                double *lo_out, double *hi_out, const char **doc_out)
+{
+    return epi__param_info(&epi__recon_param_table, (int)p, name_out, kind_out, default_out, lo_out, hi_out,
+                           doc_out);
+}
+
+epi_status epi_recon_param_choice(epi_recon_param p, size_t index, const char **name_out, double *value_out,
+                                  const char **doc_out)
+{
+    return epi__param_choice(&epi__recon_param_table, (int)p, index, name_out, value_out, doc_out);
 }
 
 epi_status epi_recon_set_param(epi_recon *rec, epi_recon_param p, double value)
 {
-    int k = epi__recon_param_index(p);
     if (rec == NULL)
         return EPI_E_INVALID_ARG;
     epi__msg_clear(&rec->msg);
-    EPI_FAIL_IF(k < 0, &rec->msg, EPI_E_INVALID_ARG, "unknown epi_recon parameter %d", (int)p);
-    EPI_FAIL_IF(!(value >= epi__recon_params[k].lo && value <= epi__recon_params[k].hi), &rec->msg,
-                EPI_E_INVALID_ARG, "parameter %d = %g is outside [%g, %g]", (int)p, value,
-                epi__recon_params[k].lo, epi__recon_params[k].hi);
-    EPI_FAIL_IF(epi__recon_params[k].integer && !epi__is_integer(value), &rec->msg, EPI_E_INVALID_ARG,
-                "parameter %d must be an integer, got %g", (int)p, value);
-    rec->param[k] = value;
-    return EPI_OK;
+    return epi__param_set(&epi__recon_param_table, rec->param, (int)p, value, &rec->msg);
 }
 
 epi_status epi_recon_get_param(const epi_recon *rec, epi_recon_param p, double *value_out)
 {
-    int k = epi__recon_param_index(p);
-    if (rec == NULL || value_out == NULL || k < 0)
+    if (rec == NULL)
         return EPI_E_INVALID_ARG;
-    *value_out = rec->param[k];
-    return EPI_OK;
+    return epi__param_get(&epi__recon_param_table, rec->param, (int)p, value_out);
 }
 
 epi_status epi_recon_set_principal_points(epi_recon *rec, const double pp1[2], const double pp2[2])
