@@ -34,12 +34,31 @@ def _numeric(value: Any, name: str) -> np.ndarray:
 
 
 def points(value: Any, name: str) -> np.ndarray:
-    """An (N, 2) array-like of pixel coordinates as C-contiguous float64."""
+    """Pixel coordinates as a C-contiguous (N, 2) float64 array.
+
+    Accepted: (N, 2) x, y rows; OpenCV's (N, 1, 2) and (1, N, 2) (what
+    ``cv2.goodFeaturesToTrack``, ``cv2.calcOpticalFlowPyrLK`` and
+    ``cv2.KeyPoint_convert`` return); (N, 3) homogeneous rows x, y, w, which
+    are divided by w (a row with w = 0 is a point at infinity and is
+    refused); any real dtype, and nested lists.
+    """
     arr = _numeric(value, name)
-    if arr.ndim != 2 or arr.shape[1] != 2:
+    shape = arr.shape
+    if arr.ndim == 3 and shape[2] == 2 and (shape[1] == 1 or shape[0] == 1):
+        arr = arr.reshape(-1, 2)
+    elif arr.ndim == 2 and shape[1] == 3:
+        w = arr[:, 2]
+        zero = np.flatnonzero(w == 0)
+        if zero.size:
+            raise ValueError(
+                "%s has homogeneous rows with w = 0 (points at infinity), first at row %d; "
+                "give finite points, as (N, 2) x, y or (N, 3) x, y, w with w != 0" % (name, zero[0])
+            )
+        arr = np.ascontiguousarray(arr[:, :2] / w[:, None])
+    elif arr.ndim != 2 or shape[1] != 2:
         raise ValueError(
-            "%s must have shape (N, 2) (one x, y pixel pair per row), got shape %s"
-            % (name, arr.shape)
+            "%s must have shape (N, 2) (one x, y pixel pair per row), (N, 1, 2) or (1, N, 2) "
+            "(OpenCV's point arrays) or (N, 3) (homogeneous x, y, w), got shape %s" % (name, shape)
         )
     return arr
 

@@ -44,13 +44,14 @@ def good():
 
 
 BAD_SHAPES = [
-    np.zeros((10, 3)),
+    np.zeros((10, 4)),
     np.zeros((10,)),
     np.zeros((2, 10)),
     np.zeros((10, 2, 1)),
     np.zeros((0,)),
     5.0,
-    [[1.0, 2.0, 3.0]] * 10,
+    [[1.0, 2.0, 3.0, 4.0]] * 10,
+    np.zeros((2, 10, 2)),
 ]
 
 
