@@ -38,3 +38,6 @@ set_tests_properties(consumer PROPERTIES TIMEOUT 300)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt)
   add_subdirectory(reliability)
 endif()
+
+# bit-identity fingerprint of the results (tests/bitid/bitid.c)
+add_subdirectory(bitid)
