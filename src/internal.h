@@ -78,4 +78,26 @@ epi_status epi__check_points(epi__msg *msg, const double *x1, const double *x2, 
 /** 1 if v is an integer value. */
 int epi__is_integer(double v);
 
+/* ---------------------------------------------------------------------
+ * Random sampling (core/rng.c) for hypothesise-and-verify estimators. The
+ * state belongs to the caller's handle: no global state.
+ * --------------------------------------------------------------------- */
+
+#include <stdint.h>
+
+/** Next 64 random bits (splitmix64). */
+uint64_t epi__rng_next(uint64_t *s);
+/** Seed the state (one output is discarded to decorrelate neighbouring seeds). */
+void epi__rng_seed(uint64_t *s, uint64_t seed);
+/** Uniform in [0, n), n >= 1, without modulo bias. */
+size_t epi__rng_below(uint64_t *s, size_t n);
+/** k distinct uniform indices of [0, n) into idx (k <= n), in draw order. */
+void epi__rng_distinct(uint64_t *s, size_t n, size_t k, size_t *idx);
+/** Random permutation of v[0..n), n >= 1 (Fisher-Yates). */
+void epi__rng_shuffle(uint64_t *s, size_t *v, size_t n);
+/** Samples of size m needed to draw one free of outliers with probability
+ *  @p confidence at inlier fraction w: log(1 - confidence) / log(1 - w^m),
+ *  rounded up (0 when w >= 1, HUGE_VAL when it cannot be reached). */
+double epi__trials_needed(double confidence, double w, int m);
+
 #endif /* EPI_INTERNAL_H */

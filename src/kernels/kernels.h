@@ -235,4 +235,11 @@ double epi__triangulate_one(const epi__data *d, const double u[9], size_t i, int
 epi_status epi__triangulate(const epi__data *d, const double u[9], int max_iter, double *tilde_out,
                             double *err_out, double *E_out);
 
+/* ---------------------------------------------------------------------
+ * Order statistics (select.c)
+ * --------------------------------------------------------------------- */
+
+/** k-th smallest (0-based, k < n, n >= 1) of v[0..n); v is reordered. */
+double epi__select(double *v, size_t n, size_t k);
+
 #endif /* EPI_KERNELS_H */
