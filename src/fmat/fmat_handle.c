@@ -1,9 +1,10 @@
-/* The epi_fmat handle: parameters, argument checks, the choice of method,
- * robust estimation (robust.c) around it, and the results users read back. */
+/* The epi_fmat handle: parameters, argument checks, and the results users
+ * read back. The estimate itself is fit.c, robust estimation around it
+ * src/fmat/robust/. */
 #include <float.h>
 #include <stdlib.h>
 
-#include "methods.h"
+#include "fit.h"
 
 struct epi_fmat {
     epi__allocator alloc;
@@ -51,14 +52,6 @@ static const epi__param_spec epi__fmat_params[EPI__NPARAM] = {
     /* SEED: integers a double holds exactly */ { 0, 9007199254740991.0, 0, 1 },
     /* ROBUST_DEGENERACY_CHECK */ { 0, 1, 1, 1 },
 };
-
-/* the methods whose result is (near) the constrained minimum of J */
-static int epi__fmat_minimises_J(int method)
-{
-    return method == EPI_FMAT_METHOD_ML_OPTIMAL || method == EPI_FMAT_METHOD_LM7 ||
-           method == EPI_FMAT_METHOD_EFNS || method == EPI_FMAT_METHOD_HYBRID ||
-           method == EPI_FMAT_METHOD_GOLD_STANDARD;
-}
 
 static int epi__fmat_param_index(epi_fmat_param p)
 {
@@ -138,253 +131,45 @@ const char *epi_fmat_last_message(const epi_fmat *est)
 #define EPI__P(est, key) ((est)->param[epi__fmat_param_index(key)])
 #define EPI__INFO(est, key) ((est)->info[(key) - EPI_FMAT_INFO_RESIDUAL])
 
-/* The unconstrained or constrained start chosen by EPI_FMAT_INIT. */
-static epi_status epi__fmat_start(epi_fmat *est, const epi__data *d, int init, const epi__opts *o,
-                                  const double u_ls[9], double u[9], int *converged)
+/* The parameters of an estimate, for fit.c. */
+static void epi__fmat_config_of(const epi_fmat *est, epi__fmat_config *c)
 {
-    epi__iterinfo it;
-    if (init == EPI_FMAT_INIT_LS) {
-        memcpy(u, u_ls, 9 * sizeof(double));
+    c->method = (int)EPI__P(est, EPI_FMAT_METHOD);
+    c->init = (int)EPI__P(est, EPI_FMAT_INIT);
+    c->solver = (int)EPI__P(est, EPI_FMAT_ML_SOLVER);
+    c->max_iter = (int)EPI__P(est, EPI_FMAT_MAX_ITER);
+    c->tol = EPI__P(est, EPI_FMAT_TOL);
+    c->center_given = EPI__P(est, EPI_FMAT_CENTERING) == EPI_FMAT_CENTER_GIVEN;
+    c->cx = EPI__P(est, EPI_FMAT_CENTER_X);
+    c->cy = EPI__P(est, EPI_FMAT_CENTER_Y);
+    c->f0 = EPI__P(est, EPI_FMAT_F0);
+    c->homography_check = EPI__P(est, EPI_FMAT_HOMOGRAPHY_CHECK) != 0.0;
+    c->robust.kind = (int)EPI__P(est, EPI_FMAT_ROBUST);
+    c->robust.threshold = EPI__P(est, EPI_FMAT_ROBUST_THRESHOLD);
+    c->robust.confidence = EPI__P(est, EPI_FMAT_ROBUST_CONFIDENCE);
+    c->robust.max_trials = (long)EPI__P(est, EPI_FMAT_ROBUST_MAX_TRIALS);
+    c->robust.adaptive = EPI__P(est, EPI_FMAT_ROBUST_ADAPTIVE) != 0.0;
+    c->robust.degeneracy_check = EPI__P(est, EPI_FMAT_ROBUST_DEGENERACY_CHECK) != 0.0;
+    c->robust.seed = (uint64_t)EPI__P(est, EPI_FMAT_SEED);
+}
+
+/* The inlier mask is kept by the handle, grown when needed. */
+static epi_status epi__fmat_mask_reserve(epi_fmat *est, size_t n)
+{
+    if (est->mask_cap >= n)
         return EPI_OK;
-    }
-    EPI_TRY(epi__fmat_taubin(&est->msg, d, u));
-    if (init == EPI_FMAT_INIT_ML_OPTIMAL) {
-        EPI_TRY(epi__fmat_ml(&est->msg, d, u, o, &it));
-        *converged &= it.converged;
-        EPI_TRY(epi__fmat_optimal_correct(&est->msg, d, u, o, &it));
-        *converged &= it.converged;
-        EPI_TRY(epi__fmat_svd_correct(&est->msg, u));
-    }
+    epi__release(&est->alloc, est->mask);
+    est->mask_cap = 0;
+    est->mask = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
+    EPI_FAIL_IF(est->mask == NULL, &est->msg, EPI_E_NO_MEMORY, "cannot allocate the inlier mask of %zu bytes", n);
+    est->mask_cap = n;
     return EPI_OK;
-}
-
-/* Run the configured method on d; u receives the (rank-2) result. warm: the
- * iterations start from u_ls, a vector close to the result (the local
- * optimisation of robust estimation), instead of EPI_FMAT_INIT. */
-static epi_status epi__fmat_run(epi_fmat *est, const epi__data *d, const double u_ls[9], int warm, double u[9],
-                                double *tilde, int *iterations, int *converged, int *method_used, double *reproj)
-{
-    const int method = (int)EPI__P(est, EPI_FMAT_METHOD);
-    const int init = warm ? EPI_FMAT_INIT_LS : (int)EPI__P(est, EPI_FMAT_INIT);
-    epi__opts o;
-    epi__iterinfo it = { 0, 1 };
-    o.max_iter = (int)EPI__P(est, EPI_FMAT_MAX_ITER);
-    o.tol = EPI__P(est, EPI_FMAT_TOL);
-    o.trial = warm;
-    if (warm) /* a trial fit only ranks and classifies points: one step from a close start */
-        o.max_iter = 1;
-    o.solver = (int)EPI__P(est, EPI_FMAT_ML_SOLVER);
-    *method_used = method;
-    *converged = 1;
-    switch (method) {
-    case EPI_FMAT_METHOD_LS:
-        memcpy(u, u_ls, 9 * sizeof(double));
-        break;
-    case EPI_FMAT_METHOD_TAUBIN:
-        EPI_TRY(epi__fmat_taubin(&est->msg, d, u));
-        break;
-    case EPI_FMAT_METHOD_ML_SVD:
-    case EPI_FMAT_METHOD_ML_OPTIMAL:
-        EPI_FAIL_IF(init == EPI_FMAT_INIT_ML_OPTIMAL, &est->msg, EPI_E_INVALID_ARG,
-                    "EPI_FMAT_INIT_ML_OPTIMAL is not an initial value for the ML methods");
-        EPI_TRY(epi__fmat_start(est, d, init, &o, u_ls, u, converged));
-        EPI_TRY(epi__fmat_ml(&est->msg, d, u, &o, &it));
-        *converged &= it.converged;
-        if (method == EPI_FMAT_METHOD_ML_OPTIMAL) {
-            int ml_iter = it.iterations;
-            EPI_TRY(epi__fmat_optimal_correct(&est->msg, d, u, &o, &it));
-            *converged &= it.converged;
-            it.iterations = ml_iter;
-        }
-        break;
-    case EPI_FMAT_METHOD_LM7:
-        EPI_TRY(epi__fmat_start(est, d, init, &o, u_ls, u, converged));
-        EPI_TRY(epi__fmat_lm7(&est->msg, d, u, &o, &it));
-        *converged &= it.converged;
-        break;
-    case EPI_FMAT_METHOD_CFNS:
-        EPI_TRY(epi__fmat_start(est, d, init, &o, u_ls, u, converged));
-        EPI_TRY(epi__fmat_cfns(&est->msg, d, u, &o, &it));
-        *converged &= it.converged;
-        break;
-    case EPI_FMAT_METHOD_EFNS:
-        EPI_TRY(epi__fmat_start(est, d, init, &o, u_ls, u, converged));
-        EPI_TRY(epi__fmat_efns(&est->msg, d, u, &o, &it));
-        *converged &= it.converged;
-        break;
-    case EPI_FMAT_METHOD_HYBRID: {
-        /* section 6: LM7 from optimally corrected ML, and EFNS; the smaller J wins */
-        double ua[9], ub[9];
-        int ca = 1, cb = 1;
-        epi__iterinfo ita, itb;
-        EPI_TRY(epi__fmat_start(est, d, warm ? init : EPI_FMAT_INIT_ML_OPTIMAL, &o, u_ls, ua, &ca));
-        EPI_TRY(epi__fmat_lm7(&est->msg, d, ua, &o, &ita));
-        ca &= ita.converged;
-        EPI_TRY(epi__fmat_start(est, d, init, &o, u_ls, ub, &cb));
-        EPI_TRY(epi__fmat_efns(&est->msg, d, ub, &o, &itb));
-        cb &= itb.converged;
-        EPI_TRY(epi__fmat_svd_correct(&est->msg, ua));
-        EPI_TRY(epi__fmat_svd_correct(&est->msg, ub));
-        if (epi__residual(d, ua) < epi__residual(d, ub)) {
-            memcpy(u, ua, 9 * sizeof(double));
-            *method_used = EPI_FMAT_METHOD_LM7;
-            *converged = ca;
-            it = ita;
-        } else {
-            memcpy(u, ub, 9 * sizeof(double));
-            *method_used = EPI_FMAT_METHOD_EFNS;
-            *converged = cb;
-            it = itb;
-        }
-        break;
-    }
-    case EPI_FMAT_METHOD_GOLD_STANDARD:
-        EPI_TRY(epi__fmat_start(est, d, init, &o, u_ls, u, converged));
-        EPI_TRY(epi__fmat_gold_standard(&est->msg, d, u, &o, &it, tilde, reproj, method_used));
-        *converged &= it.converged;
-        break;
-    default:
-        return epi__fail(&est->msg, EPI_E_INVALID_ARG, "unknown method %d", method);
-    }
-    *iterations = it.iterations;
-    /* every method returns rank 2: SVD correction is the last step of LS,
-     * Taubin and ML_SVD (by definition), and removes the rounding-level
-     * residue of det F left by the constrained methods */
-    return epi__fmat_svd_correct(&est->msg, u);
-}
-
-/* One fit of the configured method: what epi_fmat_estimate computes on the
- * points it is given (all of them, or the inliers of a robust estimate). */
-typedef struct epi__fit {
-    double u[9];   /* paper representation of the result */
-    double M[81];  /* sum xi xi^T / (u, V0 u) at u, for the covariance */
-    double F[9];   /* the user's F */
-    double s[3];   /* its singular values */
-    epi__frame fr;
-    double J, J_H, reproj;
-    int iterations, converged, method_used, homography;
-} epi__fit;
-
-/* F_start != NULL: a trial fit of robust estimation, started from F_start
- * (user F) when the method iterates; only r->F is computed. */
-static epi_status epi__fmat_fit(epi_fmat *est, const double *x1, const double *x2, size_t n, const double *F_start,
-                                epi__fit *r)
-{
-    epi__data d;
-    double u_ls[9], ls_eval[9], U[9], V[9];
-    double *tilde = NULL;
-    const int method = (int)EPI__P(est, EPI_FMAT_METHOD);
-    const int warm = F_start != NULL && method != EPI_FMAT_METHOD_LS && method != EPI_FMAT_METHOD_TAUBIN;
-    epi_status st;
-
-    d.n = n;
-    d.x1 = x1;
-    d.x2 = x2;
-    d.tilde = NULL;
-    EPI_TRY(epi__frame_init(&est->msg, &d.fr, x1, x2, n, EPI__P(est, EPI_FMAT_CENTERING) == EPI_FMAT_CENTER_GIVEN,
-                            EPI__P(est, EPI_FMAT_CENTER_X), EPI__P(est, EPI_FMAT_CENTER_Y),
-                            EPI__P(est, EPI_FMAT_F0)));
-    /* least squares first: it tests the rank of the data, and is the LS
-     * method's result and the LS initial value */
-    if (warm)
-        epi__frame_F_to_u(&d.fr, F_start, u_ls);
-    else
-        EPI_TRY(epi__fmat_ls_checked(&est->msg, &d, u_ls, ls_eval));
-
-    if (method == EPI_FMAT_METHOD_GOLD_STANDARD) {
-        tilde = (double *)epi__alloc_array(&est->alloc, 4 * n, sizeof(double));
-        EPI_FAIL_IF(tilde == NULL, &est->msg, EPI_E_NO_MEMORY, "cannot allocate %zu corrections", 4 * n);
-    }
-    r->reproj = 0.0;
-    r->iterations = 0;
-    r->converged = 1;
-    r->method_used = 0;
-    st = epi__fmat_run(est, &d, u_ls, warm, r->u, tilde, &r->iterations, &r->converged, &r->method_used,
-                       &r->reproj);
-    epi__release(&est->alloc, tilde);
-    if (st < 0)
-        return st;
-    if (F_start != NULL) {
-        epi__frame_u_to_F(&d.fr, r->u, r->F);
-        EPI_FAIL_IF(!epi__all_finite(r->F, 9), &est->msg, EPI_E_NUMERICAL, "the result is not finite");
-        return EPI_OK;
-    }
-
-    /* results: residual J (eq. 14 in px^2) and M for the covariance */
-    r->J = 0.0;
-    r->J_H = 0.0;
-    r->homography = 0;
-    if (epi__accum_ml(&d, r->u, r->M, NULL, &r->J) < 0 || !isfinite(r->J))
-        return epi__fail(&est->msg, EPI_E_NUMERICAL, "the residual of the result is not finite");
-    /* The test compares J_H with the noise estimated from J: it needs the
-     * minimum of J, which the SVD-corrected methods (LS, TAUBIN, ML_SVD and
-     * CFNS, which ends like ML_SVD) do not reach: their larger J made
-     * the test fire on 2% of two-planes estimates (bench/accuracy). */
-    if (EPI__P(est, EPI_FMAT_HOMOGRAPHY_CHECK) != 0.0 && epi__fmat_minimises_J(method) &&
-        epi__fmat_homography_screen(ls_eval)) {
-        EPI_FAIL_IF(epi__fmat_homography_residual(&d, &r->J_H) < 0, &est->msg, EPI_E_NUMERICAL,
-                    "the homography test failed numerically");
-        r->homography = epi__fmat_prefers_homography(r->J, r->J_H, n);
-    }
-    epi__frame_u_to_F(&d.fr, r->u, r->F);
-    EPI_FAIL_IF(!epi__all_finite(r->F, 9) || epi__la_svd3(r->F, U, r->s, V) < 0, &est->msg, EPI_E_NUMERICAL,
-                "the result is not finite");
-    r->fr = d.fr;
-    return EPI_OK;
-}
-
-/* robust.c calls back here for its local optimisation and final refit */
-typedef struct epi__fit_ctx {
-    epi_fmat *est;
-    epi__fit *r;     /* the result of the last final fit (F_start == NULL) */
-    epi__fit trial;  /* scratch for the trial fits */
-} epi__fit_ctx;
-
-static epi_status epi__fmat_fit_cb(void *ctx, const double *F_start, const double *x1, const double *x2, size_t m,
-                                   double F_out[9])
-{
-    epi__fit_ctx *c = (epi__fit_ctx *)ctx;
-    epi__fit *r = F_start == NULL ? c->r : &c->trial;
-    EPI_TRY(epi__fmat_fit(c->est, x1, x2, m, F_start, r));
-    memcpy(F_out, r->F, sizeof r->F);
-    return EPI_OK;
-}
-
-/* Robust estimation: samples in the frame of all points, the configured
- * method on the inliers (r holds that fit), the mask into est->mask. */
-static epi_status epi__fmat_robust(epi_fmat *est, const double *x1, const double *x2, size_t n, epi__fit *r,
-                                   epi__robust_info *info)
-{
-    epi__robust_opts o;
-    epi__frame fr;
-    epi__fit_ctx ctx;
-    double F[9];
-    o.kind = (int)EPI__P(est, EPI_FMAT_ROBUST);
-    o.threshold = EPI__P(est, EPI_FMAT_ROBUST_THRESHOLD);
-    o.confidence = EPI__P(est, EPI_FMAT_ROBUST_CONFIDENCE);
-    o.max_trials = (long)EPI__P(est, EPI_FMAT_ROBUST_MAX_TRIALS);
-    o.adaptive = EPI__P(est, EPI_FMAT_ROBUST_ADAPTIVE) != 0.0;
-    o.degeneracy_check = EPI__P(est, EPI_FMAT_ROBUST_DEGENERACY_CHECK) != 0.0;
-    o.seed = (uint64_t)EPI__P(est, EPI_FMAT_SEED);
-    if (est->mask_cap < n) { /* the mask is kept by the handle, grown when needed */
-        epi__release(&est->alloc, est->mask);
-        est->mask_cap = 0;
-        est->mask = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
-        EPI_FAIL_IF(est->mask == NULL, &est->msg, EPI_E_NO_MEMORY, "cannot allocate the inlier mask of %zu bytes",
-                    n);
-        est->mask_cap = n;
-    }
-    EPI_TRY(epi__frame_init(&est->msg, &fr, x1, x2, n, EPI__P(est, EPI_FMAT_CENTERING) == EPI_FMAT_CENTER_GIVEN,
-                            EPI__P(est, EPI_FMAT_CENTER_X), EPI__P(est, EPI_FMAT_CENTER_Y),
-                            EPI__P(est, EPI_FMAT_F0)));
-    ctx.est = est;
-    ctx.r = r;
-    return epi__robust_estimate(&est->msg, &est->alloc, &o, x1, x2, n, &fr, epi__fmat_fit_cb, &ctx, &est->rng,
-                                est->mask, F, info);
 }
 
 epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, size_t n, double F_out[9])
 {
+    epi__fmat_config cfg;
+    epi__fitter f;
     epi__fit r;
     epi__robust_info ri;
     size_t n_fit = n;
@@ -403,10 +188,15 @@ epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, 
                 &est->msg, EPI_E_ALIASING, "F_out overlaps x1 or x2");
 
     memset(&ri, 0, sizeof ri);
+    epi__fmat_config_of(est, &cfg);
+    f.msg = &est->msg;
+    f.alloc = &est->alloc;
+    f.cfg = &cfg;
     if (robust == EPI_FMAT_ROBUST_NONE) {
-        EPI_TRY(epi__fmat_fit(est, x1, x2, n, NULL, &r));
+        EPI_TRY(epi__fmat_fit(&f, x1, x2, n, NULL, &r));
     } else {
-        EPI_TRY(epi__fmat_robust(est, x1, x2, n, &r, &ri));
+        EPI_TRY(epi__fmat_mask_reserve(est, n));
+        EPI_TRY(epi__fmat_fit_robust(&f, x1, x2, n, &est->rng, est->mask, &r, &ri));
         n_fit = ri.inliers;
     }
 

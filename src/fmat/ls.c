@@ -1,25 +1,6 @@
 /* Least squares (000 eqs. 39-40) and the rank test of the data. */
 #include "methods.h"
 
-double epi__u_distance(const double a[9], const double b[9])
-{
-    double dp = 0.0, dm = 0.0;
-    int i;
-    for (i = 0; i < 9; i++) {
-        dp += (a[i] - b[i]) * (a[i] - b[i]);
-        dm += (a[i] + b[i]) * (a[i] + b[i]);
-    }
-    return sqrt(dp < dm ? dp : dm);
-}
-
-void epi__u_align(double u[9], const double ref[9])
-{
-    int i;
-    if (epi__dot9(u, ref) < 0.0)
-        for (i = 0; i < 9; i++)
-            u[i] = -u[i];
-}
-
 /* Eigen-decomposition of M_LS scaled to O(1): divided by n f0^4. */
 static epi_status epi__ls_eig(const epi__data *d, double eval[9], double evec[81])
 {

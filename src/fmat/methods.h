@@ -28,7 +28,7 @@ epi_status epi__fmat_taubin(epi__msg *msg, const epi__data *d, double u[9]);  /*
  *  M_LS / (n f0^4), ascending. */
 epi_status epi__fmat_ls_checked(epi__msg *msg, const epi__data *d, double u[9], double ls_eval_out[9]);
 
-/* Homography test (homography.c): planar scene or pure rotation. */
+/* Homography test (homography_test.c): planar scene or pure rotation. */
 int epi__fmat_homography_screen(const double ls_eval[9]);
 epi_status epi__fmat_homography_residual(const epi__data *d, double *J_H);
 int epi__fmat_prefers_homography(double J_F, double J_H, size_t n);
@@ -57,10 +57,7 @@ epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const 
 epi_status epi__fmat_gold_standard(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o,
                                    epi__iterinfo *it, double *tilde, double *E_out, int *method_out);
 
-/** |a - b| after flipping b to the sign of a. */
-double epi__u_distance(const double a[9], const double b[9]);
-/** Flip u to the hemisphere of ref. */
-void epi__u_align(double u[9], const double ref[9]);
+/* epi__u_distance and epi__u_align (unit-vector comparisons): kernels.h */
 
 /* ======================================================================
  * Robust estimation (issue 8): robust.c, seven_point.c

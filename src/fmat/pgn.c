@@ -1,5 +1,4 @@
-/* Projective Gauss-Newton iterations (000 eqs. 35-38), and the dispatch to
- * the unconstrained-ML solver chosen by the user. */
+/* Projective Gauss-Newton iterations (000 eqs. 35-38). */
 #include "methods.h"
 
 epi_status epi__fmat_pgn(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o, epi__iterinfo *it)
@@ -48,13 +47,4 @@ epi_status epi__fmat_pgn(epi__msg *msg, const epi__data *d, double u[9], const e
         memcpy(u, un, sizeof un);
     }
     return EPI_OK;
-}
-
-epi_status epi__fmat_ml(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o, epi__iterinfo *it)
-{
-    switch (o->solver) {
-    case EPI_FMAT_SOLVER_HEIV: return epi__fmat_heiv(msg, d, u, o, it);
-    case EPI_FMAT_SOLVER_PGN: return epi__fmat_pgn(msg, d, u, o, it);
-    default: return epi__fmat_fns(msg, d, u, o, it);
-    }
 }

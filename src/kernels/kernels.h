@@ -61,9 +61,9 @@ void epi__sign_fix9(double v[9]);
 /* --- homographies ------------------------------------------------------ */
 
 /* The homography x2 ~ H x1 at one correspondence, for the two places that
- * fit one: the planar-scene test of F estimation (src/fmat/homography.c, in
- * the kernels' frame) and the failure-mode diagnosis of reconstruction
- * (src/recon/homography.c, centred pixels over a common scale). With
+ * fit one: the planar-scene test of F estimation (src/fmat/homography_test.c,
+ * in the kernels' frame) and the failure-mode diagnosis of reconstruction
+ * (src/recon/homography_diagnosis.c, centred pixels over a common scale). With
  * homogeneous a = (x1, y1, w1) and b = (x2, y2, w2), b x (H a) = 0 has two
  * independent rows, the first two of the cross product:
  *     g1 = y2 (h3 . a) - w2 (h2 . a),   g2 = w2 (h1 . a) - x2 (h3 . a)
@@ -206,7 +206,7 @@ epi_status epi__cov_u(const epi__data *d, const double u[9], double sigma2, doub
 epi_status epi__cov_u_from_M(const double u[9], const double M[81], double sigma2, double V_out[81]);
 
 /* ======================================================================
- * Optimal triangulation for a fixed F (triangulate.c) -- owned by the
+ * Optimal triangulation for a fixed F (optimal_correction.c) -- owned by the
  * reconstruction (issue 3); shared with the F estimators, which use it to
  * report the reprojection error of any method.
  *
@@ -234,6 +234,15 @@ double epi__triangulate_one(const epi__data *d, const double u[9], size_t i, int
  *  outputs may then be partly written: callers pass scratch). */
 epi_status epi__triangulate(const epi__data *d, const double u[9], int max_iter, double *tilde_out,
                             double *err_out, double *E_out);
+
+/* ---------------------------------------------------------------------
+ * Unit 9-vectors up to sign (unit_vector.c)
+ * --------------------------------------------------------------------- */
+
+/** |a - b| after flipping b to the sign of a. */
+double epi__u_distance(const double a[9], const double b[9]);
+/** Flip u to the hemisphere of ref. */
+void epi__u_align(double u[9], const double ref[9]);
 
 /* ---------------------------------------------------------------------
  * Order statistics (select.c)

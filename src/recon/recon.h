@@ -84,7 +84,7 @@ int epi__is_rotation(const double R[9], double tol);
 epi_status epi__refine_pose(const epi__data *d, const double f[2], const double pp1[2], const double pp2[2],
                             int max_iter, double R[9], double t[3], double *E_out);
 
-/* --- homography diagnosis (homography.c) -------------------------------- */
+/* --- homography diagnosis (homography_diagnosis.c) ---------------------- */
 
 typedef struct epi__homog_result {
     double J_H;    /* Sampson residual of the best homography, px^2 */
@@ -99,7 +99,7 @@ typedef struct epi__homog_result {
  *  F residual J_F (n >= 8 points): a homography explains the data when
  *  J_H / (2n - 8) <= 2 J_F / (n - 7), and it is a rotation unless J_rot -
  *  J_H exceeds the 99.9% point of s2 chi^2(8 - p_rot), s2 = J_H / (2n - 8),
- *  p_rot = 3 + nfocal (homography.c explains why). Both noise estimates
+ *  p_rot = 3 + nfocal (homography_diagnosis.c explains why). Both noise estimates
  *  are floored at @p sigma2_floor (px^2), for noise-free data. When the
  *  points leave the homography itself undetermined (coincident, collinear)
  *  res->explains stays 0.

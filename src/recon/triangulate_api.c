@@ -1,6 +1,6 @@
 /*
  * Public triangulation building blocks: optimal correction for a given F
- * (pixel wrapper of the kernel in src/kernels/triangulate.c, 001 eqs.
+ * (pixel wrapper of the kernel in src/kernels/optimal_correction.c, 001 eqs.
  * 4.43-4.52) and 3-D points by least squares on eq. (4.58).
  */
 #include <stdint.h>

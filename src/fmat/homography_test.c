@@ -6,7 +6,7 @@
  * J_H - J_F < 2 (N - 1) sigma^2 with sigma^2 = J_F / (N - 7). But when a
  * homography holds, F is not unique and over-fits the noise: J_F is about
  * 0.83 of (N - 7) sigma^2 at N = 100 and 0.67 at N = 30 (simulation, see
- * src/recon/homography.c), which puts the AIC boundary inside the
+ * src/recon/homography_diagnosis.c), which puts the AIC boundary inside the
  * distribution and misses about one pure rotation in 20. We compare the two
  * models' noise estimates instead, the rule the reconstruction uses too:
  *     H explains the data when J_H / (2N - 8) <= 2 J_F / (N - 7),
