@@ -1,8 +1,10 @@
 /* Loading correspondences: a text file, standard input, or VGG data. */
+#define _POSIX_C_SOURCE 200809L /* stat, S_ISDIR */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cli.h"
 #include "corr_text.h"
@@ -48,13 +50,80 @@ void epi_cli_input_free(epi_cli_input *in)
     memset(in, 0, sizeof *in);
 }
 
-/* The report keeps the first EPI_CORR_MAX_ERRORS messages; list the rest
- * too (every malformed line is named), by parsing each later line alone.
- * The header has been decided by then, so a line alone that parses as a
+/* Malformed lines past the first EPI_CORR_MAX_ERRORS are not listed one by
+ * one (a million-line file with a fifth column would print a million
+ * lines): they are counted by kind, the message with its quoted field
+ * contents left out. */
+#define EPI_CLI_REST_KINDS 6
+#define EPI_CLI_KIND_SIZE 160
+
+typedef struct epi_cli_rest {
+    char kind[EPI_CLI_REST_KINDS][EPI_CLI_KIND_SIZE];
+    size_t count[EPI_CLI_REST_KINDS];
+    size_t kinds, total, other; /* other: lines of kinds beyond the table */
+} epi_cli_rest;
+
+/* msg without the contents of "..." */
+static void epi_cli_error_kind(const char *msg, char *kind, size_t size)
+{
+    size_t k = 0;
+    int quoted = 0;
+    for (; *msg != '\0' && k + 4 < size; msg++) {
+        if (*msg == '"') {
+            quoted = !quoted;
+            if (quoted) {
+                memcpy(kind + k, "\"...", 4);
+                k += 4;
+                continue;
+            }
+        }
+        if (!quoted)
+            kind[k++] = *msg;
+    }
+    kind[k] = '\0';
+}
+
+static void epi_cli_rest_add(epi_cli_rest *r, const char *msg)
+{
+    char kind[EPI_CLI_KIND_SIZE];
+    size_t i;
+    epi_cli_error_kind(msg, kind, sizeof kind);
+    r->total++;
+    for (i = 0; i < r->kinds; i++)
+        if (strcmp(r->kind[i], kind) == 0) {
+            r->count[i]++;
+            return;
+        }
+    if (r->kinds == EPI_CLI_REST_KINDS) {
+        r->other++;
+        return;
+    }
+    memcpy(r->kind[r->kinds], kind, sizeof kind);
+    r->count[r->kinds++] = 1;
+}
+
+/* 1234567 -> "1,234,567" */
+static const char *epi_cli_grouped(size_t v, char buf[32])
+{
+    char tmp[32];
+    int len = snprintf(tmp, sizeof tmp, "%zu", v), i, k = 0;
+    for (i = 0; i < len; i++) {
+        if (i > 0 && (len - i) % 3 == 0)
+            buf[k++] = ',';
+        buf[k++] = tmp[i];
+    }
+    buf[k] = '\0';
+    return buf;
+}
+
+/* The header has been decided by then, so a line alone that parses as a
  * "header" (no number at all) is malformed here. */
 static void epi_cli_report_rest(const char *name, const char *buf, size_t len, size_t after_line)
 {
-    size_t pos = 0, lineno = 0;
+    size_t pos = 0, lineno = 0, i;
+    char g[32];
+    epi_cli_rest r;
+    memset(&r, 0, sizeof r);
     while (pos < len) {
         const char *s = buf + pos, *nl = (const char *)memchr(s, '\n', len - pos);
         size_t l = nl ? (size_t)(nl - s) : len - pos;
@@ -68,32 +137,51 @@ static void epi_cli_report_rest(const char *name, const char *buf, size_t len, s
             if (rc == EPI_CORR_OK)
                 epi_corr_free(&one);
             else if (rc == EPI_CORR_E_SYNTAX && r1.n_stored > 0)
-                fprintf(stderr, "%s:%zu: %s\n", name, lineno, r1.err[0].msg);
+                epi_cli_rest_add(&r, r1.err[0].msg);
             else if (rc == EPI_CORR_E_EMPTY && r1.has_header)
-                fprintf(stderr, "%s:%zu: no number on the line (only the first line may be a header)\n", name,
-                        lineno);
+                epi_cli_rest_add(&r, "no number on the line (only the first line may be a header)");
         }
     }
+    if (r.total == 0)
+        return;
+    fprintf(stderr, "%s: ... and %s more malformed line%s:\n", name, epi_cli_grouped(r.total, g),
+            r.total == 1 ? "" : "s");
+    for (i = 0; i < r.kinds; i++)
+        fprintf(stderr, "%s:   %s with: %s\n", name, epi_cli_grouped(r.count[i], g), r.kind[i]);
+    if (r.other > 0)
+        fprintf(stderr, "%s:   %s of other kinds\n", name, epi_cli_grouped(r.other, g));
 }
 
 static int epi_cli_load_text(const char *file, epi_cli_input *in)
 {
     int is_stdin = strcmp(file, "-") == 0, rc;
     const char *name = is_stdin ? "<stdin>" : file;
-    FILE *f = is_stdin ? stdin : fopen(file, "rb");
+    FILE *f;
+    struct stat sb;
     char *buf = NULL;
     size_t len = 0, i;
+    int read_errno;
     epi_corr_set set;
     epi_corr_report rep;
+    if (!is_stdin && stat(file, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+        epi_cli_error("%s is a directory; give a file of correspondences (x1 y1 x2 y2 per line), or --vgg %s "
+                      "--views I,J for the VGG multi-view layout",
+                      file, file);
+        return EPI_EXIT_INPUT;
+    }
+    f = is_stdin ? stdin : fopen(file, "rb");
     if (f == NULL) {
         epi_cli_error("cannot open %s: %s", file, strerror(errno));
         return EPI_EXIT_INPUT;
     }
+    errno = 0;
     rc = epi_cli_slurp(f, &buf, &len);
+    read_errno = errno;
     if (!is_stdin)
         fclose(f);
     if (rc < 0) {
-        epi_cli_error("cannot read %s: %s", name, rc == -2 ? "out of memory" : "read error");
+        epi_cli_error("cannot read %s: %s", name,
+                      rc == -2 ? "out of memory" : read_errno != 0 ? strerror(read_errno) : "read error");
         return EPI_EXIT_INPUT;
     }
     rc = epi_corr_parse(buf, len, &set, &rep);

@@ -283,12 +283,15 @@ def test_input_errors():
             reported = re.findall(r"^%s:(\d+): " % re.escape(path), err, re.M)
             check(sorted(int(x) for x in reported) == sorted(expected),
                   "case %d: reported lines %s, expected %s" % (i, reported, sorted(expected)))
-    # many bad lines (more than the reader keeps messages for): every one is listed
+    # many bad lines (more than the reader keeps messages for): the first 20
+    # are listed, the rest counted by kind
     lines = ["1 2 3"] * 25 + good[:3] + ["w x y z", "1,2,,4"] + good[3:]
     path = tmpfile("many.txt", "\n".join(lines) + "\n")
     rc, out, err = run(["fundamental", path])
     listed = [int(x) for x in re.findall(r"^%s:(\d+): " % re.escape(path), err, re.M)]
-    check(rc == 3 and listed == list(range(1, 26)) + [29, 30] and "27 malformed lines" in err,
+    check(rc == 3 and listed == list(range(1, 21)) and "27 malformed lines" in err
+          and "... and 7 more malformed lines:" in err and "5 with: expected 4 numbers" in err
+          and "1 with: no number on the line" in err and "1 with: field 3 is empty" in err,
           "27 bad lines: exit %d, listed %s\n%s" % (rc, listed, err))
     # empty, header only, comments only, missing file, a directory: input errors
     for name, content in (("empty.txt", ""), ("header.txt", "x1,y1,x2,y2\n"), ("comments.txt", "# nothing\n\n")):
@@ -1088,6 +1091,32 @@ def test_robust_demo():
     for args in (["demo", "--outliers", "0.7"], ["demo", "--outliers", "-0.1"], ["fundamental", "--outliers", "0.1"]):
         rc, out, err = run(args, cwd=d)
         check(rc == 2 and ("--outliers" in err or "does not apply" in err), "%s: exit %d\n%s" % (args, rc, err))
+
+
+def test_input_limits():
+    """A huge malformed file prints a bounded report; a directory or an
+    unreadable file gets a message that says what it is."""
+    n = 200000
+    path = tmpfile("five.txt", "".join("%d.5 %d.25 %d.5 %d.75 1\n" % (i, i, i + 1, i + 2) for i in range(n)))
+    rc, out, err = run(["fundamental", path])
+    lines = err.splitlines()
+    check(rc == 3, "five columns: exit %d" % rc)
+    check(len(lines) < 40, "five columns: %d lines of errors for %d bad lines" % (len(lines), n))
+    check("... and 199,980 more malformed lines:" in err, "no summary of the rest:\n" + "\n".join(lines[-5:]))
+    check("199,980 with: expected 4 numbers (x1 y1 x2 y2), found 5 fields" in err, "rest not counted by kind")
+    mixed = tmpfile("mixed.txt", "".join("%d 1 2 x%d\n" % (i, i) for i in range(50)))
+    rc, out, err = run(["fundamental", mixed])
+    check(rc == 3 and '30 with: field 4 "..." is not a number' in err, "kinds ignore the field text:\n" + err)
+    d = os.path.join(WORK, "adir")
+    os.makedirs(d, exist_ok=True)
+    rc, out, err = run(["fundamental", d])
+    check(rc == 3 and "is a directory" in err and "--vgg" in err, "directory: exit %d, %s" % (rc, err))
+    if os.geteuid() != 0:  # root reads any file
+        locked = tmpfile("locked.txt", "1 2 3 4\n")
+        os.chmod(locked, 0)
+        rc, out, err = run(["fundamental", locked])
+        check(rc == 3 and "Permission denied" in err, "unreadable: exit %d, %s" % (rc, err))
+    return 0
 
 
 TESTS = {name[5:]: fn for name, fn in globals().items() if name.startswith("test_")}
