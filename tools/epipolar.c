@@ -477,7 +477,12 @@ int main(int argc, char **argv)
         cmd = C_D;
         help = epi_cli_help_demo;
     } else {
-        epi_cli_error("unknown command '%s' (expected fundamental, reconstruct or demo)", argv[1]);
+        static const char *const commands[] = { "fundamental", "reconstruct", "demo" };
+        const char *near = epi_cli_closest(argv[1], commands, sizeof commands / sizeof commands[0]);
+        if (near != NULL)
+            epi_cli_error("unknown command '%s'; did you mean '%s'?", argv[1], near);
+        else
+            epi_cli_error("unknown command '%s' (expected fundamental, reconstruct or demo)", argv[1]);
         fputs(epi_cli_usage, stderr);
         return EPI_EXIT_USAGE;
     }
@@ -506,7 +511,18 @@ int main(int argc, char **argv)
                 if (strcmp(epi_cli_optdefs[k].name, name) == 0)
                     d = &epi_cli_optdefs[k];
             if (d == NULL) {
-                epi_cli_error("unknown option '--%s'; see 'epipolar %s --help'", name, argv[1]);
+                const char *names[sizeof epi_cli_optdefs / sizeof epi_cli_optdefs[0]];
+                const char *near;
+                size_t m = 0;
+                for (k = 0; k < sizeof epi_cli_optdefs / sizeof epi_cli_optdefs[0]; k++)
+                    if (epi_cli_optdefs[k].commands & cmd)
+                        names[m++] = epi_cli_optdefs[k].name;
+                near = epi_cli_closest(name, names, m);
+                if (near != NULL)
+                    epi_cli_error("unknown option '--%s'; did you mean '--%s'? (see 'epipolar %s --help')", name,
+                                  near, argv[1]);
+                else
+                    epi_cli_error("unknown option '--%s'; see 'epipolar %s --help'", name, argv[1]);
                 return EPI_EXIT_USAGE;
             }
             if (!(d->commands & cmd)) {

@@ -271,6 +271,9 @@ void epi_cli_error(const char *fmt, ...)
     __attribute__((format(printf, 1, 2)))
 #endif
     ;
+/** The candidate closest to @p word (a typo of it), or NULL when none is
+ *  close; '-' and '_' count as the same letter (suggest.c). */
+const char *epi_cli_closest(const char *word, const char *const *candidates, size_t n);
 void epi_cli_warn(const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 1, 2)))

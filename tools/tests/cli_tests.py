@@ -1119,6 +1119,27 @@ def test_input_limits():
     return 0
 
 
+def test_did_you_mean():
+    """Mistyped commands and options get the closest valid spelling."""
+    cases = [
+        (["fundemental", "x.txt"], "unknown command 'fundemental'; did you mean 'fundamental'?"),
+        (["reconstuct", "x.txt"], "did you mean 'reconstruct'?"),
+        (["fundamental", "--metod", "efns", "x.txt"], "did you mean '--method'?"),
+        (["fundamental", "--max_iter", "3", "x.txt"], "did you mean '--max-iter'?"),
+        (["reconstruct", "--focla", "800", "x.txt"], "did you mean '--focal'?"),
+        (["demo", "--sigam", "1"], "did you mean '--sigma'?"),
+    ]
+    for args, want in cases:
+        rc, out, err = run(args)
+        check(rc == 2 and want in err, "%s: exit %d, %r" % (" ".join(args), rc, err))
+    # nothing close: no suggestion, but the pointer to --help
+    rc, out, err = run(["fundamental", "--zzzzzz", "x.txt"])
+    check(rc == 2 and "did you mean" not in err and "--help" in err, "far typo: %r" % err)
+    rc, out, err = run(["qq"])
+    check(rc == 2 and "did you mean" not in err and "expected fundamental" in err, "far command: %r" % err)
+    return 0
+
+
 TESTS = {name[5:]: fn for name, fn in globals().items() if name.startswith("test_")}
 
 
