@@ -47,6 +47,7 @@ static const epi_cli_optdef epi_cli_optdefs[] = {
     { "trials", 1, C_D },
     { "outliers", 1, C_D },
     { "json", 0, C_ALL },
+    { "per-point", 0, C_F | C_R },
     { "ply", 1, C_R | C_D },
     { "svg", 1, C_ALL },
     { "image1", 1, C_F | C_R },
@@ -129,6 +130,8 @@ static const char epi_cli_help_fundamental[] =
     "\n"
     "Output:\n"
     "  --json            print the results as JSON instead of text\n"
+    "  --per-point       with --json, also the per-correspondence arrays (Sampson\n"
+    "                    errors, inlier mask)\n"
     "  --svg FILE        write an epipolar-line plot of both images side by side\n"
     "                    (outliers: hollow dark-red circles)\n"
     "  --image1 IMG, --image2 IMG   draw the plot over these images (PNG/JPEG)\n"
@@ -173,6 +176,8 @@ static const char epi_cli_help_reconstruct[] =
     "                    the PLY holds the inliers with their input_index\n"
     "  --inliers FILE    write the inlier mask (see fundamental)\n"
     "  --json            print the results as JSON instead of text\n"
+    "  --per-point       with --json, also the per-correspondence arrays (3-D points,\n"
+    "                    reprojection errors, in front, inlier mask)\n"
     "  --ply FILE        write the 3-D points and both camera centres (ASCII PLY)\n"
     "  --svg FILE        write the epipolar-line plot (see fundamental)\n"
     "  --image1 IMG, --image2 IMG, --svg-lines N   as for fundamental; with --vgg the\n"
@@ -400,6 +405,8 @@ static int epi_cli_set(epi_cli_opts *o, int cmd, const char *name, const char *v
             return epi_cli_bad_value(name, val, "expected a fraction in [0, 0.6]");
     } else if (strcmp(name, "json") == 0) {
         o->json = 1;
+    } else if (strcmp(name, "per-point") == 0) {
+        o->per_point = 1;
     } else if (strcmp(name, "ply") == 0) {
         o->ply = val;
     } else if (strcmp(name, "svg") == 0) {

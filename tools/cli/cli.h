@@ -60,6 +60,7 @@ typedef struct epi_cli_opts {
     double outliers;      /* fraction of the correspondences made mismatches */
     /* outputs */
     int json;
+    int per_point;        /* JSON: per-correspondence arrays too (--per-point) */
     const char *ply;
     const char *svg;
     const char *image1, *image2;
@@ -256,7 +257,7 @@ void epi_cli_robust_params(const epi_fmat *e, epi_cli_robust *rb);
 int epi_cli_robust_results(const epi_fmat *e, size_t n, epi_cli_robust *rb);
 void epi_cli_robust_free(epi_cli_robust *rb);
 /** "robust": {...} and "inlier_mask": [...] (nothing when robust is off). */
-void epi_cli_robust_json(epi_json *j, const epi_cli_robust *rb);
+void epi_cli_robust_json(epi_json *j, const epi_cli_robust *rb, int per_point);
 /** The text lines "Robust ..." (nothing when robust is off). */
 void epi_cli_robust_print(FILE *f, const epi_cli_robust *rb, const char *uses);
 /** After a failure with status st: what to do about it with robust estimation on. */

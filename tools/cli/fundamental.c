@@ -142,7 +142,7 @@ static const char *epi_cli_score_kind(int method)
     }
 }
 
-void epi_cli_robust_json(epi_json *j, const epi_cli_robust *rb)
+void epi_cli_robust_json(epi_json *j, const epi_cli_robust *rb, int per_point)
 {
     if (rb->method == EPI_FMAT_ROBUST_NONE)
         return;
@@ -165,7 +165,7 @@ void epi_cli_robust_json(epi_json *j, const epi_cli_robust *rb)
     epi_json_bool(j, "degeneracy_check", rb->degeneracy_check != 0.0);
     epi_json_obj_end(j);
     epi_json_obj_end(j);
-    if (rb->have_result)
+    if (rb->have_result && per_point)
         epi_json_mask(j, "inlier_mask", rb->mask, rb->n);
 }
 
@@ -275,7 +275,7 @@ static void epi_cli_get(const epi_fmat *e, epi_fmat_info k, double *v)
 }
 
 static void epi_cli_fmat_json(FILE *out, const epi_cli_input *in, epi_status st, const char *detail,
-                              const epi_cli_fres *r, const double *err, const epi_cli_robust *rb)
+                              const epi_cli_fres *r, const double *err, const epi_cli_robust *rb, int per_point)
 {
     epi_json j;
     epi_json_begin(&j, out);
@@ -297,7 +297,7 @@ static void epi_cli_fmat_json(FILE *out, const epi_cli_input *in, epi_status st,
     epi_json_bool(&j, "homography_check", r->p_hcheck != 0.0);
     epi_json_obj_end(&j);
     epi_json_status(&j, "status", st, detail);
-    epi_cli_robust_json(&j, rb);
+    epi_cli_robust_json(&j, rb, per_point);
     if (st >= 0) {
         double diag[9], sd[9];
         int k;
@@ -325,7 +325,7 @@ static void epi_cli_fmat_json(FILE *out, const epi_cli_input *in, epi_status st,
             epi_json_null(&j, "standard_deviation");
             epi_json_null(&j, "covariance");
         }
-        if (err != NULL)
+        if (err != NULL && per_point)
             epi_json_vec(&j, "sampson_errors", err, in->n);
     }
     epi_json_end(&j);
@@ -396,7 +396,7 @@ int epi_cli_fundamental(const epi_cli_opts *o)
     epi_fmat_free(e);
 
     if (o->json)
-        epi_cli_fmat_json(stdout, &in, st, detail, &r, err, &rb);
+        epi_cli_fmat_json(stdout, &in, st, detail, &r, err, &rb, o->per_point);
     if (st < 0) {
         epi_cli_error("%s: %s [%s]", in.source, detail[0] ? detail : epi_status_message(st),
                       epi_cli_status_name(st));

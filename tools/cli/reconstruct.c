@@ -216,7 +216,7 @@ static void epi_cli_vgg_truth(const epi_cli_input *in, epi_cli_truth *g)
  * correspondence, null for an outlier, so that entry i is always input
  * correspondence i. */
 static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli_recon_result *r,
-                               const epi_cli_truth *g, const char *pp_source, const epi_cli_robust *rb)
+                               const epi_cli_truth *g, const char *pp_source, const epi_cli_robust *rb, int per_point)
 {
     epi_json j;
     double d[3];
@@ -244,7 +244,7 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
     epi_json_str(&j, "principal_point_source", pp_source);
     epi_json_obj_end(&j);
     epi_json_status(&j, "status", r->st, r->detail);
-    epi_cli_robust_json(&j, rb);
+    epi_cli_robust_json(&j, rb, per_point);
     if (r->st >= 0) {
         unsigned long bits = (r->warnings >= 0 && r->warnings < 1e9) ? (unsigned long)r->warnings : 0;
         int w;
@@ -279,7 +279,8 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
         epi_json_num(&j, "reprojection_rms", r->n ? sqrt(r->E / (double)r->n) : NAN);
         epi_json_int(&j, "n_in_front", (long)r->n_front);
         epi_json_num(&j, "seconds", r->seconds);
-        if (mask == NULL) {
+        /* per-correspondence arrays only with --per-point */
+        if (per_point && mask == NULL) {
             epi_json_arr(&j, "points");
             for (i = 0; i < r->n; i++) {
                 epi_json_key(&j, NULL);
@@ -293,7 +294,7 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
                 fputs(r->front[i] ? "true" : "false", out);
             }
             epi_json_arr_end(&j);
-        } else {
+        } else if (per_point) {
             /* k runs over the reconstructed inliers as i runs over the input */
             epi_json_arr(&j, "points");
             for (i = k = 0; i < in->n; i++) {
@@ -502,7 +503,7 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
     }
     epi_cli_vgg_truth(&in, &g);
     if (o->json)
-        epi_cli_recon_json(stdout, &in, &r, &g, pp_source, &rb);
+        epi_cli_recon_json(stdout, &in, &r, &g, pp_source, &rb, o->per_point);
     /* the mask is the robust step's result: written even when the reconstruction then fails */
     rc_mask = 0;
     if (o->inliers != NULL && !robust_failed)

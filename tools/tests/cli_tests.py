@@ -56,7 +56,11 @@ def run(args, stdin=None, cwd=None, stdout_path=None):
 
 
 def run_json(args, expect_rc=0, **kw):
-    rc, out, err = run(args + ["--json"], **kw)
+    """--json output; fundamental and reconstruct with --per-point too unless
+    the test passes per_point=False."""
+    per_point = kw.pop("per_point", True)
+    extra = ["--per-point"] if per_point and args and args[0] in ("fundamental", "reconstruct") else []
+    rc, out, err = run(args + ["--json"] + extra, **kw)
     check(rc == expect_rc, "%s: exit %d, expected %d\nstderr: %s" % (" ".join(args), rc, expect_rc, err))
     try:
         return json.loads(out), err
@@ -1137,6 +1141,25 @@ def test_did_you_mean():
     check(rc == 2 and "did you mean" not in err and "--help" in err, "far typo: %r" % err)
     rc, out, err = run(["qq"])
     check(rc == 2 and "did you mean" not in err and "expected fundamental" in err, "far command: %r" % err)
+    return 0
+
+
+def test_per_point():
+    """--json has the per-correspondence arrays only with --per-point."""
+    path = tmpfile("pp.txt", "\n".join(good_lines(40)) + "\n")
+    arrays = ("sampson_errors", "points", "point_errors", "in_front", "inlier_mask")
+    for cmd in (["fundamental"], ["reconstruct", "--image-size", "600x600"]):
+        for robust in ([], ["--robust", "lo-ransac"]):
+            short, _ = run_json(cmd + robust + [path], per_point=False)
+            full, _ = run_json(cmd + robust + [path])
+            check(not any(k in short for k in arrays), "%s: per-point arrays without --per-point: %s"
+                  % (cmd + robust, [k for k in arrays if k in short]))
+            want = (["sampson_errors"] if cmd[0] == "fundamental" else ["points", "point_errors", "in_front"])
+            want += ["inlier_mask"] if robust else []
+            check(all(k in full for k in want), "%s --per-point lacks %s" % (cmd + robust, want))
+            check({k: v for k, v in short.items() if k != "seconds"} ==
+                  {k: v for k, v in full.items() if k not in arrays and k != "seconds"},
+                  "%s: the other fields differ with --per-point" % (cmd + robust))
     return 0
 
 
