@@ -12,7 +12,8 @@ PKGS=(
   swig default-jdk-headless                
   clang libclang-rt-14-dev llvm            
   abigail-tools                            
-  gcovr                                    
+  gcovr
+  librsvg2-bin                             
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -53,6 +53,7 @@ static const epi_cli_optdef epi_cli_optdefs[] = {
     { "image1", 1, C_F | C_R },
     { "image2", 1, C_F | C_R },
     { "svg-lines", 1, C_ALL },
+    { "embed-images", 0, C_F | C_R },
     { "quiet", 0, C_ALL },
 };
 
@@ -138,6 +139,8 @@ static const char epi_cli_help_fundamental[] =
     "  --image-size WxH[,WxH]       image frames of the plot (default: the images'\n"
     "                    own size, or the points' extent)\n"
     "  --svg-lines N     epipolar lines per image in the plot (default 60; 0 = all)\n"
+    "  --embed-images    put the photographs inside the SVG (base64) instead of\n"
+    "                    linking them by path, so that it can be moved\n"
     "  --quiet           print nothing but errors (and the JSON with --json)\n"
     "\n"
     "Examples:\n"
@@ -419,6 +422,8 @@ static int epi_cli_set(epi_cli_opts *o, int cmd, const char *name, const char *v
         if (epi_cli_parse_int(val, 0, 1000000L, &l) < 0)
             return epi_cli_bad_value(name, val, "expected an integer >= 0 (0 = all)");
         o->svg_lines = (int)l;
+    } else if (strcmp(name, "embed-images") == 0) {
+        o->embed_images = 1;
     } else if (strcmp(name, "quiet") == 0) {
         o->quiet = 1;
     }

@@ -65,6 +65,7 @@ typedef struct epi_cli_opts {
     const char *svg;
     const char *image1, *image2;
     int svg_lines;        /* epipolar lines drawn per image: -1 = automatic, 0 = all */
+    int embed_images;     /* --embed-images: the photographs inside the SVG */
     int quiet;
 } epi_cli_opts;
 
@@ -157,6 +158,7 @@ typedef struct epi_svg_data {
     const double *F;        /* 9 */
     double size1[2], size2[2];
     const char *image1, *image2; /* NULL: draw the frames only */
+    int embed_images;       /* 1: the images inside the SVG (base64 data URIs), 0: linked by path */
     int max_lines;          /* lines drawn per image; 0 = all */
     const unsigned char *inlier; /* n flags, or NULL (all inliers): outliers are drawn hollow, without lines */
     const char *title;

@@ -104,6 +104,64 @@ static void epi_cli_url(FILE *f, const char *s)
 /* The reference to write for image @p img in an SVG at @p svg: relative to
  * the SVG's folder (so the two can move together), or absolute (file://)
  * if a canonical path cannot be found. */
+/* The image file as a data URI ("data:image/png;base64,..."), so that the
+ * SVG renders wherever it is moved. @return 0, or -1 (not readable, not a
+ * PNG or JPEG, or out of memory: the caller links the file instead). */
+static int epi_cli_embed_image(FILE *f, const char *img)
+{
+    static const char b64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    FILE *in = fopen(img, "rb");
+    unsigned char buf[3 * 1024];
+    const char *mime = NULL;
+    size_t got, i;
+    int first = 1;
+    if (in == NULL)
+        return -1;
+    while ((got = fread(buf, 1, sizeof buf, in)) > 0) {
+        if (first) {
+            if (got >= 8 && memcmp(buf, "\x89PNG\r\n\x1a\n", 8) == 0)
+                mime = "image/png";
+            else if (got >= 3 && buf[0] == 0xFF && buf[1] == 0xD8 && buf[2] == 0xFF)
+                mime = "image/jpeg";
+            if (mime == NULL) {
+                fclose(in);
+                return -1;
+            }
+            fprintf(f, "data:%s;base64,", mime);
+            first = 0;
+        }
+        /* full buffers are a multiple of 3 bytes: padding only at the end */
+        for (i = 0; i < got; i += 3) {
+            unsigned v = (unsigned)buf[i] << 16;
+            size_t left = got - i;
+            if (left > 1)
+                v |= (unsigned)buf[i + 1] << 8;
+            if (left > 2)
+                v |= buf[i + 2];
+            fputc(b64[(v >> 18) & 63], f);
+            fputc(b64[(v >> 12) & 63], f);
+            fputc(left > 1 ? b64[(v >> 6) & 63] : '=', f);
+            fputc(left > 2 ? b64[v & 63] : '=', f);
+        }
+    }
+    fclose(in);
+    return first ? -1 : 0;
+}
+
+/* 1 if @p img starts like a PNG or JPEG file */
+static int epi_cli_is_embeddable(const char *img)
+{
+    unsigned char head[8];
+    FILE *in = fopen(img, "rb");
+    size_t got;
+    if (in == NULL)
+        return 0;
+    got = fread(head, 1, sizeof head, in);
+    fclose(in);
+    return (got == 8 && memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0) ||
+           (got >= 3 && head[0] == 0xFF && head[1] == 0xD8 && head[2] == 0xFF);
+}
+
 static void epi_cli_image_ref(const char *svg, const char *img, char *out, size_t cap)
 {
     char dir[PATH_MAX], rdir[PATH_MAX], rimg[PATH_MAX];
@@ -268,8 +326,18 @@ int epi_cli_write_svg(const char *path, const epi_svg_data *d)
         fprintf(f, "<defs><clipPath id=\"clip%d\"><rect width=\"%.6g\" height=\"%.6g\"/></clipPath></defs>\n", panel + 1,
                 sz[0], sz[1]);
         fprintf(f, "<g id=\"image%d\" transform=\"translate(%.6g %.6g)\">\n", panel + 1, ox, top);
-        if (img != NULL) {
+        if (img != NULL && d->embed_images && epi_cli_is_embeddable(img)) {
+            /* xlink:href only: renderers of SVG 1.1 and 2 both read it */
+            fprintf(f,
+                    "<image x=\"0\" y=\"0\" width=\"%.6g\" height=\"%.6g\" preserveAspectRatio=\"none\" "
+                    "xlink:href=\"",
+                    sz[0], sz[1]);
+            epi_cli_embed_image(f, img);
+            fprintf(f, "\"/>\n");
+        } else if (img != NULL) {
             char ref[3 * PATH_MAX];
+            if (d->embed_images)
+                epi_cli_warn("%s: not a PNG or JPEG file that can be read; linked, not embedded", img);
             epi_cli_image_ref(path, img, ref, sizeof ref);
             fprintf(f, "<image x=\"0\" y=\"0\" width=\"%.6g\" height=\"%.6g\" preserveAspectRatio=\"none\" href=\"",
                     sz[0], sz[1]);

@@ -233,6 +233,7 @@ int epi_cli_svg_for(const epi_cli_opts *o, const epi_cli_input *in, const double
     d.title = title;
     d.subtitle = subtitle;
     d.max_lines = o->svg_lines < 0 ? 60 : o->svg_lines;
+    d.embed_images = o->embed_images;
     img[0] = o->image1 ? o->image1 : (in->image1[0] ? in->image1 : NULL);
     img[1] = o->image2 ? o->image2 : (in->image2[0] ? in->image2 : NULL);
     for (v = 0; v < 2; v++) {

@@ -1163,6 +1163,82 @@ def test_per_point():
     return 0
 
 
+def read_png_rgba(path):
+    """(width, height, bytes per pixel, rows) of an 8-bit RGB or RGBA PNG (rsvg-convert's output)."""
+    with open(path, "rb") as fh:
+        data = fh.read()
+    check(data[:8] == b"\x89PNG\r\n\x1a\n", "%s is not a PNG" % path)
+    pos, idat, w, bpp = 8, b"", 0, 4
+    while pos < len(data):
+        ln, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + ln]
+        if kind == b"IHDR":
+            w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
+            check(depth == 8 and ctype in (2, 6) and body[12] == 0, "PNG not 8-bit RGB(A), non-interlaced")
+            bpp = 3 if ctype == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + ln
+    raw, stride, rows = zlib.decompress(idat), bpp * w, []
+    prev = bytearray(stride)
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(line)
+        prev = line
+    return w, h, bpp, rows
+
+
+def test_embed_images():
+    """--embed-images: the SVG still shows the photographs after it is moved
+    (rendered with rsvg-convert); without it, the moved SVG has lost them."""
+    if DATA is None or not os.path.isdir(os.path.join(DATA, "merton_college_1", "images")):
+        return SKIP
+    if shutil.which("rsvg-convert") is None:
+        print("rsvg-convert not found (Debian package librsvg2-bin)")
+        return SKIP
+    vgg = os.path.join(DATA, "merton_college_1")
+    made, moved = os.path.join(WORK, "made"), os.path.join(WORK, "moved")
+    os.makedirs(made)
+    os.makedirs(moved)
+    colours = {}
+    for name, extra in (("linked", []), ("embedded", ["--embed-images"])):
+        svg = os.path.join(made, name + ".svg")
+        rc, out, err = run(["fundamental", "--vgg", vgg, "--views", "0,1", "--svg", svg, "--svg-lines", "5",
+                            "--quiet"] + extra)
+        check(rc == 0, "%s: exit %d %s" % (name, rc, err))
+        text = open(svg).read()
+        check(("base64," in text) == (name == "embedded"), "%s: base64 data %s" % (name, "base64," in text))
+        shutil.move(svg, os.path.join(moved, name + ".svg"))
+        png_path = os.path.join(moved, name + ".png")
+        p = subprocess.run(["rsvg-convert", "-w", "600", "-o", png_path, os.path.join(moved, name + ".svg")],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=120)
+        check(p.returncode == 0, "rsvg-convert %s: %s" % (name, p.stderr.decode()))
+        w, h, bpp, rows = read_png_rgba(png_path)
+        # share of the first panel in the background's white: photo none, lost photo most
+        grey = total = 0
+        for y in range(h // 5, 4 * h // 5, 2):
+            for x in range(w // 20, 9 * w // 20, 2):
+                grey += bytes(rows[y][bpp * x:bpp * x + 3]) == b"\xff\xff\xff"
+                total += 1
+        colours[name] = grey / total
+    check(colours["embedded"] < 0.01 and colours["linked"] > 0.5,
+          "share of white in the first panel after the move: %s" % colours)
+    return 0
+
+
 TESTS = {name[5:]: fn for name, fn in globals().items() if name.startswith("test_")}
 
 
