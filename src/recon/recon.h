@@ -108,4 +108,42 @@ epi_status epi__homography_test(const double *x1, const double *x2, size_t n, co
                                 const double pp2[2], int nfocal, const double fknown[2], double J_F,
                                 double sigma2_floor, epi__homog_result *res);
 
+/* --- the pipeline of epi_recon_run (pipeline.c) ------------------------- */
+
+/** The parameters of one reconstruction (from the handle's). */
+typedef struct epi__recon_config {
+    int focal_method;        /* enum epi_focal_method */
+    double f_known[2];       /* EPI_RECON_F1, F2, px */
+    int fmat_method;         /* enum epi_fmat_method of the F step */
+    int max_iter;            /* F step, triangulation and pose refinement */
+    double tol;              /* F step */
+    int scale_mode;          /* enum epi_recon_scale */
+    double baseline, distance;
+    size_t point_i, point_j; /* EPI_SCALE_DISTANCE, checked < n by the caller */
+    double focal_sd_warn;
+    int homography_test;
+    int refine_pose;
+    epi__degen dg;
+    double pp1[2], pp2[2];
+    int has_world;           /* the world frame of eq. (4.60): X_world = Rc X + tc */
+    double Rc[9], tc[3];
+} epi__recon_config;
+
+/** Where the pipeline writes: the handle's result arrays (X 3n, c1 and c2
+ *  2n, err n, front n bytes), F, R, t, and info[EPI__RECON_NINFO] indexed
+ *  by key - EPI_RECON_INFO_F1. */
+#define EPI__RECON_NINFO 14
+typedef struct epi__recon_out {
+    double *X, *c1, *c2, *err;
+    unsigned char *front;
+    double *F, *R, *t, *info;
+} epi__recon_out;
+
+/** 001 Fig. 4.1 on n >= 8 checked points: F by @p fm (a private epi_fmat),
+ *  the diagnosis of section 4.6, focal lengths, motion, triangulation,
+ *  3-D points, scale and world frame. scratch: 10n doubles. @return the
+ *  status of epi_recon_run (out is complete when >= 0). */
+epi_status epi__recon_pipeline(epi__msg *msg, epi_fmat *fm, const epi__recon_config *cfg, const double *x1,
+                               const double *x2, size_t n, double *scratch, const epi__recon_out *out);
+
 #endif /* EPI_RECON_H */
