@@ -686,6 +686,164 @@ EPI_API epi_status epi_triangulate_points(const double R[9], const double t[3], 
 EPI_API epi_status epi_fundamental_from_pose(const double R[9], const double t[3], const double f[2],
                                              const double pp1[2], const double pp2[2], double F_out[9]);
 
+/* ======================================================================
+ * Homography: epi_hmat (@since 1.1)
+ *
+ * H maps image 1 to image 2 in pixels, x2 ~ H x1 (homogeneous (x, y, 1)),
+ * row-major 9 doubles, unit Frobenius norm, the entry of largest magnitude
+ * positive (as for F). Kanatani, Sugaya & Kanazawa's constraint x2 x (H x1)
+ * = 0 has two independent rows per point; docs/homography.md gives the
+ * methods, the parametrisation of the covariance and the KCR bound.
+ * A handle holds sticky parameters (epi_hmat_set_param) and the results of
+ * its last epi_hmat_estimate. Statuses follow the rules above; n >= 4.
+ * ====================================================================== */
+
+typedef struct epi_hmat epi_hmat;
+
+/** Methods (values of EPI_HMAT_METHOD) @since 1.1. */
+enum epi_hmat_method {
+    EPI_HMAT_METHOD_DLT = 0,          /* normalised DLT: algebraic least squares (centroids, RMS scale) */
+    EPI_HMAT_METHOD_OPTIMAL = 1,      /* FNS on the Sampson error: ML to first order (default) */
+    EPI_HMAT_METHOD_GOLD_STANDARD = 2 /* minimum reprojection error: FNS on corrected points, iterated */
+};
+
+/** Robust estimation (values of EPI_HMAT_ROBUST) @since 1.1: 4-point samples,
+ *  then the configured method on the inliers (docs/homography.md). */
+enum epi_hmat_robust {
+    EPI_HMAT_ROBUST_NONE = 0,     /* every correspondence is an inlier (default) */
+    EPI_HMAT_ROBUST_RANSAC = 1,   /* the sample with the most inliers d <= threshold wins */
+    EPI_HMAT_ROBUST_MSAC = 2,     /* ... the least sum of min(d^2, threshold^2) */
+    EPI_HMAT_ROBUST_LO_RANSAC = 4 /* MSAC, each new best sample refined on its inliers */
+};
+
+/** Parameters (src/hmat/hmat_params.def has names, defaults and bounds) @since 1.1. */
+typedef enum epi_hmat_param {
+    EPI_HMAT_METHOD = 700,            /* enum epi_hmat_method, default OPTIMAL */
+    EPI_HMAT_MAX_ITER = 701,          /* iteration limit of every loop, default 100 */
+    EPI_HMAT_TOL = 702,               /* convergence: update of unit-norm H below this, default 1e-10 */
+    EPI_HMAT_F0 = 703,                /* internal scale f0, px; 0 = RMS distance from the centroids */
+    EPI_HMAT_ROBUST = 720,            /* enum epi_hmat_robust, default NONE */
+    EPI_HMAT_ROBUST_THRESHOLD = 721,  /* inlier threshold on the Sampson distance, px, default 3.5 */
+    EPI_HMAT_ROBUST_CONFIDENCE = 722, /* probability of one outlier-free sample, default 0.999 */
+    EPI_HMAT_ROBUST_MAX_TRIALS = 723, /* samples of 4 at most, default 100000 */
+    EPI_HMAT_ROBUST_ADAPTIVE = 724,   /* 1 = stop once the confidence is reached (default) */
+    EPI_HMAT_SEED = 725               /* seed of the sampling, reset at every estimate, default 0 */
+} epi_hmat_param;
+
+/** Results of the last successful epi_hmat_estimate @since 1.1. */
+typedef enum epi_hmat_info {
+    EPI_HMAT_INFO_RESIDUAL = 800,           /* Sampson error sum J of the returned H, px^2 */
+    EPI_HMAT_INFO_REPROJECTION_ERROR = 801, /* minimum reprojection error, px^2 (GOLD_STANDARD only) */
+    EPI_HMAT_INFO_SIGMA = 802,              /* noise estimate sqrt(J / (2N - 8)), px (0 when N = 4) */
+    EPI_HMAT_INFO_ITERATIONS = 803,         /* iterations of the main loop */
+    EPI_HMAT_INFO_CONVERGED = 804,          /* 1 or 0 */
+    EPI_HMAT_INFO_METHOD_USED = 805,        /* enum epi_hmat_method */
+    EPI_HMAT_INFO_N = 806,                  /* number of correspondences */
+    EPI_HMAT_INFO_F0 = 807,                 /* f0 used, px */
+    EPI_HMAT_INFO_INLIERS = 811,            /* inliers of H (n when ROBUST is NONE) */
+    EPI_HMAT_INFO_TRIALS = 812,             /* samples of 4 drawn (0 when NONE) */
+    EPI_HMAT_INFO_ROBUST_SCORE = 813,       /* RANSAC inlier count, MSAC / LO-RANSAC sum of min(d^2, t^2) */
+    EPI_HMAT_INFO_ROBUST_THRESHOLD = 814    /* inlier threshold used, px (EPI_E_NO_RESULT when NONE) */
+} epi_hmat_info;
+
+/** A new estimator with default parameters @since 1.1.
+ *  @return the handle, or NULL only when out of memory. */
+EPI_API epi_hmat *epi_hmat_create(void);
+/** Free @p est (NULL allowed) @since 1.1. */
+EPI_API void epi_hmat_free(epi_hmat *est);
+/** Set a parameter @since 1.1.
+ *  @return EPI_OK, or EPI_E_INVALID_ARG (NULL handle, unknown key, NaN, out of
+ *  bounds, non-integer for an integer parameter, not a choice of an enum). */
+EPI_API epi_status epi_hmat_set_param(epi_hmat *est, epi_hmat_param p, double value);
+/** Read a parameter @since 1.1. @return EPI_OK or EPI_E_INVALID_ARG. */
+EPI_API epi_status epi_hmat_get_param(const epi_hmat *est, epi_hmat_param p, double *value_out);
+/** Smallest and largest value of a parameter @since 1.1. @return EPI_OK or EPI_E_INVALID_ARG. */
+EPI_API epi_status epi_hmat_param_bounds(epi_hmat_param p, double *lo_out, double *hi_out);
+
+/** Estimate H (x2 ~ H x1, unit norm, sign fixed) from @p n >= 4
+ *  correspondences (x1, x2: 2n interleaved pixel coordinates) @since 1.1.
+ *  @return EPI_OK; EPI_W_NOT_CONVERGED (H written); EPI_E_INVALID_ARG (NULL),
+ *  EPI_E_TOO_FEW_POINTS (n < 4, or fewer than 4 inliers), EPI_E_OVERFLOW,
+ *  EPI_E_NONFINITE, EPI_E_ALIASING (H_out overlaps x1 or x2),
+ *  EPI_E_DEGENERATE (H undetermined: coincident points, three of four
+ *  collinear, ...), EPI_E_NUMERICAL, EPI_E_NO_MEMORY. Results depend only
+ *  on the data, the parameters and EPI_HMAT_SEED. */
+EPI_API epi_status epi_hmat_estimate(epi_hmat *est, const double *x1, const double *x2, size_t n,
+                                     double H_out[9]);
+/** Read a result of the last successful estimate @since 1.1.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. */
+EPI_API epi_status epi_hmat_get_info(const epi_hmat *est, epi_hmat_info key, double *value_out);
+/** First-order covariance of the returned unit-norm H @since 1.1:
+ *  SIGMA^2 (sum A^T W A)^-_8 at the estimate, carried to the pixel H; 81
+ *  doubles, row-major, indexed like the entries of H; rank 8 (H itself
+ *  spans the null space). @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. */
+EPI_API epi_status epi_hmat_covariance(const epi_hmat *est, double cov_out[81]);
+/** Inlier mask of the last estimate (n bytes, 1 = inlier) @since 1.1.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, n differs), EPI_E_NO_RESULT. */
+EPI_API epi_status epi_hmat_inliers(const epi_hmat *est, unsigned char *mask_out, size_t n);
+/** Message of the last call on @p est, "" if it succeeded plainly; never NULL @since 1.1. */
+EPI_API const char *epi_hmat_last_message(const epi_hmat *est);
+
+/** The KCR lower bound on the covariance of any unbiased estimator of the
+ *  unit-norm H, in the parametrisation of epi_hmat_covariance @since 1.1:
+ *  sigma^2 (sum A^T W A)^-_8 at the TRUE points and H. sqrt(trace) is D_KCR.
+ *  @param x1, x2  true correspondences (n >= 4); @param H  true H (any scale);
+ *  @param sigma   noise sd per coordinate, px; @param cov_out  81 doubles.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW,
+ *  EPI_E_NONFINITE, EPI_E_ALIASING, EPI_E_DEGENERATE, EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_kcr_bound(const double *x1, const double *x2, size_t n, const double H[9],
+                                      double sigma, double cov_out[81]);
+
+/** Motion and plane from a homography of a planar scene @since 1.1. With
+ *  camera matrices K1, K2 (row-major 3x3, OpenCV's cameraMatrix), K2^-1 H K1
+ *  = s (R + t n^T) for X2 = R X1 + t, the plane n^T X1 = 1 in camera 1 (n
+ *  = normal / distance, so t here is t / d). Of the four algebraic
+ *  solutions, those are kept that put every given correspondence in front
+ *  of both cameras (cheirality; at most a tenth of them may fail, for
+ *  noise); ranked by the number of points in front, then by the smaller
+ *  angle between n and the first camera's axis. @p count_out receives 1, or
+ *  2 when the data cannot resolve the two-fold ambiguity.
+ *  @param R_out  2 x 9 doubles; t_out 2 x 3 (t / d, camera-1 units of the
+ *  plane distance); n_out 2 x 3 (unit normals, pointing away from camera 1).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, n = 0, H = 0), EPI_E_INVALID_CAMERA,
+ *  EPI_E_NONFINITE, EPI_E_OVERFLOW, EPI_E_ALIASING, EPI_E_DEGENERATE (H
+ *  singular, a rotation: use epi_hmat_rotation, or no solution in front),
+ *  EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_decompose(const double H[9], const double K1[9], const double K2[9],
+                                      const double *x1, const double *x2, size_t n, double R_out[18],
+                                      double t_out[6], double n_out[6], int *count_out);
+
+/** Rotation from a rotation homography H ~ K2 R K1^-1 (pure rotation, or a
+ *  scene at infinity) @since 1.1: the rotation nearest to K2^-1 H K1 (scaled
+ *  so that x2 ~ H x1 holds with positive scale). X2 = R X1.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_INVALID_CAMERA, EPI_E_NONFINITE,
+ *  EPI_E_ALIASING, EPI_E_DEGENERATE (H singular), EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_rotation(const double H[9], const double K1[9], const double K2[9], double R_out[9]);
+
+/** Rotation of a pure rotation with known cameras, X2 = R X1, from the
+ *  correspondences @since 1.1: the model H = K2 R K1^-1 fitted by
+ *  Levenberg-Marquardt on the Sampson error (ML to first order, 3
+ *  parameters instead of the 8 of a general H), started from the rotation
+ *  nearest to K2^-1 H K1 for the optimal H. n >= 4.
+ *  @return EPI_OK, EPI_W_NOT_CONVERGED, EPI_E_INVALID_ARG, EPI_E_TOO_FEW_POINTS,
+ *  EPI_E_OVERFLOW, EPI_E_NONFINITE, EPI_E_ALIASING, EPI_E_INVALID_CAMERA,
+ *  EPI_E_DEGENERATE, EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_fit_rotation(const double *x1, const double *x2, size_t n, const double K1[9],
+                                         const double K2[9], double R_out[9]);
+
+/** Focal length f (px, f1 = f2, square pixels, known principal point @p pp)
+ *  and rotation from the correspondences of a pure rotation @since 1.1: the
+ *  model H = K R K^-1, K = [f 0 pp.x; 0 f pp.y; 0 0 1], fitted by
+ *  Gauss-Newton on the Sampson error from a closed-form start; @p sd_out
+ *  the first-order standard deviation of f (px) with sigma^2 = J / (2n - 4).
+ *  Any of R_out, sd_out may be NULL. n >= 4.
+ *  @return EPI_OK, EPI_W_NOT_CONVERGED, EPI_E_INVALID_ARG, EPI_E_TOO_FEW_POINTS,
+ *  EPI_E_OVERFLOW, EPI_E_NONFINITE, EPI_E_ALIASING, EPI_E_DEGENERATE (f not
+ *  determined: no rotation about an axis other than the optical one),
+ *  EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_rotation_focal(const double *x1, const double *x2, size_t n, const double pp[2],
+                                           double *f_out, double *sd_out, double R_out[9]);
+
 #ifdef __cplusplus
 }
 #endif

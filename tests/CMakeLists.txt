@@ -7,6 +7,7 @@ set(EPI_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "VGG data 
 
 add_library(epi_test_support STATIC
   support/synth.c
+  support/planar.c
   ${PROJECT_SOURCE_DIR}/tools/io/vgg.c)
 target_include_directories(epi_test_support PUBLIC support ${PROJECT_SOURCE_DIR}/tools/io)
 target_compile_options(epi_test_support PRIVATE ${EPI_WARNINGS})
