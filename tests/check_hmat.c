@@ -335,6 +335,22 @@ START_TEST(bad_arguments)
     ck_assert_int_eq(epi_hmat_param_bounds((epi_hmat_param)1, &lo, &hi), EPI_E_INVALID_ARG);
     ck_assert_int_eq(epi_hmat_param_bounds(EPI_HMAT_METHOD, NULL, &hi), EPI_E_INVALID_ARG);
     ck_assert_str_ne(epi_hmat_last_message(NULL), "");
+    /* the table: names shared with epi_fmat, choices by name */
+    {
+        const char *name;
+        int key, kind;
+        size_t k, found = 0;
+        for (k = 0; k < epi_hmat_param_count(); k++) {
+            ck_assert_int_eq(epi_hmat_param_key(k, &key), EPI_OK);
+            ck_assert_int_eq(epi_hmat_param_info((epi_hmat_param)key, &name, &kind, NULL, NULL, NULL, NULL), EPI_OK);
+            found += !strcmp(name, "method") || !strcmp(name, "robust") || !strcmp(name, "seed");
+        }
+        ck_assert_uint_eq(found, 3);
+        ck_assert_int_eq(epi_hmat_param_key(epi_hmat_param_count(), &key), EPI_E_INVALID_ARG);
+        ck_assert_int_eq(epi_hmat_param_choice(EPI_HMAT_METHOD, 2, &name, &v, NULL), EPI_OK);
+        ck_assert_str_eq(name, "gold_standard");
+        ck_assert_double_eq(v, EPI_HMAT_METHOD_GOLD_STANDARD);
+    }
     /* free functions */
     ck_assert_int_eq(epi_hmat_kcr_bound(ps.x1, ps.x2, 3, ps.H, 1, cov), EPI_E_TOO_FEW_POINTS);
     ck_assert_int_eq(epi_hmat_kcr_bound(ps.x1, ps.x2, 60, ps.H, -1, cov), EPI_E_INVALID_ARG);

@@ -99,12 +99,7 @@ epi_status epi__hmat_robust(epi__msg *msg, const epi__data *d, const epi__hrobus
 /** The correspondences of d with mask[i] = 1, into xs1, xs2 (2n each); the
  *  frame of d is kept. @return their number. */
 size_t epi__hmat_subset(const epi__data *d, const unsigned char *mask, double *xs1, double *xs2, epi__data *out);
-/* The generic parts of sampling (seeded generator, distinct indices, the
- * trials a confidence needs), behind a small interface so that a shared
- * implementation can replace them. */
-uint64_t epi__hmat_rng_next(uint64_t *state);
-void epi__hmat_sample(uint64_t *rng, size_t n, size_t k, size_t *idx);
-long epi__hmat_trials_needed(double inlier_fraction, int sample_size, double confidence, long max_trials);
+/* (the generator, distinct indices and the trials for a confidence: core/rng.c) */
 /** mask[i] = 1 where the Sampson distance of h is <= threshold; returns the count. */
 size_t epi__hmat_classify(const epi__data *d, const double h[9], double threshold, unsigned char *mask);
 

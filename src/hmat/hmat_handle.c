@@ -4,80 +4,14 @@
 
 #include "hmat.h"
 
-/* --- the parameter table -------------------------------------------------- */
+#define EPI__PARAM_DEF "hmat/hmat_params.def" /* relative to src/ */
+#define EPI__PARAM_TABLE epi__hmat_param_table
+#define EPI__PARAM_HANDLE "epi_hmat"
+#include "../core/param_table.inc"
 
-typedef struct epi__hparam {
-    int key, kind;
-    double def, lo, hi;
-} epi__hparam;
-typedef struct epi__hchoice {
-    int key;
-    double value;
-} epi__hchoice;
+#define EPI__HNPARAM (sizeof epi__hmat_param_table_defs / sizeof epi__hmat_param_table_defs[0])
 
-#define EPI_PARAM_ENUM(key, name, def, doc) { key, 2, def, 0, 0 },
-#define EPI_PARAM_FLAG(key, name, def, doc) { key, 3, def, 0, 1 },
-#define EPI_PARAM_INT(key, name, def, lo, hi, doc) { key, 1, def, lo, hi },
-#define EPI_PARAM_REAL(key, name, def, lo, hi, doc) { key, 0, def, lo, hi },
-#define EPI_CHOICE(key, value, name, doc)
-static const epi__hparam epi__hmat_params[] = {
-#include "hmat_params.def"
-};
-#undef EPI_PARAM_ENUM
-#undef EPI_PARAM_FLAG
-#undef EPI_PARAM_INT
-#undef EPI_PARAM_REAL
-#undef EPI_CHOICE
-#define EPI_PARAM_ENUM(key, name, def, doc)
-#define EPI_PARAM_FLAG(key, name, def, doc)
-#define EPI_PARAM_INT(key, name, def, lo, hi, doc)
-#define EPI_PARAM_REAL(key, name, def, lo, hi, doc)
-#define EPI_CHOICE(key, value, name, doc) { key, value },
-static const epi__hchoice epi__hmat_choices[] = {
-#include "hmat_params.def"
-};
-#undef EPI_PARAM_ENUM
-#undef EPI_PARAM_FLAG
-#undef EPI_PARAM_INT
-#undef EPI_PARAM_REAL
-#undef EPI_CHOICE
-
-#define EPI__HNPARAM (sizeof epi__hmat_params / sizeof epi__hmat_params[0])
-#define EPI__HNCHOICE (sizeof epi__hmat_choices / sizeof epi__hmat_choices[0])
-
-static int epi__hmat_param_index(int key)
-{
-    size_t k;
-    for (k = 0; k < EPI__HNPARAM; k++)
-        if (epi__hmat_params[k].key == key)
-            return (int)k;
-    return -1;
-}
-
-static void epi__hmat_param_range(size_t k, double *lo, double *hi)
-{
-    size_t c;
-    *lo = epi__hmat_params[k].lo;
-    *hi = epi__hmat_params[k].hi;
-    if (epi__hmat_params[k].kind != 2)
-        return;
-    *lo = HUGE_VAL;
-    *hi = -HUGE_VAL;
-    for (c = 0; c < EPI__HNCHOICE; c++)
-        if (epi__hmat_choices[c].key == epi__hmat_params[k].key) {
-            *lo = epi__hmat_choices[c].value < *lo ? epi__hmat_choices[c].value : *lo;
-            *hi = epi__hmat_choices[c].value > *hi ? epi__hmat_choices[c].value : *hi;
-        }
-}
-
-static int epi__hmat_is_choice(int key, double v)
-{
-    size_t c;
-    for (c = 0; c < EPI__HNCHOICE; c++)
-        if (epi__hmat_choices[c].key == key && epi__hmat_choices[c].value == v)
-            return 1;
-    return 0;
-}
+static int epi__hmat_param_index(int key) { return epi__param_index(&epi__hmat_param_table, key); }
 
 /* --- the handle ------------------------------------------------------------ */
 
@@ -101,13 +35,11 @@ struct epi_hmat {
 epi_hmat *epi_hmat_create(void)
 {
     epi_hmat *est = (epi_hmat *)epi__alloc_array(&epi__default_allocator, 1, sizeof(epi_hmat));
-    size_t k;
     if (est == NULL)
         return NULL;
     memset(est, 0, sizeof *est);
     est->alloc = epi__default_allocator;
-    for (k = 0; k < EPI__HNPARAM; k++)
-        est->param[k] = epi__hmat_params[k].def;
+    epi__param_defaults(&epi__hmat_param_table, est->param);
     return est;
 }
 
@@ -123,39 +55,42 @@ void epi_hmat_free(epi_hmat *est)
 
 epi_status epi_hmat_param_bounds(epi_hmat_param p, double *lo_out, double *hi_out)
 {
-    int k = epi__hmat_param_index((int)p);
-    if (k < 0 || lo_out == NULL || hi_out == NULL)
-        return EPI_E_INVALID_ARG;
-    epi__hmat_param_range((size_t)k, lo_out, hi_out);
-    return EPI_OK;
+    return epi__param_bounds(&epi__hmat_param_table, (int)p, lo_out, hi_out);
+}
+
+size_t epi_hmat_param_count(void) { return epi__param_count(&epi__hmat_param_table); }
+
+epi_status epi_hmat_param_key(size_t index, int *key_out)
+{
+    return epi__param_key(&epi__hmat_param_table, index, key_out);
+}
+
+epi_status epi_hmat_param_info(epi_hmat_param p, const char **name_out, int *kind_out, double *default_out,
+                               double *lo_out, double *hi_out, const char **doc_out)
+{
+    return epi__param_info(&epi__hmat_param_table, (int)p, name_out, kind_out, default_out, lo_out, hi_out,
+                           doc_out);
+}
+
+epi_status epi_hmat_param_choice(epi_hmat_param p, size_t index, const char **name_out, double *value_out,
+                                 const char **doc_out)
+{
+    return epi__param_choice(&epi__hmat_param_table, (int)p, index, name_out, value_out, doc_out);
 }
 
 epi_status epi_hmat_set_param(epi_hmat *est, epi_hmat_param p, double value)
 {
-    int k = epi__hmat_param_index((int)p);
-    double lo, hi;
     if (est == NULL)
         return EPI_E_INVALID_ARG;
     epi__msg_clear(&est->msg);
-    EPI_FAIL_IF(k < 0, &est->msg, EPI_E_INVALID_ARG, "unknown epi_hmat parameter %d", (int)p);
-    epi__hmat_param_range((size_t)k, &lo, &hi);
-    EPI_FAIL_IF(!(value >= lo && value <= hi), &est->msg, EPI_E_INVALID_ARG,
-                "parameter %d = %g is outside [%g, %g]", (int)p, value, lo, hi);
-    EPI_FAIL_IF(epi__hmat_params[k].kind != 0 && !epi__is_integer(value), &est->msg, EPI_E_INVALID_ARG,
-                "parameter %d must be an integer, got %g", (int)p, value);
-    EPI_FAIL_IF(epi__hmat_params[k].kind == 2 && !epi__hmat_is_choice((int)p, value), &est->msg,
-                EPI_E_INVALID_ARG, "parameter %d: %g is not one of its choices", (int)p, value);
-    est->param[k] = value;
-    return EPI_OK;
+    return epi__param_set(&epi__hmat_param_table, est->param, (int)p, value, &est->msg);
 }
 
 epi_status epi_hmat_get_param(const epi_hmat *est, epi_hmat_param p, double *value_out)
 {
-    int k = epi__hmat_param_index((int)p);
-    if (est == NULL || value_out == NULL || k < 0)
+    if (est == NULL)
         return EPI_E_INVALID_ARG;
-    *value_out = est->param[k];
-    return EPI_OK;
+    return epi__param_get(&epi__hmat_param_table, est->param, (int)p, value_out);
 }
 
 const char *epi_hmat_last_message(const epi_hmat *est)
@@ -208,10 +143,11 @@ static epi_status epi__hmat_robust_fit(epi_hmat *est, const epi__data *d, double
 {
     epi__hrobust_opts ro;
     epi__hrobust_result rr;
-    uint64_t rng = (uint64_t)EPI__P(est, EPI_HMAT_SEED);
+    uint64_t rng;
     epi__data s;
     unsigned char *mask = est->mask;
     int round;
+    epi__rng_seed(&rng, (uint64_t)EPI__P(est, EPI_HMAT_SEED));
     ro.kind = (int)EPI__P(est, EPI_HMAT_ROBUST);
     ro.threshold = EPI__P(est, EPI_HMAT_ROBUST_THRESHOLD);
     ro.confidence = EPI__P(est, EPI_HMAT_ROBUST_CONFIDENCE);

@@ -11,43 +11,6 @@
  */
 #include "hmat.h"
 
-uint64_t epi__hmat_rng_next(uint64_t *state)
-{
-    /* splitmix64: a full-period generator with a 64-bit state */
-    uint64_t z = (*state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-}
-
-void epi__hmat_sample(uint64_t *rng, size_t n, size_t k, size_t *idx)
-{
-    size_t j = 0, m;
-    while (j < k) {
-        size_t c = (size_t)((double)(epi__hmat_rng_next(rng) >> 11) * 0x1p-53 * (double)n);
-        int dup = 0;
-        if (c >= n)
-            c = n - 1;
-        for (m = 0; m < j; m++)
-            dup |= idx[m] == c;
-        if (!dup)
-            idx[j++] = c;
-    }
-}
-
-long epi__hmat_trials_needed(double w, int s, double confidence, long max_trials)
-{
-    double ws = pow(w, (double)s), k;
-    if (confidence <= 0.0)
-        return 1;
-    if (!(ws > 0.0) || confidence >= 1.0)
-        return max_trials;
-    if (ws >= 1.0)
-        return 1;
-    k = ceil(log(1.0 - confidence) / log(1.0 - ws));
-    return (k < (double)max_trials && k >= 1.0) ? (long)k : (k < 1.0 ? 1 : max_trials);
-}
-
 size_t epi__hmat_classify(const epi__data *d, const double h[9], double threshold, unsigned char *mask)
 {
     const double t2 = threshold * threshold;
@@ -152,7 +115,7 @@ epi_status epi__hmat_robust(epi__msg *msg, const epi__data *d, const epi__hrobus
         size_t idx[4], inl, k;
         double q1[8], q2[8], hs[9], sc;
         epi__data s;
-        epi__hmat_sample(rng, d->n, 4, idx);
+        epi__rng_distinct(rng, d->n, 4, idx);
         res->trials = trial + 1;
         if (epi__sample_degenerate(d->x1, idx) || epi__sample_degenerate(d->x2, idx))
             continue;
@@ -190,9 +153,9 @@ epi_status epi__hmat_robust(epi__msg *msg, const epi__data *d, const epi__hrobus
         memcpy(h, hs, 9 * sizeof(double));
         found = 1;
         if (o->adaptive) {
-            long need = epi__hmat_trials_needed((double)inl / (double)d->n, 4, o->confidence, o->max_trials);
-            if (need < limit)
-                limit = need;
+            double need = epi__trials_needed(o->confidence, (double)inl / (double)d->n, 4);
+            if (need < (double)limit)
+                limit = need < 1.0 ? 1 : (long)need;
         }
     }
     EPI_FAIL_IF(!found, msg, EPI_E_DEGENERATE, "no sample of 4 correspondences gave a homography in %ld trials",
