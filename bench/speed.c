@@ -31,6 +31,7 @@
 #include "lapack_count.h"
 #include "recon_dyn.h"
 #include "scene.h"
+#include "speed_minimal.h"
 #ifdef EPI_BENCH_MEMCOUNT
 #  include "mem_count.h"
 #endif
@@ -653,6 +654,7 @@ int main(int argc, char **argv)
                                    med, tg[t].us, med <= tg[t].us ? "met" : "MISSED");
                         }
     }
+    epi_bench_minimal_section(rounds, use_cv);
     getrusage(RUSAGE_SELF, &ru);
     printf("\nPeak RSS of the whole process (data included): %ld kB. Elapsed %.1f s.\n", ru.ru_maxrss,
            now_s() - t_start);

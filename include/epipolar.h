@@ -427,6 +427,154 @@ EPI_API epi_status epi_sampson_errors(const double F[9], const double *x1, const
  *          collinear points, ...), EPI_E_NUMERICAL. */
 EPI_API epi_status epi_seven_point(const double *x1, const double *x2, double F_out[27], int *count_out);
 
+/** The 5-point minimal solver (Stewenius, Engels & Nister 2006; Nister
+ *  2004): the essential matrices E with y2^T E y1 = 0 for five
+ *  correspondences of normalised coordinates y = K^-1 x (interleaved
+ *  x, y; the third coordinate is 1).
+ *  @param y1, y2     10 doubles each (5 points).
+ *  @param E_out      90 doubles: *count_out matrices of 9, row-major, each
+ *                    of unit Frobenius norm with its entry of largest
+ *                    magnitude positive; entries past them are untouched.
+ *  @param count_out  number of real solutions, 0 to 10 (0 is possible with
+ *                    noisy points).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL), EPI_E_NONFINITE, EPI_E_ALIASING,
+ *          EPI_E_DEGENERATE (the five equations are dependent: repeated or
+ *          collinear points, ...), EPI_E_NUMERICAL.
+ *  @since 1.1 */
+EPI_API epi_status epi_five_point(const double y1[10], const double y2[10], double E_out[90], int *count_out);
+
+/* ======================================================================
+ * Essential matrix with known cameras (epi_emat, @since 1.1)
+ *
+ * E satisfies y2^T E y1 = 0 for normalised coordinates y = K^-1 x (x in
+ * pixels, homogeneous); F = K2^-T E K1^-1. K is row-major 3x3 (OpenCV's
+ * cameraMatrix) with last row (0, 0, 1), positive focal lengths, skew
+ * allowed. The pose maps camera 1 to camera 2: X2 = R X1 + t, |t| = 1.
+ * Robust estimation draws samples of 5 (epi_five_point), scores them by
+ * the Sampson distance in pixels, selects the pose by cheirality, and
+ * refits the 5-DOF pose that minimises the sum of squared Sampson
+ * distances on the inliers (docs/calibrated.md).
+ * ====================================================================== */
+
+typedef struct epi_emat epi_emat;
+
+/** Robust estimation (values of EPI_EMAT_ROBUST); the same values as the
+ *  epi_fmat choices of the same name. @since 1.1 */
+typedef enum epi_emat_robust {
+    EPI_EMAT_ROBUST_NONE = 0,     /* every correspondence is an inlier */
+    EPI_EMAT_ROBUST_RANSAC = 1,   /* the sample with the most inliers d <= threshold wins */
+    EPI_EMAT_ROBUST_MSAC = 2,     /* ... the least sum of min(d^2, threshold^2) */
+    EPI_EMAT_ROBUST_LO_RANSAC = 4 /* MSAC, each new best refitted on its inliers and rescored (default) */
+} epi_emat_robust;
+
+/** Parameters of epi_emat (keys 500..599). @since 1.1 */
+typedef enum epi_emat_param {
+    EPI_EMAT_ROBUST = 500,            /* enum epi_emat_robust, default LO_RANSAC */
+    EPI_EMAT_ROBUST_THRESHOLD = 501,  /* inlier threshold on the Sampson distance, px, default 1; [1e-6, 1e6] */
+    EPI_EMAT_ROBUST_CONFIDENCE = 502, /* probability of drawing one outlier-free sample, default 0.999; [0, 1] */
+    EPI_EMAT_ROBUST_MAX_TRIALS = 503, /* samples of 5 at most, default 10000; [1, 1e9] */
+    EPI_EMAT_SEED = 504,              /* seed of the handle's generator, reset at every estimate (same seed,
+                                         same result on any thread), default 0 */
+    EPI_EMAT_MAX_ITER = 505,          /* iteration limit of the refit, default 100 */
+    EPI_EMAT_TOL = 506,               /* convergence of the refit: relative decrease of the cost, default 1e-10 */
+    EPI_EMAT_DROP_BEHIND = 507        /* 1 = inliers behind a camera are dropped from the inlier set (default) */
+} epi_emat_param;
+
+/** Results of the last estimate (epi_emat_get_info). @since 1.1 */
+typedef enum epi_emat_info {
+    EPI_EMAT_INFO_RESIDUAL = 600,         /* sum of squared Sampson distances over the inliers, px^2 */
+    EPI_EMAT_INFO_SIGMA = 601,            /* noise estimate sqrt(residual / (inliers - 5)), px */
+    EPI_EMAT_INFO_ITERATIONS = 602,       /* iterations of the last refit */
+    EPI_EMAT_INFO_N = 603,                /* number of correspondences */
+    EPI_EMAT_INFO_INLIERS = 604,          /* inliers of the returned E */
+    EPI_EMAT_INFO_TRIALS = 605,           /* samples of 5 drawn (0 when ROBUST is NONE) */
+    EPI_EMAT_INFO_ROBUST_THRESHOLD = 606, /* inlier threshold used, px */
+    EPI_EMAT_INFO_REFINED = 607,          /* 1 if E is the refit, 0 if the search's hypothesis (EPI_W_UNREFINED) */
+    EPI_EMAT_INFO_IN_FRONT = 608          /* inliers in front of both cameras for the returned pose */
+} epi_emat_info;
+
+/** Create an estimator with default parameters.
+ *  @return the handle, or NULL when out of memory. @since 1.1 */
+EPI_API epi_emat *epi_emat_create(void);
+/** Free the handle; NULL is a no-op. @since 1.1 */
+EPI_API void epi_emat_free(epi_emat *est);
+/** Set parameter @p p. @return EPI_OK, or EPI_E_INVALID_ARG (NULL handle,
+ *  unknown key, NaN, value out of bounds, not an integer or a choice where
+ *  one is needed); the old value is kept on failure. @since 1.1 */
+EPI_API epi_status epi_emat_set_param(epi_emat *est, epi_emat_param p, double value);
+/** Read parameter @p p. @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
+EPI_API epi_status epi_emat_get_param(const epi_emat *est, epi_emat_param p, double *value_out);
+/** Inclusive bounds of parameter @p p. @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
+EPI_API epi_status epi_emat_param_bounds(epi_emat_param p, double *lo_out, double *hi_out);
+/** Number of parameters. @since 1.1 */
+EPI_API size_t epi_emat_param_count(void);
+/** Key of the parameter at @p index (0 .. count - 1, header order).
+ *  @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
+EPI_API epi_status epi_emat_param_key(size_t index, int *key_out);
+/** Name ("robust_threshold", ...), kind (0 real, 1 integer, 2 enum,
+ *  3 flag), default, bounds and one-line doc of @p p; every output may be
+ *  NULL; the strings are static. @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
+EPI_API epi_status epi_emat_param_info(epi_emat_param p, const char **name_out, int *kind_out,
+                                       double *default_out, double *lo_out, double *hi_out,
+                                       const char **doc_out);
+/** Choice @p index of the enum parameter @p p: name, value, doc (each may
+ *  be NULL). @return EPI_OK or EPI_E_INVALID_ARG (not an enum, index past
+ *  the end). @since 1.1 */
+EPI_API epi_status epi_emat_param_choice(epi_emat_param p, size_t index, const char **name_out,
+                                         double *value_out, const char **doc_out);
+
+/** Estimate E from n pixel correspondences and the two camera matrices.
+ *  @param x1, x2  2n doubles each, pixels, interleaved.
+ *  @param K1, K2  camera matrices, row-major 3x3 (each pair of a batch may
+ *                 have its own).
+ *  @param E_out   9 doubles, row-major, unit Frobenius norm, the entry of
+ *                 largest magnitude positive; y2^T E y1 = 0.
+ *  @return EPI_OK; EPI_W_UNREFINED (the refit could not be trusted: the
+ *          best hypothesis of the robust search, with its pose and
+ *          inliers), EPI_W_NOT_CONVERGED (E written);
+ *          EPI_E_INVALID_ARG (NULL), EPI_E_TOO_FEW_POINTS (n < 5, or fewer
+ *          than 5 inliers), EPI_E_OVERFLOW, EPI_E_NONFINITE,
+ *          EPI_E_INVALID_CAMERA, EPI_E_ALIASING (E_out overlaps an input),
+ *          EPI_E_DEGENERATE (no sample gives an E), EPI_E_NUMERICAL,
+ *          EPI_E_NO_MEMORY. Results depend only on the data, the
+ *          parameters and EPI_EMAT_SEED. @since 1.1 */
+EPI_API epi_status epi_emat_estimate(epi_emat *est, const double *x1, const double *x2, size_t n,
+                                     const double K1[9], const double K2[9], double E_out[9]);
+/** Pose of the last estimate: R (9, row-major, proper rotation) and t
+ *  (3, unit) with X2 = R X1 + t and the most inliers in front of both
+ *  cameras; E = [t]x R up to scale and sign.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. @since 1.1 */
+EPI_API epi_status epi_emat_pose(const epi_emat *est, double R_out[9], double t_out[3]);
+/** Inlier mask of the last estimate (1 inlier, 0 not; all 1 when ROBUST is
+ *  NONE). @return EPI_OK, EPI_E_INVALID_ARG (NULL, n differs), EPI_E_NO_RESULT.
+ *  @since 1.1 */
+EPI_API epi_status epi_emat_inliers(const epi_emat *est, unsigned char *mask_out, size_t n);
+/** Covariance of the pose, 6 x 6 row-major over (w, t): w the rotation
+ *  vector of the error, R_true = exp([w]x) R (radians), and t the
+ *  3-vector of the unit translation (rank 5: t varies on the sphere);
+ *  sigma^2 H^-1 of the refit, sigma = EPI_EMAT_INFO_SIGMA.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT (no result, or the
+ *  result is not a refit, or has no redundancy: 5 inliers). @since 1.1 */
+EPI_API epi_status epi_emat_covariance(const epi_emat *est, double cov_out[36]);
+/** A result of the last estimate. @return EPI_OK, EPI_E_INVALID_ARG,
+ *  EPI_E_NO_RESULT. @since 1.1 */
+EPI_API epi_status epi_emat_get_info(const epi_emat *est, epi_emat_info key, double *value_out);
+/** Message of the last call on the handle ("" after success); borrowed
+ *  until the next call; never NULL (for NULL: a static text). @since 1.1 */
+EPI_API const char *epi_emat_last_message(const epi_emat *est);
+/** KCR lower bound (Kanatani's Cramer-Rao bound for the calibrated model)
+ *  on the covariance of the pose (w, t) of epi_emat_covariance, for
+ *  isotropic Gaussian pixel noise of standard deviation @p sigma (px):
+ *  sigma^2 (sum grad d_i grad d_i^T)^-1 at the true pose and the true
+ *  (noise-free) points x1, x2.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, sigma not positive),
+ *          EPI_E_TOO_FEW_POINTS (n < 5), EPI_E_OVERFLOW, EPI_E_NONFINITE,
+ *          EPI_E_INVALID_CAMERA, EPI_E_ALIASING, EPI_E_DEGENERATE (the
+ *          points do not determine the pose). @since 1.1 */
+EPI_API epi_status epi_emat_kcr_bound(const double *x1, const double *x2, size_t n, const double K1[9],
+                                      const double K2[9], const double R[9], const double t[3], double sigma,
+                                      double cov_out[36]);
+
 /* ======================================================================
  * Two-view reconstruction: epi_recon   (see docs/reconstruction.md)
  *

@@ -1,0 +1,121 @@
+/*
+ * Internal interface of the essential-matrix module (src/emat): the
+ * 5-point solver, the robust search, the maximum-likelihood refit on the
+ * essential manifold, and the pose helpers they share.
+ */
+#ifndef EPI_EMAT_H
+#define EPI_EMAT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "../internal.h"
+#include "../linalg/linalg.h"
+
+/** The 5-point solver without argument checks: y1, y2 are 5 interleaved
+ *  normalised points each; up to 10 E (unit norm) into E_out.
+ *  @return EPI_OK, EPI_E_DEGENERATE, EPI_E_NUMERICAL. */
+epi_status epi__five_point(const double *y1, const double *y2, double E_out[90], int *count_out);
+
+/* ---------------------------------------------------------------------
+ * Sampling (sampling.c): a seeded generator in the caller's state, k
+ * distinct indices, the trials a confidence needs. Behind this interface
+ * so that the module can share one implementation with src/fmat.
+ * --------------------------------------------------------------------- */
+
+void epi__emat_rng_seed(uint64_t *state, uint64_t seed);
+/** k distinct indices in [0, n), k <= n, k <= 16. */
+void epi__emat_draw(uint64_t *state, size_t n, int k, size_t *idx);
+/** Samples of m needed to draw one outlier-free sample with probability
+ *  @p confidence at inlier fraction w (HUGE_VAL when w = 0). */
+double epi__emat_trials_needed(double confidence, double w, int m);
+
+/* ---------------------------------------------------------------------
+ * Cameras, errors and poses (pose.c)
+ * --------------------------------------------------------------------- */
+
+/** Inverse of a camera matrix with last row (0, 0, 1). @return 0, or -1. */
+int epi__emat_kinv(const double K[9], double Kinv[9]);
+/** F = K2^-T E K1^-1 for the inverses Ki1, Ki2. */
+void epi__emat_f_from_e(const double E[9], const double Ki1[9], const double Ki2[9], double F[9]);
+/** E = [t]x R. */
+void epi__emat_e_from_pose(const double R[9], const double t[3], double E[9]);
+
+/** Squared Sampson distance of the pixel pair (x1, x2) from F, px^2
+ *  (HUGE_VAL when both epipolar lines vanish). */
+static inline double epi__emat_sampson2(const double F[9], const double *x1, const double *x2)
+{
+    const double a0 = F[0] * x1[0] + F[1] * x1[1] + F[2];
+    const double a1 = F[3] * x1[0] + F[4] * x1[1] + F[5];
+    const double a2 = F[6] * x1[0] + F[7] * x1[1] + F[8];
+    const double b0 = F[0] * x2[0] + F[3] * x2[1] + F[6];
+    const double b1 = F[1] * x2[0] + F[4] * x2[1] + F[7];
+    const double e = x2[0] * a0 + x2[1] * a1 + a2;
+    const double g = a0 * a0 + a1 * a1 + b0 * b0 + b1 * b1;
+    return g > 0.0 ? e * e / g : HUGE_VAL;
+}
+
+/** The four (R, t) of E (R proper, |t| = 1) and the one with the most of
+ *  the masked points (mask NULL: all) in front of both cameras; y1, y2
+ *  normalised. @return 0, or -1 if E has no essential SVD.
+ *  *front_out: points in front for the chosen pose. */
+int epi__emat_pose_select(const double E[9], const double *y1, const double *y2, size_t n,
+                          const unsigned char *mask, double R_out[9], double t_out[3], size_t *front_out);
+/** 1 if the normalised pair is in front of both cameras (X2 = R X1 + t). */
+int epi__emat_in_front(const double R[9], const double t[3], const double *y1, const double *y2);
+
+/* ---------------------------------------------------------------------
+ * Refit (refine.c): minimise the sum of squared Sampson distances in
+ * pixels over the essential manifold, R = exp([w]x) R0, t on the sphere.
+ * --------------------------------------------------------------------- */
+
+typedef struct epi__emat_problem {
+    const double *x1, *x2;   /* pixels, interleaved */
+    const double *Ki1, *Ki2; /* K1^-1, K2^-1 */
+    const size_t *idx;       /* the points used, m of them (NULL: 0..m-1) */
+    size_t m;
+} epi__emat_problem;
+
+/** Levenberg-Marquardt from (R, t), at most max_iter steps, stop on a
+ *  relative decrease below tol. J_out: the final sum of squared Sampson
+ *  distances, px^2. @return EPI_OK, EPI_W_NOT_CONVERGED, EPI_E_NUMERICAL. */
+epi_status epi__emat_refine(const epi__emat_problem *pb, int max_iter, double tol, double R[9], double t[3],
+                            double *J_out, int *iter_out);
+/** The 6 x 6 covariance sigma2 H^-1 of (w, t) mapped from the 5 x 5 Gauss-
+ *  Newton matrix H of the problem at (R, t) (rank 5: t varies on the
+ *  sphere). @return EPI_OK, EPI_E_NUMERICAL (H singular). */
+epi_status epi__emat_covariance(const epi__emat_problem *pb, const double R[9], const double t[3],
+                                double sigma2, double cov_out[36]);
+
+/* ---------------------------------------------------------------------
+ * Robust search (robust_e.c): samples of 5, each E of the 5-point solver
+ * scored by the Sampson distance in pixels.
+ * --------------------------------------------------------------------- */
+
+typedef struct epi__emat_search {
+    const double *x1, *x2;   /* pixels */
+    const double *y1, *y2;   /* normalised */
+    size_t n;
+    const double *Ki1, *Ki2;
+    int kind;                /* enum epi_emat_robust, not NONE */
+    double t2;               /* squared threshold, px^2 */
+    double confidence, max_trials;
+    int max_iter;            /* of the local optimisation's refits */
+    double tol;
+    uint64_t *rng;
+    size_t *idx;             /* n scratch */
+    unsigned char *mask;     /* n scratch */
+} epi__emat_search;
+
+/** The best E of the search. @return EPI_OK, EPI_E_DEGENERATE (no sample
+ *  gave an E). */
+epi_status epi__emat_search_run(const epi__emat_search *s, double E_out[9], long *trials_out);
+/** Cost of E over all points: RANSAC the outliers, otherwise
+ *  sum min(d^2, t2); stops early once above bound. */
+double epi__emat_cost(const epi__emat_search *s, const double E[9], double bound);
+/** Inliers d^2 <= t2 of E into mask (and their indices into idx if not
+ *  NULL). @return their number. */
+size_t epi__emat_inliers_of(const double *x1, const double *x2, size_t n, const double Ki1[9],
+                            const double Ki2[9], const double E[9], double t2, unsigned char *mask, size_t *idx);
+
+#endif /* EPI_EMAT_H */

@@ -1,0 +1,261 @@
+/*
+ * The estimation pipeline of epi_emat: normalised coordinates, an initial
+ * E (the robust search, or the linear 8-point solution / the best 5-point
+ * solution when every point is an inlier), the pose by cheirality, and the
+ * Sampson refit on the inliers, repeated while the inlier set changes.
+ * When the refit cannot be trusted (it fails, too few inliers remain, or
+ * it keeps less than half of the search's inliers), the search's best
+ * hypothesis is returned with EPI_W_UNREFINED.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "emat_handle.h"
+
+#define EPI__EMAT_REFITS 4        /* refits while the inlier set changes */
+#define EPI__EMAT_KEEP_FRACTION 0.5 /* a refit keeping fewer of the search's inliers is not trusted */
+
+typedef struct epi__emat_work {
+    double *y;          /* 4n: y1 (2n) then y2 (2n) */
+    size_t *idx;        /* n */
+    unsigned char *m2;  /* n */
+} epi__emat_work;
+
+/* E of unit norm with its largest entry positive */
+static void epi__emat_canonical(double E[9])
+{
+    int i, imax = 0;
+    (void)epi__normalize9(E);
+    for (i = 1; i < 9; i++)
+        if (fabs(E[i]) > fabs(E[imax]))
+            imax = i;
+    if (E[imax] < 0.0)
+        for (i = 0; i < 9; i++)
+            E[i] = -E[i];
+}
+
+/* every point an inlier: the linear solution (n >= 8) or the 5-point
+ * solution of the first five points with the least Sampson sum */
+static epi_status epi__emat_initial(const epi__emat_search *s, double E_out[9])
+{
+    if (s->n >= 8) {
+        double M[81], ev[9], V[81];
+        size_t i;
+        int a, b;
+        memset(M, 0, sizeof M);
+        for (i = 0; i < s->n; i++) {
+            const double u[3] = { s->y1[2 * i], s->y1[2 * i + 1], 1.0 };
+            const double v[3] = { s->y2[2 * i], s->y2[2 * i + 1], 1.0 };
+            double r[9];
+            for (a = 0; a < 3; a++)
+                for (b = 0; b < 3; b++)
+                    r[3 * a + b] = v[a] * u[b];
+            for (a = 0; a < 9; a++)
+                for (b = 0; b < 9; b++)
+                    M[9 * a + b] += r[a] * r[b];
+        }
+        if (epi__la_sym_eig(9, M, ev, V) != EPI_OK)
+            return EPI_E_NUMERICAL;
+        memcpy(E_out, V, 9 * sizeof(double));
+        return EPI_OK;
+    } else {
+        double E[90], best = HUGE_VAL;
+        int count = 0, k;
+        EPI_TRY(epi__five_point(s->y1, s->y2, E, &count));
+        if (count == 0)
+            return EPI_E_DEGENERATE;
+        for (k = 0; k < count; k++) {
+            const double c = epi__emat_cost(s, E + 9 * k, best);
+            if (c < best) {
+                best = c;
+                memcpy(E_out, E + 9 * k, 9 * sizeof(double));
+            }
+        }
+        return EPI_OK;
+    }
+}
+
+/* clear the mask of points behind a camera; @return the points left */
+static size_t epi__emat_drop_behind(const double R[9], const double t[3], const double *y1, const double *y2,
+                                    size_t n, unsigned char *mask)
+{
+    size_t i, m = 0;
+    for (i = 0; i < n; i++) {
+        if (mask[i] && !epi__emat_in_front(R, t, y1 + 2 * i, y2 + 2 * i))
+            mask[i] = 0;
+        m += mask[i];
+    }
+    return m;
+}
+
+static size_t epi__emat_indices(const unsigned char *mask, size_t n, size_t *idx)
+{
+    size_t i, m = 0;
+    for (i = 0; i < n; i++)
+        if (mask[i])
+            idx[m++] = i;
+    return m;
+}
+
+/* the refit loop from (R, t) and the inliers in mask; on success R, t,
+ * mask and *J, *m, *iter describe the refit */
+static epi_status epi__emat_refit(epi_emat *est, const epi__emat_search *s, int drop, double R[9], double t[3],
+                                  unsigned char *mask, unsigned char *m2, double *J, size_t *m, int *iter)
+{
+    epi_status st = EPI_OK;
+    int r;
+    for (r = 0; r < EPI__EMAT_REFITS; r++) {
+        epi__emat_problem pb;
+        double E[9];
+        size_t k, m_new;
+        int same = 1;
+        if (drop)
+            (void)epi__emat_drop_behind(R, t, s->y1, s->y2, s->n, mask);
+        pb.x1 = s->x1; pb.x2 = s->x2; pb.Ki1 = s->Ki1; pb.Ki2 = s->Ki2; pb.idx = s->idx;
+        pb.m = epi__emat_indices(mask, s->n, s->idx);
+        if (pb.m < 5)
+            return EPI_E_TOO_FEW_POINTS;
+        st = epi__emat_refine(&pb, (int)EPI__EMAT_P(est, EPI_EMAT_MAX_ITER), EPI__EMAT_P(est, EPI_EMAT_TOL), R, t,
+                              J, iter);
+        if (st < 0)
+            return st;
+        *m = pb.m;
+        if (s->kind == EPI_EMAT_ROBUST_NONE)
+            break;
+        epi__emat_e_from_pose(R, t, E);
+        m_new = epi__emat_inliers_of(s->x1, s->x2, s->n, s->Ki1, s->Ki2, E, s->t2, m2, NULL);
+        if (drop)
+            m_new = epi__emat_drop_behind(R, t, s->y1, s->y2, s->n, m2);
+        for (k = 0; k < s->n; k++)
+            same &= m2[k] == mask[k];
+        if (same || m_new < 5)
+            break;
+        memcpy(mask, m2, s->n);
+    }
+    return st;
+}
+
+epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size_t n, const double Ki1[9],
+                         const double Ki2[9])
+{
+    epi__emat_search s;
+    epi__emat_work w;
+    double Eh[9], R[9], t[3], Rh[9], th[3], J = 0.0, thr = EPI__EMAT_P(est, EPI_EMAT_ROBUST_THRESHOLD);
+    const int kind = (int)EPI__EMAT_P(est, EPI_EMAT_ROBUST), drop = EPI__EMAT_P(est, EPI_EMAT_DROP_BEHIND) != 0.0;
+    size_t i, m_search, m = 0, front = 0;
+    long trials = 0;
+    int iter = 0, refined = 1;
+    epi_status st, out = EPI_OK;
+
+    w.y = (double *)epi__alloc_array(&est->alloc, 4 * n, sizeof(double));
+    w.idx = (size_t *)epi__alloc_array(&est->alloc, n, sizeof(size_t));
+    w.m2 = (unsigned char *)epi__alloc_array(&est->alloc, 2 * n, 1);
+    if (w.y == NULL || w.idx == NULL || w.m2 == NULL) {
+        st = epi__fail(&est->msg, EPI_E_NO_MEMORY, "out of memory (work arrays for %zu points)", n);
+        goto done;
+    }
+    for (i = 0; i < n; i++) { /* y = K^-1 x */
+        w.y[2 * i] = Ki1[0] * x1[2 * i] + Ki1[1] * x1[2 * i + 1] + Ki1[2];
+        w.y[2 * i + 1] = Ki1[4] * x1[2 * i + 1] + Ki1[3] * x1[2 * i] + Ki1[5];
+        w.y[2 * n + 2 * i] = Ki2[0] * x2[2 * i] + Ki2[1] * x2[2 * i + 1] + Ki2[2];
+        w.y[2 * n + 2 * i + 1] = Ki2[4] * x2[2 * i + 1] + Ki2[3] * x2[2 * i] + Ki2[5];
+    }
+    s.x1 = x1; s.x2 = x2; s.y1 = w.y; s.y2 = w.y + 2 * n; s.n = n; s.Ki1 = Ki1; s.Ki2 = Ki2;
+    s.kind = kind; s.t2 = thr * thr;
+    s.confidence = EPI__EMAT_P(est, EPI_EMAT_ROBUST_CONFIDENCE);
+    s.max_trials = EPI__EMAT_P(est, EPI_EMAT_ROBUST_MAX_TRIALS);
+    s.max_iter = (int)EPI__EMAT_P(est, EPI_EMAT_MAX_ITER);
+    s.tol = EPI__EMAT_P(est, EPI_EMAT_TOL);
+    s.rng = &est->rng;
+    s.idx = w.idx;
+    s.mask = w.m2 + n;
+    epi__emat_rng_seed(&est->rng, (uint64_t)EPI__EMAT_P(est, EPI_EMAT_SEED));
+
+    if (kind == EPI_EMAT_ROBUST_NONE) {
+        st = epi__emat_initial(&s, Eh);
+        memset(est->mask, 1, n);
+    } else {
+        st = epi__emat_search_run(&s, Eh, &trials);
+        if (st == EPI_E_DEGENERATE)
+            (void)epi__fail(&est->msg, st, "no sample of 5 out of %ld gave an essential matrix", trials);
+        else if (st == EPI_OK)
+            (void)epi__emat_inliers_of(x1, x2, n, Ki1, Ki2, Eh, s.t2, est->mask, NULL);
+    }
+    if (st < 0)
+        goto done;
+    m_search = 0;
+    for (i = 0; i < n; i++)
+        m_search += est->mask[i];
+    if (epi__emat_pose_select(Eh, s.y1, s.y2, n, est->mask, Rh, th, &front) != 0) {
+        st = epi__fail(&est->msg, EPI_E_DEGENERATE, "the best hypothesis has no essential decomposition");
+        goto done;
+    }
+    memcpy(R, Rh, sizeof R);
+    memcpy(t, th, sizeof t);
+    memcpy(w.m2 + n, est->mask, n); /* the search's inliers, kept for a fallback */
+    st = epi__emat_refit(est, &s, drop, R, t, est->mask, w.m2, &J, &m, &iter);
+    if (st < 0 || (kind != EPI_EMAT_ROBUST_NONE && (double)m < EPI__EMAT_KEEP_FRACTION * (double)m_search)) {
+        if (kind == EPI_EMAT_ROBUST_NONE) {
+            (void)epi__fail(&est->msg, st < 0 ? st : EPI_E_DEGENERATE, "the refit on all %zu points failed", n);
+            goto done;
+        }
+        (void)epi__fail(&est->msg, EPI_W_UNREFINED,
+                        "the refit could not be trusted (%s, %zu of %zu search inliers kept): the best "
+                        "hypothesis of the search is returned", st < 0 ? epi_status_message(st) : "ok", m,
+                        m_search);
+        refined = 0;
+        out = EPI_W_UNREFINED;
+        memcpy(est->mask, w.m2 + n, n);
+        memcpy(R, Rh, sizeof R);
+        memcpy(t, th, sizeof t);
+        m = m_search;
+        if (drop)
+            m = epi__emat_drop_behind(R, t, s.y1, s.y2, n, est->mask);
+        {
+            double E[9], F[9];
+            size_t k, mm = epi__emat_indices(est->mask, n, w.idx);
+            epi__emat_e_from_pose(R, t, E);
+            epi__emat_f_from_e(E, Ki1, Ki2, F);
+            J = 0.0;
+            for (k = 0; k < mm; k++)
+                J += epi__emat_sampson2(F, x1 + 2 * w.idx[k], x2 + 2 * w.idx[k]);
+        }
+        st = EPI_OK;
+    } else if (st == EPI_W_NOT_CONVERGED) {
+        (void)epi__fail(&est->msg, st, "the refit reached %d iterations", iter);
+        out = st;
+    }
+    /* results */
+    epi__emat_e_from_pose(R, t, est->E);
+    epi__emat_canonical(est->E);
+    memcpy(est->R, R, sizeof R);
+    memcpy(est->t, t, sizeof t);
+    front = 0;
+    for (i = 0; i < n; i++)
+        if (est->mask[i])
+            front += (size_t)epi__emat_in_front(R, t, s.y1 + 2 * i, s.y2 + 2 * i);
+    est->n = n;
+    est->has_cov = 0;
+    if (refined && m > 5) {
+        epi__emat_problem pb;
+        pb.x1 = x1; pb.x2 = x2; pb.Ki1 = Ki1; pb.Ki2 = Ki2; pb.idx = w.idx;
+        pb.m = epi__emat_indices(est->mask, n, w.idx);
+        est->has_cov = epi__emat_covariance(&pb, R, t, J / (double)(pb.m - 5), est->cov) == EPI_OK;
+    }
+    est->info[EPI_EMAT_INFO_RESIDUAL - EPI_EMAT_INFO_RESIDUAL] = J;
+    est->info[EPI_EMAT_INFO_SIGMA - EPI_EMAT_INFO_RESIDUAL] = m > 5 ? sqrt(J / (double)(m - 5)) : 0.0;
+    est->info[EPI_EMAT_INFO_ITERATIONS - EPI_EMAT_INFO_RESIDUAL] = iter;
+    est->info[EPI_EMAT_INFO_N - EPI_EMAT_INFO_RESIDUAL] = (double)n;
+    est->info[EPI_EMAT_INFO_INLIERS - EPI_EMAT_INFO_RESIDUAL] = (double)m;
+    est->info[EPI_EMAT_INFO_TRIALS - EPI_EMAT_INFO_RESIDUAL] = (double)trials;
+    est->info[EPI_EMAT_INFO_ROBUST_THRESHOLD - EPI_EMAT_INFO_RESIDUAL] = kind == EPI_EMAT_ROBUST_NONE ? 0.0 : thr;
+    est->info[EPI_EMAT_INFO_REFINED - EPI_EMAT_INFO_RESIDUAL] = refined;
+    est->info[EPI_EMAT_INFO_IN_FRONT - EPI_EMAT_INFO_RESIDUAL] = (double)front;
+    st = out;
+done:
+    epi__release(&est->alloc, w.y);
+    epi__release(&est->alloc, w.idx);
+    epi__release(&est->alloc, w.m2);
+    return st;
+}
