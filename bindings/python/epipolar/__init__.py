@@ -23,6 +23,8 @@ from ._fmat import *  # noqa: F401,F403
 from ._fmat import __all__ as _fmat_all
 from ._recon import *  # noqa: F401,F403
 from ._recon import __all__ as _recon_all
+from ._emat import *  # noqa: F401,F403
+from ._emat import __all__ as _emat_all
 
 #: version of the C header this package was built against ("MAJOR.MINOR.PATCH")
 __version__ = "%d.%d.%d" % (lib.EPI_VERSION_MAJOR, lib.EPI_VERSION_MINOR, lib.EPI_VERSION_PATCH)
@@ -30,4 +32,5 @@ __version__ = "%d.%d.%d" % (lib.EPI_VERSION_MAJOR, lib.EPI_VERSION_MINOR, lib.EP
 library_version = ffi.string(lib.epi_version_string()).decode("ascii")
 
 __all__ = ["ffi", "lib", "library_version"] + list(_errors_all) + list(_fmat_all) + list(_recon_all)
+__all__ += list(_emat_all)
 
