@@ -115,6 +115,7 @@ if(EPI_BUILD_TESTS)
 endif()
 # each part is optional: option name, directory
 set(_epi_parts EPI_BUILD_TOOLS tools EPI_BUILD_TESTS tests EPI_BUILD_BENCH bench EPI_BUILD_BENCH bench/robust
+               EPI_BUILD_BENCH bench/calibrated
                EPI_BUILD_FUZZ fuzz
                EPI_BUILD_PYTHON bindings/python EPI_BUILD_JAVA bindings/swig)
 while(_epi_parts)
