@@ -43,7 +43,7 @@ def rot_err(A, B):
 def test_exact_pose_and_e():
     x1, x2, R, t, _, _, _ = scene(60)
     r = epipolar.find_essential(x1, x2, K1, K2, robust="none")
-    assert rot_err(r.R, R) < 1e-9
+    assert np.linalg.norm(r.R - R) < 1e-9
     assert np.linalg.norm(r.t - t) < 1e-9
     E = skew(t) @ R
     E = E / np.linalg.norm(E)
@@ -118,7 +118,7 @@ def test_default_k2_is_k1():
     x1, x2, R, t, _, _, _ = scene(50)
     p = np.column_stack([x2, np.ones(50)]) @ np.linalg.inv(K2).T @ K1.T
     r = epipolar.find_essential(x1, p[:, :2], K1, robust="none")
-    assert rot_err(r.R, R) < 1e-7
+    assert np.linalg.norm(r.R - R) < 1e-9
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         epipolar.find_essential(x1, p[:, :2], K1)
