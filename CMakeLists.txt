@@ -59,12 +59,18 @@ if(NOT _epi_last_node MATCHES "^LIBEPIPOLAR_${PROJECT_VERSION_MAJOR}\\.${PROJECT
   message(FATAL_ERROR "src/libepipolar.map: newest node '${_epi_last_node}' does not match version ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
 endif()
 
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads)
 function(epi_configure_library target)
   target_include_directories(${target}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(${target} PRIVATE ${EPI_WARNINGS})
   target_link_libraries(${target} PRIVATE PkgConfig::LAPACKE m)
+  if(CMAKE_USE_PTHREADS_INIT) # the workers of epi_fmat_estimate_batch
+    target_compile_definitions(${target} PRIVATE EPI_HAVE_PTHREADS=1)
+    target_link_libraries(${target} PRIVATE Threads::Threads)
+  endif()
   if(EPI_TESTING)
     target_compile_definitions(${target} PRIVATE EPI_TESTING=1)
   endif()

@@ -59,3 +59,6 @@ if(EPI_BENCH_OPENCV)
     message(STATUS "bench/speed: OpenCV not found, no comparison")
   endif()
 endif()
+
+# many pairs in one call (bench/batch)
+add_subdirectory(batch)

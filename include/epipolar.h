@@ -171,6 +171,8 @@ EPI_API const char *epi_status_message(epi_status s);
  *   epi_fmat_estimate ............... OK, W_NOT_CONVERGED, W_HOMOGRAPHY,
  *       INVALID_ARG, NO_MEMORY, NONFINITE, OVERFLOW, NUMERICAL, ALIASING,
  *       TOO_FEW_POINTS, DEGENERATE
+ *   epi_fmat_estimate_batch ......... OK, INVALID_ARG, NO_MEMORY, OVERFLOW,
+ *       ALIASING (each pair's status as epi_fmat_estimate's, in status_out)
  *   epi_fmat_get_info, _inliers ..... OK, INVALID_ARG, NO_RESULT
  *   epi_fmat_covariance ............. OK, INVALID_ARG, NUMERICAL, NO_RESULT
  *   epi_kcr_bound ................... OK, INVALID_ARG, NONFINITE, OVERFLOW,
@@ -390,6 +392,50 @@ EPI_API epi_status epi_fmat_inliers(const epi_fmat *est, unsigned char *mask_out
  *  succeeded plainly. Borrowed: valid until the next call on @p est. Never
  *  NULL (a NULL handle gives a static text). */
 EPI_API const char *epi_fmat_last_message(const epi_fmat *est);
+
+/* ----------------------------------------------------------------------
+ * Batches of independent problems (docs/scale.md)
+ * ---------------------------------------------------------------------- */
+
+/** Largest worker count epi_fmat_estimate_batch accepts (@since 1.1). */
+#define EPI_BATCH_MAX_THREADS 256
+
+/** Estimate F for @p npairs independent problems in one call, with the
+ *  parameters of @p est for all of them (@since 1.1). Pair k is the
+ *  offsets[k+1] - offsets[k] correspondences starting at correspondence
+ *  offsets[k] of the flat arrays x1, x2 (interleaved x, y in pixels, 2 *
+ *  offsets[npairs] doubles each). Pair k is estimated as by
+ *  epi_fmat_estimate on a handle with the same parameters and EPI_FMAT_SEED
+ *  = (seed + k) mod 2^53, seed the handle's: re-running that one call
+ *  gives the same status, F and mask, and its message. Results depend
+ *  only on the data, the parameters and k, never on @p threads.
+ *  @param offsets  npairs + 1 non-decreasing values, offsets[0] = 0.
+ *  @param threads  0 or 1: the calling thread does all the work; > 1: up to
+ *         that many threads (the caller's and threads - 1 started for the
+ *         call, ended before it returns); at most EPI_BATCH_MAX_THREADS.
+ *  @param F_out  9 * npairs doubles: F of pair k at F_out + 9k.
+ *  @param status_out  npairs statuses: that of pair k's estimate (a pair
+ *         with fewer than 8 correspondences gets EPI_E_TOO_FEW_POINTS, one
+ *         with NaN EPI_E_NONFINITE, ...). A failed pair's F, mask and
+ *         residual are left untouched.
+ *  @param mask_out  offsets[npairs] bytes, or NULL: the inlier mask of pair
+ *         k (epi_fmat_inliers) at mask_out + offsets[k].
+ *  @param residual_out  npairs doubles, or NULL: EPI_FMAT_INFO_RESIDUAL of
+ *         pair k (px^2).
+ *  Memory: one handle and one workspace per worker, from the allocator of
+ *  @p est, reused from pair to pair (it grows only for a pair larger than
+ *  every earlier one of that worker). Afterwards @p est holds no result;
+ *  its message names how many pairs failed and why the first one did.
+ *  @return EPI_OK when the call was valid and every status is written
+ *  (look at status_out for each pair); EPI_E_INVALID_ARG (NULL handle,
+ *  offsets, F_out or status_out; x1 or x2 NULL with correspondences;
+ *  threads out of range; offsets[0] != 0 or decreasing), EPI_E_OVERFLOW
+ *  (npairs or offsets[npairs] so large that array sizes overflow),
+ *  EPI_E_ALIASING (an output overlaps an input or another output),
+ *  EPI_E_NO_MEMORY (no worker could be set up): then nothing is written. */
+EPI_API epi_status epi_fmat_estimate_batch(epi_fmat *est, const double *x1, const double *x2, const size_t *offsets,
+                                           size_t npairs, int threads, double *F_out, epi_status *status_out,
+                                           unsigned char *mask_out, double *residual_out);
 
 /* ======================================================================
  * Fundamental-matrix utilities (no handle; they report by status only)

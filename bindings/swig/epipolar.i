@@ -86,5 +86,12 @@ struct H {};
 
 %epi_status_typemap(epi_status, epi_status_message($1))
 
+/* The batch entry point takes flat arrays with offsets and per-pair
+ * outputs that no typemap covers; Java callers verify many pairs with one
+ * handle per thread (docs/scale.md). */
+%ignore epi_fmat_estimate_batch;
+%ignore epi_fmat::estimate_batch(const double *, const double *, const size_t *, size_t, int, double *, epi_status *,
+                                 unsigned char *, double *);
+
 %include "epipolar_gen.i"
 %include "epipolar.h"

@@ -3,6 +3,7 @@
 #include <float.h>
 #include <stdlib.h>
 
+#include "batch.h"
 #include "methods.h"
 
 struct epi_fmat {
@@ -492,4 +493,31 @@ epi_status epi_fmat_inliers(const epi_fmat *est, unsigned char *mask_out, size_t
     else
         memset(mask_out, 1, n);
     return EPI_OK;
+}
+
+/* ---------------------------------------------------------------------
+ * Services for batch.c (batch.h)
+ * --------------------------------------------------------------------- */
+
+epi_fmat *epi__fmat_clone(const epi_fmat *est, const epi__allocator *a)
+{
+    epi_fmat *c = (epi_fmat *)epi__alloc_array(a, 1, sizeof(epi_fmat));
+    if (c == NULL)
+        return NULL;
+    memset(c, 0, sizeof *c);
+    c->alloc = *a;
+    memcpy(c->param, est->param, sizeof c->param);
+    return c;
+}
+
+const epi__allocator *epi__fmat_allocator(const epi_fmat *est)
+{
+    return &est->alloc;
+}
+
+epi__msg *epi__fmat_reset(epi_fmat *est)
+{
+    est->has_result = 0;
+    epi__msg_clear(&est->msg);
+    return &est->msg;
 }

@@ -1,6 +1,7 @@
 # Reliability gates (docs/reliability.md):
 #   rel_matrix_<row>   the bad-input matrix, one ctest per row, one Check test per cell (shared library)
 #   rel_recon_<row>    the same for the reconstruction API
+#   rel_matrix_batch   the same for epi_fmat_estimate_batch (offsets, worker counts, aliasing)
 #   rel_args           every pointer argument NULL, every input NaN/Inf, every output aliased
 #   rel_limits         iteration caps: no method exceeds MAX_ITER; non-convergence is a warning
 #   rel_threads        8 threads with their own handles = 1 thread, bit for bit (run under TSan in CI;
@@ -41,6 +42,10 @@ endfunction()
 epi_rel_exe(check_rel_matrix SOURCES check_matrix.c)
 epi_rel_cases(check_rel_matrix rel_matrix null count nonfinite degenerate scale duplicates aliasing overflow state
               robust params)
+
+# the bad-input row of epi_fmat_estimate_batch
+epi_rel_exe(check_rel_batch SOURCES check_batch_matrix.c)
+epi_rel_cases(check_rel_batch rel_matrix batch)
 
 if(EXISTS ${EPI_REL_DIR}/check_recon_matrix.c)
   epi_rel_exe(check_rel_recon SOURCES check_recon_matrix.c)

@@ -5,6 +5,7 @@
 #  1. libepipolar.so imports none of the functions that print, exit or
 #     abort (deny list), and nothing outside an allow list at all: libm,
 #     memory and string functions, vsnprintf (messages go into the handle),
+#     the pthread calls of epi_fmat_estimate_batch (create, join, mutex),
 #     malloc/free, and the LAPACKE *_work routines;
 #  2. it calls LAPACK only through the *_work entry points (they neither
 #     allocate nor print; the high-level LAPACKE_* ones allocate and report
@@ -30,7 +31,7 @@ trap 'rm -rf "$tmp"' EXIT
 status=0
 
 deny='^(printf|vprintf|fprintf|vfprintf|dprintf|vdprintf|puts|fputs|putc|fputc|putchar|putchar_unlocked|fwrite|perror|psignal|err|errx|warn|warnx|error|syslog|vsyslog|write|writev|abort|exit|_exit|_Exit|quick_exit|atexit|at_quick_exit|raise|kill|signal|sigaction|longjmp|siglongjmp|__assert_fail|__assert_perror_fail|__stack_chk_fail|__fortify_fail|__printf_chk|__fprintf_chk|__vprintf_chk|__vfprintf_chk|__dprintf_chk|__puts_chk|stdout|stderr|stdin|fopen|fopen64|freopen|fclose|fflush|getenv|setenv|system|popen|xerbla_|LAPACKE_xerbla)$'
-allow='^(LAPACKE_[a-z0-9]+_work|malloc|free|calloc|realloc|memset|memcpy|memmove|memcmp|memchr|strlen|strnlen|strcmp|strncmp|strchr|strrchr|strncpy|vsnprintf|snprintf|__vsnprintf_chk|__snprintf_chk|__memcpy_chk|__memset_chk|__memmove_chk|sqrt|cbrt|hypot|pow|exp|exp2|expm1|log|log2|log10|log1p|sin|cos|tan|sincos|asin|acos|atan|atan2|sinh|cosh|tanh|fabs|floor|ceil|round|lround|trunc|fmod|remainder|copysign|nextafter|frexp|ldexp|scalbn|fmin|fmax|fma|__isnan|__isinf|__finite|__fpclassify|__signbit)$'
+allow='^(LAPACKE_[a-z0-9]+_work|pthread_create|pthread_join|pthread_mutex_init|pthread_mutex_destroy|pthread_mutex_lock|pthread_mutex_unlock|malloc|free|calloc|realloc|memset|memcpy|memmove|memcmp|memchr|strlen|strnlen|strcmp|strncmp|strchr|strrchr|strncpy|vsnprintf|snprintf|__vsnprintf_chk|__snprintf_chk|__memcpy_chk|__memset_chk|__memmove_chk|sqrt|cbrt|hypot|pow|exp|exp2|expm1|log|log2|log10|log1p|sin|cos|tan|sincos|asin|acos|atan|atan2|sinh|cosh|tanh|fabs|floor|ceil|round|lround|trunc|fmod|remainder|copysign|nextafter|frexp|ldexp|scalbn|fmin|fmax|fma|__isnan|__isinf|__finite|__fpclassify|__signbit)$'
 # weak references (w) belong to the toolchain's start-up code
 nm -D --undefined-only "$so" | awk '$1 == "U" {print $2}' | sed 's/@.*//' | sort -u > "$tmp/imports"
 grep -E "$deny" "$tmp/imports" > "$tmp/denied" || true

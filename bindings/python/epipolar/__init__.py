@@ -23,11 +23,13 @@ from ._fmat import *  # noqa: F401,F403
 from ._fmat import __all__ as _fmat_all
 from ._recon import *  # noqa: F401,F403
 from ._recon import __all__ as _recon_all
+from ._batch import *  # noqa: F401,F403
+from ._batch import __all__ as _batch_all
 
 #: version of the C header this package was built against ("MAJOR.MINOR.PATCH")
 __version__ = "%d.%d.%d" % (lib.EPI_VERSION_MAJOR, lib.EPI_VERSION_MINOR, lib.EPI_VERSION_PATCH)
 #: version of the libepipolar shared library actually loaded
 library_version = ffi.string(lib.epi_version_string()).decode("ascii")
 
-__all__ = ["ffi", "lib", "library_version"] + list(_errors_all) + list(_fmat_all) + list(_recon_all)
+__all__ = ["ffi", "lib", "library_version"] + list(_errors_all) + list(_fmat_all) + list(_recon_all) + list(_batch_all)
 
