@@ -48,9 +48,14 @@ add_test(NAME python_build COMMAND ${_driver} build --pkgconfig ${_work}/pkgconf
 set_tests_properties(python_build PROPERTIES
   FIXTURES_REQUIRED epi_py_venv FIXTURES_SETUP epi_py_pkg TIMEOUT 600 LABELS python)
 
-add_test(NAME python_pytest COMMAND ${_driver} pytest --header ${PROJECT_SOURCE_DIR}/include/epipolar.h)
+add_test(NAME python_pytest COMMAND ${_driver} pytest --header ${PROJECT_SOURCE_DIR}/include/epipolar.h -- -m "not dask")
 set_tests_properties(python_pytest PROPERTIES
   FIXTURES_REQUIRED epi_py_pkg TIMEOUT 900 LABELS python)
+
+# epipolar.dask on a real LocalCluster (scheduler and 2 worker processes on 127.0.0.1)
+add_test(NAME python_dask COMMAND ${_driver} pytest --header ${PROJECT_SOURCE_DIR}/include/epipolar.h -- -m dask)
+set_tests_properties(python_dask PROPERTIES
+  FIXTURES_REQUIRED epi_py_pkg TIMEOUT 300 LABELS python)
 
 add_test(NAME python_installed
   COMMAND ${_driver} installed --build ${PROJECT_BINARY_DIR} --cmake ${CMAKE_COMMAND})
