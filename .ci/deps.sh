@@ -13,6 +13,7 @@ PKGS=(
   clang libclang-rt-14-dev llvm            
   abigail-tools                            
   gcovr                                    
+  libsqlite3-dev                           
 )
 missing=()
 for p in "${PKGS[@]}"; do

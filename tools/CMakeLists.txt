@@ -5,6 +5,15 @@ add_executable(epipolar_cli
   cli/fundamental.c cli/reconstruct.c cli/demo.c
   io/corr_text.c io/vgg.c)
 target_include_directories(epipolar_cli PRIVATE cli io)
+# colmap-verify reads and writes COLMAP databases with libsqlite3
+pkg_check_modules(SQLITE3 QUIET IMPORTED_TARGET sqlite3)
+if(SQLITE3_FOUND)
+  target_sources(epipolar_cli PRIVATE cli/colmap.c io/colmap_db.c)
+  target_link_libraries(epipolar_cli PRIVATE PkgConfig::SQLITE3)
+else()
+  target_sources(epipolar_cli PRIVATE cli/colmap_none.c)
+  message(STATUS "epipolar colmap-verify: libsqlite3 not found, the command only says so")
+endif()
 target_compile_options(epipolar_cli PRIVATE ${EPI_WARNINGS})
 target_link_libraries(epipolar_cli PRIVATE epipolar m)
 set_target_properties(epipolar_cli PROPERTIES OUTPUT_NAME epipolar)

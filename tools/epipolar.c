@@ -58,6 +58,7 @@ static const epi_cli_optdef epi_cli_optdefs[] = {
 static const char epi_cli_usage[] =
     "usage: epipolar fundamental [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
     "       epipolar reconstruct [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
+    "       epipolar colmap-verify [--threads N] [--overwrite] DATABASE.db\n"
     "       epipolar demo [OPTIONS]\n"
     "       epipolar --help | --version | COMMAND --help\n";
 
@@ -467,6 +468,8 @@ int main(int argc, char **argv)
                epi_version_string());
         return epi_cli_print("Kanatani-Sugaya fundamental matrix and two-view reconstruction.\n");
     }
+    if (strcmp(argv[1], "colmap-verify") == 0)
+        return epi_cli_colmap_verify(argc - 2, argv + 2);
     if (strcmp(argv[1], "fundamental") == 0) {
         cmd = C_F;
         help = epi_cli_help_fundamental;

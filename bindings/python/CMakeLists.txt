@@ -57,6 +57,14 @@ add_test(NAME python_dask COMMAND ${_driver} pytest --header ${PROJECT_SOURCE_DI
 set_tests_properties(python_dask PROPERTIES
   FIXTURES_REQUIRED epi_py_pkg TIMEOUT 300 LABELS python)
 
+# COLMAP end to end (bench/python/colmap_e2e.py --check): skipped (77) unless
+# pycolmap is in the test environment and the Merton College I images exist;
+# .ci/colmap.sh runs it with pycolmap from the package index
+add_test(NAME python_colmap_e2e COMMAND ${_driver} run-script ${PROJECT_SOURCE_DIR}/bench/python/colmap_e2e.py
+         --images ${PROJECT_SOURCE_DIR}/../shared/data/merton_college_1/images --max-features 2048 --check)
+set_tests_properties(python_colmap_e2e PROPERTIES
+  FIXTURES_REQUIRED epi_py_pkg TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS python)
+
 add_test(NAME python_installed
   COMMAND ${_driver} installed --build ${PROJECT_BINARY_DIR} --cmake ${CMAKE_COMMAND})
 set_tests_properties(python_installed PROPERTIES

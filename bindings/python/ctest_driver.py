@@ -8,6 +8,8 @@
         (DIR holds libepipolar-uninstalled.pc); check the import.
     ctest_driver.py ... pytest --header PATH [-- PYTEST ARGS]
         run the pytest suite with WORK/venv.
+    ctest_driver.py ... run-script SCRIPT [ARGS]
+        run SCRIPT with WORK/venv (exit code passed on; 77 = skipped).
     ctest_driver.py ... installed --build DIR --cmake CMAKE
         stage `cmake --install` of the build tree (DESTDIR), then in a brand
         new virtual environment `pip install ./bindings/python` against it
@@ -151,6 +153,13 @@ def step_pytest(args: argparse.Namespace) -> None:
     run(pytest_cmd(py, args.src, args.work, args.pytest_args), env=env, cwd=args.work)
 
 
+def step_run_script(args: argparse.Namespace) -> None:
+    """A script (a benchmark in --check mode) with the test environment;
+    its exit code is the step's (77: skipped)."""
+    py = venv_python(os.path.join(args.work, "venv"))
+    run([py, args.script] + list(args.script_args), env=base_env(), cwd=args.work)
+
+
 def step_installed(args: argparse.Namespace) -> None:
     """Issue item 1: a fresh virtual environment, `pip install ./bindings/python`
     against an installed library, then the import and the tests."""
@@ -218,6 +227,9 @@ def main(argv: Sequence[str]) -> None:
     b.add_argument("--pkgconfig", required=True)
     t = sub.add_parser("pytest")
     t.add_argument("--header", required=True)
+    r = sub.add_parser("run-script")
+    r.add_argument("script")
+    r.add_argument("script_args", nargs=argparse.REMAINDER)
     i = sub.add_parser("installed")
     i.add_argument("--build", required=True)
     i.add_argument("--cmake", default="cmake")
@@ -229,7 +241,8 @@ def main(argv: Sequence[str]) -> None:
     args = p.parse_args(argv)
     args.pytest_args = extra
     os.makedirs(args.work, exist_ok=True)
-    {"venv": step_venv, "build": step_build, "pytest": step_pytest, "installed": step_installed}[args.step](args)
+    {"venv": step_venv, "build": step_build, "pytest": step_pytest, "installed": step_installed,
+     "run-script": step_run_script}[args.step](args)
 
 
 if __name__ == "__main__":

@@ -277,4 +277,10 @@ void epi_cli_warn(const char *fmt, ...)
 #endif
     ;
 
+/* ---------------------------------------------------------------- colmap-verify */
+
+/** The colmap-verify command (colmap.c) on the arguments after its name;
+ *  returns the exit code. Without SQLite at build time it says so. */
+int epi_cli_colmap_verify(int argc, char **argv);
+
 #endif

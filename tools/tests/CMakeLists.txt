@@ -27,3 +27,11 @@ foreach(_t help_version usage_errors input_errors input_formats fundamental_json
             --exe $<TARGET_FILE:epipolar_cli> --data ${EPI_SHARED_DATA} --workdir ${_cli_work} ${_t})
   set_tests_properties(cli_${_t} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS cli)
 endforeach()
+
+# colmap-verify on synthetic and hostile COLMAP databases (needs libsqlite3)
+if(SQLITE3_FOUND)
+  add_test(NAME cli_colmap_verify
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/colmap_cli_tests.py
+            --exe $<TARGET_FILE:epipolar_cli> --workdir ${_cli_work})
+  set_tests_properties(cli_colmap_verify PROPERTIES TIMEOUT 300 LABELS cli)
+endif()
