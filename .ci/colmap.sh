@@ -30,6 +30,6 @@ PKG_CONFIG_PATH=$PWD/$BUILD/bindings/python/pkgconfig EPIPOLAR_BUILD_BASE=$PWD/$
   "$VENV/bin/python" -m pip install -q --no-build-isolation --no-deps --force-reinstall ./bindings/python
 rc=0
 (cd "$BUILD" && "$VENV/bin/python" ../bench/python/colmap_e2e.py --images "$DATA" --threads 2 --max-features 2048 \
-   --check) || rc=$?
+   --cli "$PWD/tools/epipolar" --check) || rc=$?
 echo "colmap: end to end on Merton College I, exit $rc, $(( $(date +%s) - start )) s"
 [ "$rc" = 0 ] || [ "$rc" = 77 ]

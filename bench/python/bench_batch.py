@@ -16,6 +16,7 @@ within one run count on a shared machine. It checks that the 1-thread and
 from __future__ import annotations
 
 import argparse
+import pickle
 import sys
 import time
 
@@ -95,6 +96,9 @@ def main() -> int:
         print("  %-46s %9.1f pairs/s  (%.2f s, %d pairs)  find_fundamental_many threads=1 x%.2f" %
               ("Python loop of cv2 USAC_ACCURATE (1 thread)", q / t_cv, t_cv, q, (P / t_one) / (q / t_cv)))
         print("  OpenCV %s" % cv2.__version__)
+    # what a pair and its result cost to ship to and from a Dask worker
+    print("  payload (pickle): a pair %d bytes, its result %d bytes" %
+          (len(pickle.dumps(pairs[0], protocol=5)), len(pickle.dumps(one[0], protocol=5))))
     failed = sum(isinstance(r, Exception) for r in one)
     same = all((isinstance(x, Exception) and isinstance(y, Exception)) or
                (not isinstance(x, Exception) and not isinstance(y, Exception) and x.F.tobytes() == y.F.tobytes()

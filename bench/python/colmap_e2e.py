@@ -4,12 +4,13 @@ by COLMAP's incremental mapper (docs/scale.md).
 
 With pycolmap from the package index: SIFT features and exhaustive matching
 without verification into one database; two copies of it; (a)
-pycolmap.geometric_verification on one, (b) epipolar.colmap.verify_database
-on the other, both with the same thread count; pycolmap.incremental_mapping
+pycolmap.geometric_verification on one, (b) `epipolar colmap-verify` (--cli) or
+epipolar.colmap.verify_database on the other, both with the same thread count; pycolmap.incremental_mapping
 on each. It prints, for each: verified pairs, inlier matches, registered
 images, 3-D points, mean reprojection error and verification time.
 
     python bench/python/colmap_e2e.py --images DIR [--threads 2] [--max-features 8192] [--work DIR] [--check]
+                                      [--cli build/tools/epipolar]
 
 --check (the ctest / .ci/colmap.sh use): exit 1 unless ours registers
 every image COLMAP registers with a mean reprojection error no higher
@@ -22,6 +23,7 @@ import argparse
 import os
 import shutil
 import sqlite3
+import subprocess
 import sys
 import tempfile
 import time
@@ -62,9 +64,14 @@ def verify_colmap(db: str, threads: int) -> float:
     return time.perf_counter() - t
 
 
-def verify_ours(db: str, threads: int) -> float:
+def verify_ours(db: str, threads: int, cli: str = "") -> float:
+    """`epipolar colmap-verify` when the tool is given, else the same in Python."""
     t = time.perf_counter()
-    epipolar.colmap.verify_database(db, threads=threads, progress=None)
+    if cli:
+        subprocess.run([cli, "colmap-verify", "--quiet", "--threads", str(threads), db], check=True,
+                       stdout=subprocess.DEVNULL)
+    else:
+        epipolar.colmap.verify_database(db, threads=threads, progress=None)
     return time.perf_counter() - t
 
 
@@ -96,6 +103,7 @@ def main() -> int:
     p.add_argument("--max-features", type=int, default=8192)
     p.add_argument("--work", default=None)
     p.add_argument("--check", action="store_true")
+    p.add_argument("--cli", default="", help="the epipolar tool: verify with `epipolar colmap-verify` (else Python)")
     a = p.parse_args()
     if not os.path.isdir(a.images):
         print("colmap_e2e: %s not found: skipped" % a.images)
@@ -107,10 +115,10 @@ def main() -> int:
           (a.images, n_images, pycolmap.__version__, epipolar.library_version, a.threads))
     raw = prepare(a.images, work, a.threads, a.max_features)
     rows = {}
-    for name, verify in (("COLMAP", verify_colmap), ("epipolar", verify_ours)):
+    for name in ("COLMAP", "epipolar"):
         db = os.path.join(work, name + ".db")
         shutil.copy(raw, db)
-        seconds = verify(db, a.threads)
+        seconds = verify_colmap(db, a.threads) if name == "COLMAP" else verify_ours(db, a.threads, a.cli)
         pairs, inl = geometry_stats(db)
         reg, npts, err = mapper(db, a.images, os.path.join(work, name + "-sparse"), a.threads)
         rows[name] = (pairs, inl, reg, npts, err, seconds)
