@@ -12,7 +12,7 @@
 #   allocfail  the allocation-failure loop, in the ASan build (LeakSanitizer)
 #   fuzz       clang build of the libFuzzer targets (ASan+UBSan); each runs for
 #              FUZZ_SECONDS (60), two at a time
-#   tsan       gcc TSan build: 8 threads = 1 thread, bit for bit
+#   tsan       gcc TSan build: 8 threads = 1 thread, bit for bit; the batch call's workers
 # (gcc links its sanitizer runtimes into shared libraries too; clang would
 # need -shared-libasan for libepipolar.so, which links with --no-undefined.
 # The fuzz targets link the static library, so clang builds only them.)
@@ -157,8 +157,9 @@ fuzz_gate() {
 tsan_gate() {
   CC=gcc cmake -S . -B "$TSAN" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEPI_WERROR=ON -DEPI_SANITIZE=thread \
     -DEPI_BUILD_PYTHON=OFF -DEPI_BUILD_JAVA=OFF -DEPI_BUILD_BENCH=OFF -DEPI_BUILD_TOOLS=OFF > /dev/null || return 1
-  cmake --build "$TSAN" -j"$JOBS" --target check_rel_threads > /dev/null || return 1
-  ctest --test-dir "$TSAN" --output-on-failure -R '^rel_threads'
+  cmake --build "$TSAN" -j"$JOBS" --target check_rel_threads check_batch check_rel_batch > /dev/null || return 1
+  # ... and the worker threads of epi_fmat_estimate_batch
+  ctest --test-dir "$TSAN" --output-on-failure -R '^(rel_threads|check_batch|rel_matrix_batch)'
 }
 
 failed=()

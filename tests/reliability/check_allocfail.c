@@ -287,6 +287,77 @@ END_TEST
 START_TEST(from_pose) { alloc_loop(S_FROM_POSE, 0); }
 END_TEST
 
+/* The batch call (threads = 1: the injector is per thread). A failure
+ * while setting up fails the call with nothing written; a failure inside a
+ * pair fails that pair only (EPI_E_NO_MEMORY in status_out, its outputs
+ * untouched) and the others give the reference bit for bit. Nothing leaks. */
+#define BP 3
+static epi_status batch_run(epi_fmat *e, size_t np, size_t m, double *F, epi_status *st, unsigned char *mask, double *res)
+{
+    static double bx1[2 * 512 * BP], bx2[2 * 512 * BP];
+    size_t off[BP + 1], k;
+    for (k = 0; k < np; k++) {
+        memcpy(bx1 + 2 * m * k, nx1, 2 * m * sizeof(double));
+        memcpy(bx2 + 2 * m * k, nx2, 2 * m * sizeof(double));
+        off[k] = m * k;
+    }
+    off[np] = m * np;
+    return epi_fmat_estimate_batch(e, bx1, bx2, off, np, 1, F, st, mask, res);
+}
+
+START_TEST(fmat_batch)
+{
+    static double F0[9 * BP], r0[BP], F[9 * BP], r[BP];
+    static unsigned char m0[512 * BP], mk[512 * BP];
+    epi_status s0[BP], sk[BP], st;
+    size_t m;
+    epi_fmat *e;
+    long k;
+    int persistent;
+    size_t p;
+    data();
+    m = sc.n;
+    e = epi_fmat_create();
+    ck_assert_int_eq(epi_fmat_set_param(e, EPI_FMAT_ROBUST, EPI_FMAT_ROBUST_LO_RANSAC), EPI_OK);
+    epi__test_alloc_arm(0, 0);
+    ck_assert_int_eq(batch_run(e, BP, m, F0, s0, m0, r0), EPI_OK);
+    for (p = 0; p < BP; p++)
+        ck_assert_int_ge(s0[p], 0);
+    for (persistent = 0; persistent <= 1; persistent++)
+        for (k = 1;; k++) {
+            long injected;
+            rel_fill(F, 9 * BP);
+            rel_fill(r, BP);
+            memset(mk, 0xAA, sizeof mk);
+            memset(sk, 0x55, sizeof sk);
+            epi__test_alloc_arm(k, persistent);
+            st = batch_run(e, BP, m, F, sk, mk, r);
+            injected = epi__test_alloc_failed();
+            epi__test_alloc_arm(0, 0);
+            if (st == EPI_E_NO_MEMORY) {
+                ck_assert(rel_untouched(F, 9 * BP) && rel_untouched(r, BP) && mk[0] == 0xAA);
+                ck_assert(((unsigned char *)sk)[0] == 0x55);
+                continue;
+            }
+            ck_assert_int_eq(st, EPI_OK);
+            for (p = 0; p < BP; p++) {
+                if (sk[p] == EPI_E_NO_MEMORY) {
+                    ck_assert(rel_untouched(F + 9 * p, 9) && rel_untouched(r + p, 1) && mk[p * m] == 0xAA);
+                    continue;
+                }
+                ck_assert_int_eq(sk[p], s0[p]);
+                ck_assert(memcmp(F + 9 * p, F0 + 9 * p, 9 * sizeof(double)) == 0 && r[p] == r0[p]);
+                ck_assert(memcmp(mk + p * m, m0 + p * m, m) == 0);
+            }
+            if (injected == 0)
+                break;
+        }
+    epi_fmat_free(e);
+    ck_assert_int_eq(epi__test_alloc_live(), 0);
+    printf("alloc-fail: batch of %d pairs\n", BP);
+}
+END_TEST
+
 START_TEST(injector_works)
 {
     /* the injector itself: without it every test above would pass vacuously */
@@ -328,6 +399,7 @@ int main(void)
     tcase_add_test(tc, triangulate_optimal);
     tcase_add_test(tc, triangulate_points);
     tcase_add_test(tc, from_pose);
+    tcase_add_test(tc, fmat_batch);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);
