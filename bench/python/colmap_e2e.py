@@ -13,8 +13,8 @@ images, 3-D points, mean reprojection error and verification time.
                                       [--cli build/tools/epipolar]
 
 --check (the ctest / .ci/colmap.sh use): exit 1 unless ours registers
-every image COLMAP registers with a mean reprojection error no higher
-(+1e-3 px); the times are printed, not checked (a timing is a benchmark,
+every image COLMAP registers with a mean reprojection error no higher;
+the times are printed, not checked (a timing is a benchmark,
 not a test). Exit 77 when pycolmap or the images are missing.
 """
 from __future__ import annotations
@@ -103,6 +103,7 @@ def main() -> int:
     p.add_argument("--max-features", type=int, default=8192)
     p.add_argument("--work", default=None)
     p.add_argument("--check", action="store_true")
+    p.add_argument("--raw", default="", help="reuse the unverified database of an earlier run (its --work/raw.db)")
     p.add_argument("--cli", default="", help="the epipolar tool: verify with `epipolar colmap-verify` (else Python)")
     a = p.parse_args()
     if not os.path.isdir(a.images):
@@ -113,7 +114,7 @@ def main() -> int:
     n_images = len([f for f in os.listdir(a.images) if f.lower().endswith((".jpg", ".jpeg", ".png"))])
     print("colmap_e2e: %s (%d images), pycolmap %s, libepipolar %s, %d threads" %
           (a.images, n_images, pycolmap.__version__, epipolar.library_version, a.threads))
-    raw = prepare(a.images, work, a.threads, a.max_features)
+    raw = a.raw or prepare(a.images, work, a.threads, a.max_features)
     rows = {}
     for name in ("COLMAP", "epipolar"):
         db = os.path.join(work, name + ".db")
@@ -129,10 +130,10 @@ def main() -> int:
     c, o = rows["COLMAP"], rows["epipolar"]
     print("verification time ratio epipolar / COLMAP: %.2f" % (o[5] / c[5]))
     missing = sorted(c[2] - o[2])
-    ok = not missing and o[4] <= c[4] + 1e-3
+    ok = not missing and o[4] <= c[4]
     print("ours registers every image COLMAP registers: %s%s; reprojection error no higher: %s" %
           ("yes" if not missing else "NO", "" if not missing else " (missing %s)" % missing,
-           "yes" if o[4] <= c[4] + 1e-3 else "NO"))
+           "yes" if o[4] <= c[4] else "NO"))
     if a.work is None:
         shutil.rmtree(work, ignore_errors=True)
     return 0 if ok or not a.check else 1

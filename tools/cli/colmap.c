@@ -19,9 +19,15 @@
 #include "colmap_db.h"
 
 #define CHUNK 5000
+/* Robust threshold on the Sampson distance, px. The library's default (3
+ * px) keeps 99.7% of the inliers at a noise of 1 px per coordinate; SIFT
+ * keypoints of COLMAP are more precise, and 2 px gives the mapper cleaner
+ * tracks (docs/scale.md: a lower mean reprojection error than 3 px on
+ * Merton I and Herz-Jesu). */
+#define EPI_COLMAP_THRESHOLD 2.0
 
 static const char usage[] =
-    "usage: epipolar colmap-verify [--threads N] [--overwrite] [--min-inliers N] [--threshold PX] [--seed S]\n"
+    "usage: epipolar colmap-verify [--threads N] [--overwrite] [--min-inliers N] [--threshold PX (2)] [--seed S]\n"
     "                              [--quiet] DATABASE.db\n";
 
 typedef struct cv_opts {
@@ -42,7 +48,7 @@ static int parse(int argc, char **argv, cv_opts *o)
     int i;
     memset(o, 0, sizeof *o);
     o->min_inliers = 15; /* COLMAP's min_num_inliers */
-    o->threshold = -1;
+    o->threshold = EPI_COLMAP_THRESHOLD;
     for (i = 0; i < argc; i++) {
         const char *a = argv[i];
         char *end = NULL;
@@ -92,10 +98,12 @@ static int parse(int argc, char **argv, cv_opts *o)
 static epi_fmat *make_estimator(const cv_opts *o)
 {
     epi_fmat *est = epi_fmat_create();
-    if (est == NULL)
+    if (est == NULL) {
+        fprintf(stderr, "epipolar: colmap-verify: out of memory\n");
         return NULL;
+    }
     if (epi_fmat_set_param(est, EPI_FMAT_ROBUST, EPI_FMAT_ROBUST_LO_RANSAC) < 0 ||
-        (o->threshold >= 0 && epi_fmat_set_param(est, EPI_FMAT_ROBUST_THRESHOLD, o->threshold) < 0)) {
+        epi_fmat_set_param(est, EPI_FMAT_ROBUST_THRESHOLD, o->threshold) < 0) {
         fprintf(stderr, "epipolar: colmap-verify: %s\n", epi_fmat_last_message(est));
         epi_fmat_free(est);
         return NULL;
@@ -189,14 +197,16 @@ int epi_cli_colmap_verify(int argc, char **argv)
         epi_colmap_close(&db);
         return EPI_EXIT_INPUT;
     }
-    est = make_estimator(&o);
+    est = make_estimator(&o); /* says why when it fails */
     memset(&b, 0, sizeof b);
     b.F = (double *)malloc(9 * CHUNK * sizeof(double));
     b.res = (double *)malloc(CHUNK * sizeof(double));
     b.off = (size_t *)malloc((CHUNK + 1) * sizeof(size_t));
     b.st = (epi_status *)malloc(CHUNK * sizeof(epi_status));
     b.g = (epi_colmap_geometry *)malloc(CHUNK * sizeof(epi_colmap_geometry));
-    if (est == NULL || !b.F || !b.res || !b.off || !b.st || !b.g) {
+    if (est == NULL) {
+        rc = EPI_EXIT_USAGE;
+    } else if (!b.F || !b.res || !b.off || !b.st || !b.g) {
         fprintf(stderr, "epipolar: colmap-verify: out of memory\n");
         rc = EPI_EXIT_FAILED;
     }

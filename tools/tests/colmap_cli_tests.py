@@ -155,6 +155,8 @@ def main():
     check(rc == 3 and "locked" in err and digest(locked) == digest(pristine), "locked: rc %d %r" % (rc, err))
     rc, _, err = run(a.exe, "--threads", "9999", good)
     check(rc == 2, "bad --threads: rc %d" % rc)
+    rc, _, err = run(a.exe, "--threshold", "0", good)
+    check(rc == 2 and "outside" in err, "bad --threshold: rc %d %r" % (rc, err))
     print("colmap-verify: all checks passed")
     return 0
 

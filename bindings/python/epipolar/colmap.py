@@ -45,6 +45,10 @@ MAX_IMAGE_ID = 2147483647
 #: COLMAP TwoViewGeometry::ConfigurationType values used here
 CONFIG_DEGENERATE = 1
 CONFIG_UNCALIBRATED = 3
+#: robust threshold on the Sampson distance, px: the library's 3 px is for a
+#: noise of 1 px; COLMAP's SIFT keypoints are more precise, and 2 px gives the
+#: mapper cleaner tracks (docs/scale.md); the same default as colmap-verify
+THRESHOLD = 2.0
 #: refuse counts above this (rows of one keypoint or match blob)
 MAX_ROWS = 1 << 26
 
@@ -210,7 +214,8 @@ def verify_database(path: str, *, threads: Optional[int] = None, overwrite: bool
         chunk: pairs per find_fundamental_many call and per transaction.
         progress: where progress lines go (None: silent).
         timeout: seconds to wait for a lock held by another connection.
-        options: those of find_fundamental; default ``robust="lo_ransac"``.
+        options: those of find_fundamental; defaults ``robust="lo_ransac"``,
+            ``robust_threshold=2.0`` (px).
 
     Raises:
         ColmapDatabaseError: the database was left unchanged (for a write
@@ -219,6 +224,7 @@ def verify_database(path: str, *, threads: Optional[int] = None, overwrite: bool
     """
     t0 = time.perf_counter()
     options.setdefault("robust", "lo_ransac")
+    options.setdefault("robust_threshold", THRESHOLD)
     report = VerifyReport()
     con = _connect(path, timeout)
     try:
@@ -276,7 +282,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     p.add_argument("--threads", type=int, default=None)
     p.add_argument("--overwrite", action="store_true", help="re-verify pairs already verified")
     p.add_argument("--min-inliers", type=int, default=15)
-    p.add_argument("--threshold", type=float, default=None, help="robust threshold, px (Sampson distance)")
+    p.add_argument("--threshold", type=float, default=None, help="robust threshold, px (Sampson distance; 2)")
     a = p.parse_args(argv)
     opts: Dict[str, Any] = {}
     if a.threshold is not None:
