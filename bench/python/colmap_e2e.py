@@ -64,14 +64,14 @@ def verify_colmap(db: str, threads: int) -> float:
     return time.perf_counter() - t
 
 
-def verify_ours(db: str, threads: int, cli: str = "") -> float:
+def verify_ours(db: str, threads: int, cli: str = "", threshold: float = epipolar.colmap.THRESHOLD) -> float:
     """`epipolar colmap-verify` when the tool is given, else the same in Python."""
     t = time.perf_counter()
     if cli:
-        subprocess.run([cli, "colmap-verify", "--quiet", "--threads", str(threads), db], check=True,
-                       stdout=subprocess.DEVNULL)
+        subprocess.run([cli, "colmap-verify", "--quiet", "--threads", str(threads), "--threshold", repr(threshold),
+                        db], check=True, stdout=subprocess.DEVNULL)
     else:
-        epipolar.colmap.verify_database(db, threads=threads, progress=None)
+        epipolar.colmap.verify_database(db, threads=threads, progress=None, robust_threshold=threshold)
     return time.perf_counter() - t
 
 
@@ -103,6 +103,7 @@ def main() -> int:
     p.add_argument("--max-features", type=int, default=8192)
     p.add_argument("--work", default=None)
     p.add_argument("--check", action="store_true")
+    p.add_argument("--threshold", type=float, default=epipolar.colmap.THRESHOLD, help="ours, px (default 2)")
     p.add_argument("--raw", default="", help="reuse the unverified database of an earlier run (its --work/raw.db)")
     p.add_argument("--cli", default="", help="the epipolar tool: verify with `epipolar colmap-verify` (else Python)")
     a = p.parse_args()
@@ -119,7 +120,7 @@ def main() -> int:
     for name in ("COLMAP", "epipolar"):
         db = os.path.join(work, name + ".db")
         shutil.copy(raw, db)
-        seconds = verify_colmap(db, a.threads) if name == "COLMAP" else verify_ours(db, a.threads, a.cli)
+        seconds = verify_colmap(db, a.threads) if name == "COLMAP" else verify_ours(db, a.threads, a.cli, a.threshold)
         pairs, inl = geometry_stats(db)
         reg, npts, err = mapper(db, a.images, os.path.join(work, name + "-sparse"), a.threads)
         rows[name] = (pairs, inl, reg, npts, err, seconds)
