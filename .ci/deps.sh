@@ -12,8 +12,9 @@ PKGS=(
   swig default-jdk-headless                
   clang libclang-rt-14-dev llvm            
   abigail-tools                            
-  gcovr
+  gcovr                                    
   librsvg2-bin                             
+  libsqlite3-dev                           
 )
 missing=()
 for p in "${PKGS[@]}"; do
