@@ -557,6 +557,26 @@ EPI_API epi_status epi_recon_get_principal_points(const epi_recon *rec, double p
  *  rotation within 1e-6), EPI_E_NONFINITE. */
 EPI_API epi_status epi_recon_set_world_frame(epi_recon *rec, const double Rc[9], const double tc[3]);
 
+/** Set the camera matrices of image 1 and image 2: the calibrated case
+ *  with real cameras (non-square pixels, skew). Each K is row-major 3x3
+ *  (OpenCV's cameraMatrix), [fx s cx; 0 fy cy; 0 0 1], fx, fy > 0 px.
+ *  While cameras are set, epi_recon_run is calibrated: the focal method is
+ *  EPI_FOCAL_KNOWN whatever EPI_RECON_FOCAL_METHOD says, and
+ *  EPI_RECON_F1, EPI_RECON_F2 and the principal points are ignored (they
+ *  are kept, and apply again once the cameras are unset); the principal
+ *  points need not be set. F = K2^-T [t]x R K1^-1; the pose is refined to
+ *  the minimum of the reprojection error in the user's pixels, and
+ *  reprojection errors and corrected points stay in those pixels;
+ *  EPI_RECON_INFO_F1, _F2 report fx of K1, K2. The diagnosis of a pure
+ *  rotation models each camera as square-pixel with f = sqrt(fx fy).
+ *  Both NULL unsets the cameras (the state after create).
+ *  @since 1.1
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL handle, only one NULL),
+ *  EPI_E_INVALID_CAMERA (not finite, last row not (0, 0, 1), K[3] != 0,
+ *  fx or fy not positive, inverse not finite); on failure the old
+ *  cameras are kept. */
+EPI_API epi_status epi_recon_set_cameras(epi_recon *rec, const double K1[9], const double K2[9]);
+
 /** Run the pipeline on @p n correspondences (pixels, interleaved x, y; the
  *  library keeps no pointer). Results are read with the getters below.
  *  @return EPI_OK; warnings (results written): EPI_W_NOT_CONVERGED,

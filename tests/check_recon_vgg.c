@@ -398,6 +398,94 @@ START_TEST(model_house_adjacent)
 }
 END_TEST
 
+/* The calibrated case with the cameras as given (epi_recon_set_cameras):
+ * every pair of both sets with at least 8 tracks, raw corners, K of the
+ * ground-truth P; pose errors against the ground truth. The result must be
+ * that of the caller's mapping to the ideal camera (known_case) without
+ * the caller doing it. The bounds of 0.05 deg (rotation) and 0.3 deg
+ * (translation direction) on the medians hold on Merton; Model House's
+ * ground truth is farther from its corners (0.1-0.2 deg on its best pairs
+ * with either route), so its medians are bounded where they are. */
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof(double), cmp_double);
+    return 0.5 * (v[(n - 1) / 2] + v[n / 2]);
+}
+
+START_TEST(known_cameras_every_pair)
+{
+    static const struct { const char *set; int views; } sets[2] = { { "merton_college_1", 3 }, { "model_house", 10 } };
+    double rot[2][64], tr[2][64], sq_rot[128], sq_tr[128], mr, mt;
+    int si, vi, vj, np[2] = { 0, 0 }, all = 0;
+    for (si = 0; si < 2; si++)
+        for (vi = 0; vi < sets[si].views; vi++)
+            for (vj = vi + 1; vj < sets[si].views; vj++) {
+                pair_data d;
+                epi_recon *r = epi_recon_create();
+                double R[9], t[3], mrot, mtr, mrel;
+                epi_status st;
+                int k = np[si];
+                load_pair(sets[si].set, vi, vj, &d);
+                ck_assert_ptr_nonnull(r);
+                if (d.p.n >= 8) {
+                    ck_assert_int_lt(k, 64);
+                    ck_assert_int_eq(epi_recon_set_cameras(r, d.a.K, d.b.K), EPI_OK);
+                    st = epi_recon_run(r, d.p.x1, d.p.x2, d.p.n);
+                    ck_assert_msg(st >= 0, "%s (%d,%d): status %d: %s", sets[si].set, vi, vj, st,
+                                  epi_recon_last_message(r));
+                    epi_recon_pose(r, R, t);
+                    rot[si][k] = rot_err_deg(R, d.Rg);
+                    tr[si][k] = dir_err_deg(t, d.tg);
+                    printf("%s (%d,%d) cameras: status %d, n %zu, rotation error %.4f deg, translation %.4f deg\n",
+                           sets[si].set, vi, vj, st, d.p.n, rot[si][k], tr[si][k]);
+                    ck_assert_int_ge(known_case(sets[si].set, vi, vj, &d, &mrot, &mtr, &mrel), 0);
+                    epi_recon_free(r); /* the square-pixel model on the raw corners, for comparison */
+                    if (run(&d, EPI_FOCAL_KNOWN, d.p.x1, d.p.x2, &r) >= 0) {
+                        epi_recon_pose(r, R, t);
+                        sq_rot[np[0] + np[1]] = rot_err_deg(R, d.Rg);
+                        sq_tr[np[0] + np[1]] = dir_err_deg(t, d.tg);
+                    } else {
+                        sq_rot[np[0] + np[1]] = sq_tr[np[0] + np[1]] = HUGE_VAL;
+                    }
+                    ck_assert_double_lt(fabs(mrot - rot[si][k]), 0.01);
+                    ck_assert_double_lt(fabs(mtr - tr[si][k]), 0.01);
+                    np[si]++;
+                }
+                epi_recon_free(r);
+                free_pair(&d);
+            }
+    {
+        double ar[128], at[128];
+        memcpy(ar, rot[0], (size_t)np[0] * sizeof(double));
+        memcpy(ar + np[0], rot[1], (size_t)np[1] * sizeof(double));
+        memcpy(at, tr[0], (size_t)np[0] * sizeof(double));
+        memcpy(at + np[0], tr[1], (size_t)np[1] * sizeof(double));
+        all = np[0] + np[1];
+        mr = median(ar, all);
+        mt = median(at, all);
+    }
+    printf("known cameras, all %d pairs: median rotation error %.4f deg, translation direction %.4f deg (square-pixel "
+           "model with f = sqrt(fx fy) on the same corners: %.4f deg, %.4f deg)\n", all, mr, mt, median(sq_rot, all),
+           median(sq_tr, all));
+    ck_assert_double_le(mr, 0.25);
+    ck_assert_double_le(mt, 0.35);
+    for (si = 0; si < 2; si++) {
+        mr = median(rot[si], np[si]);
+        mt = median(tr[si], np[si]);
+        printf("known cameras, %s, %d pairs: median rotation error %.4f deg, translation direction %.4f deg\n",
+               sets[si].set, np[si], mr, mt);
+    }
+    ck_assert_double_le(median(rot[0], np[0]), 0.05);
+    ck_assert_double_le(median(tr[0], np[0]), 0.3);
+}
+END_TEST
+
 int main(void)
 {
     char probe[1024];
@@ -425,6 +513,7 @@ int main(void)
     tcase_add_loop_test(tc, merton_focal_lengths, 0, 3);
     tcase_add_loop_test(tc, merton_known_focal, 0, 3);
     tcase_add_loop_test(tc, model_house_adjacent, 0, 9);
+    tcase_add_test(tc, known_cameras_every_pair);
     tcase_set_timeout(tc, 120);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);

@@ -34,17 +34,69 @@ int epi__is_rotation(const double R[9], double tol)
     return fabs(epi__det3(R) - 1.0) <= tol;
 }
 
-epi_status epi__motion_u(const epi__frame *fr, const double u[9], const double f[2], const double *x1,
-                         const double *x2, size_t n, double Rp_out[9], double tp_out[3])
+void epi__camera_ideal(double f, const double pp[2], double K_out[9])
+{
+    memset(K_out, 0, 9 * sizeof(double));
+    K_out[0] = K_out[4] = f;
+    K_out[2] = pp[0];
+    K_out[5] = pp[1];
+    K_out[8] = 1.0;
+}
+
+int epi__camera_valid(const double K[9])
+{
+    double det;
+    if (!epi__all_finite(K, 9) || K[3] != 0.0 || K[6] != 0.0 || K[7] != 0.0 || K[8] != 1.0)
+        return 0;
+    if (!(K[0] > 0.0 && K[4] > 0.0))
+        return 0;
+    det = K[0] * K[4];
+    /* K^-1 = [1/fx, -s/(fx fy), (s cy - cx fy)/(fx fy); 0, 1/fy, -cy/fy; 0 0 1] must be finite */
+    return isfinite(1.0 / det) && isfinite(1.0 / K[0]) && isfinite(1.0 / K[4]) && isfinite(K[1] / det) &&
+           isfinite((K[1] * K[5] - K[2] * K[4]) / det) && isfinite(K[5] / K[4]);
+}
+
+/* Row i of B^T A (A 3x3) for B = [1, b01, 0; 0, b11, 0; 0, 0, b22], the
+ * map from the scaled line of sight to the frame's point (recon.h);
+ * ideal cameras (b01 = 0, b11 = 1) give exactly the chapter's scaling. */
+static void epi__btb(const double A[9], double b01, double b11, double b22, int left, double out[9])
+{
+    int k;
+    for (k = 0; k < 3; k++) {
+        if (left) { /* B^T A: rows */
+            out[k] = A[k];
+            out[3 + k] = b01 != 0.0 ? b01 * A[k] + b11 * A[3 + k] : A[3 + k] * b11;
+            out[6 + k] = A[6 + k] * b22;
+        } else { /* A B: columns */
+            out[3 * k] = A[3 * k];
+            out[3 * k + 1] = b01 != 0.0 ? b01 * A[3 * k] + b11 * A[3 * k + 1] : A[3 * k + 1] * b11;
+            out[3 * k + 2] = A[3 * k + 2] * b22;
+        }
+    }
+}
+
+/* m = (fx/f0) K^-1 x for a point (dx, dy) px from the principal point:
+ * (dx/f0 - (s/fy) dy/f0, (fx/fy) dy/f0, fx/f0); (x, y, f)/f0 for ideal K */
+static void epi__camera_ray(const double K[9], double f0, double dx, double dy, double m[3])
+{
+    double yf = dy / f0;
+    m[0] = K[1] != 0.0 ? dx / f0 - (K[1] / K[4]) * yf : dx / f0;
+    m[1] = (K[0] / K[4]) * yf;
+    m[2] = K[0] / f0;
+}
+
+epi_status epi__motion_u(const epi__frame *fr, const double u[9], const double K1[9], const double K2[9],
+                         const double *x1, const double *x2, size_t n, double Rp_out[9], double tp_out[3])
 {
     const double f0 = fr->f0;
-    double E[9], U[9], s[3], V[9], t[3], M[9], tx[9], vote = 0.0;
+    double E[9], N[9], U[9], s[3], V[9], t[3], M[9], tx[9], vote = 0.0;
     size_t i;
-    int r, c;
-    /* step (1): E = diag(1, 1, f0/f) F diag(1, 1, f0/f'), eq. (4.23) */
-    for (r = 0; r < 3; r++)
-        for (c = 0; c < 3; c++)
-            E[3 * r + c] = u[3 * r + c] * (r == 2 ? f0 / f[0] : 1.0) * (c == 2 ? f0 / f[1] : 1.0);
+    int r;
+    /* step (1): E = diag(1, 1, f0/f) F diag(1, 1, f0/f'), eq. (4.23); for
+     * K = [fx s cx; 0 fy cy; 0 0 1] the frame's point is B m with
+     * m = (fx/f0) K^-1 x and B = [1, s/fx, 0; 0, fy/fx, 0; 0, 0, f0/fx] */
+    epi__btb(u, K1[1] / K1[0], K1[4] / K1[0], f0 / K1[0], 1, N);
+    epi__btb(N, K2[1] / K2[0], K2[4] / K2[0], f0 / K2[0], 0, E);
     if (!epi__all_finite(E, 9) || epi__normalize9(E) == 0.0)
         return EPI_E_NUMERICAL;
     /* step (2): t = unit eigenvector of E E^T for the smallest eigenvalue */
@@ -53,15 +105,11 @@ epi_status epi__motion_u(const epi__frame *fr, const double u[9], const double f
         return EPI_E_DEGENERATE;
     t[0] = U[2]; t[1] = U[5]; t[2] = U[8];
     /* step (3), eq. (4.40): sum |t, m, E m'| over the lines of sight
-     * m = (x, y, f) / f0, m' = (x', y', f') / f0 */
+     * m = (x, y, f) / f0, m' = (x', y', f') / f0 (m = B^-1 of the point) */
     for (i = 0; i < n; i++) {
         double m[3], mp[3], Emp[3], cr[3];
-        m[0] = (x1[2 * i] - fr->c1x) / f0;
-        m[1] = (x1[2 * i + 1] - fr->c1y) / f0;
-        m[2] = f[0] / f0;
-        mp[0] = (x2[2 * i] - fr->c2x) / f0;
-        mp[1] = (x2[2 * i + 1] - fr->c2y) / f0;
-        mp[2] = f[1] / f0;
+        epi__camera_ray(K1, f0, x1[2 * i] - fr->c1x, x1[2 * i + 1] - fr->c1y, m);
+        epi__camera_ray(K2, f0, x2[2 * i] - fr->c2x, x2[2 * i + 1] - fr->c2y, mp);
         epi__matvec(3, E, mp, Emp);
         epi__cross3(m, Emp, cr);
         vote += epi__dot3(t, cr);
@@ -98,13 +146,20 @@ void epi__pose_from_chapter(const double Rp[9], const double tp[3], double R_out
  * pixels is the same system with every row multiplied by f0.) Solved by
  * least squares through the 3x3 normal equations (appendix F); rank < 3
  * (the point on the baseline) gives the minimum-norm solution and 0. */
-static int epi__point_ls(const double R[9], const double t[3], const double f[2], const double pp1[2],
-                         const double pp2[2], const double *p1, const double *p2, double X[3])
+static void epi__sight(const double K[9], const double *p, double *nx, double *ny)
 {
-    double n1x = (p1[0] - pp1[0]) / f[0], n1y = (p1[1] - pp1[1]) / f[0];
-    double n2x = (p2[0] - pp2[0]) / f[1], n2y = (p2[1] - pp2[1]) / f[1];
+    *ny = (p[1] - K[5]) / K[4];
+    *nx = K[1] != 0.0 ? (p[0] - K[2] - K[1] * *ny) / K[0] : (p[0] - K[2]) / K[0];
+}
+
+static int epi__point_ls(const double R[9], const double t[3], const double K1[9], const double K2[9],
+                         const double *p1, const double *p2, double X[3])
+{
+    double n1x, n1y, n2x, n2y;
     double A[4][3], b[4], N[9] = { 0 }, rhs[3] = { 0 }, det, tr, C[9];
     int r, i, j;
+    epi__sight(K1, p1, &n1x, &n1y);
+    epi__sight(K2, p2, &n2x, &n2y);
     A[0][0] = 1.0; A[0][1] = 0.0; A[0][2] = -n1x; b[0] = 0.0;
     A[1][0] = 0.0; A[1][1] = 1.0; A[1][2] = -n1y; b[1] = 0.0;
     for (j = 0; j < 3; j++) {
@@ -154,15 +209,15 @@ static int epi__point_ls(const double R[9], const double t[3], const double f[2]
     }
 }
 
-size_t epi__points_ls(const double R[9], const double t[3], const double f[2], const double pp1[2],
-                      const double pp2[2], const double *x1, const double *x2, size_t n, double *X_out,
+size_t epi__points_ls(const double R[9], const double t[3], const double K1[9], const double K2[9],
+                      const double *x1, const double *x2, size_t n, double *X_out,
                       unsigned char *front_out, long *vote_out)
 {
     size_t i, nfront = 0;
     long vote = 0;
     for (i = 0; i < n; i++) {
         double X[3];
-        int full = epi__point_ls(R, t, f, pp1, pp2, x1 + 2 * i, x2 + 2 * i, X);
+        int full = epi__point_ls(R, t, K1, K2, x1 + 2 * i, x2 + 2 * i, X);
         double Z2 = R[6] * X[0] + R[7] * X[1] + R[8] * X[2] + t[2];
         int front = full && X[2] > 0.0 && Z2 > 0.0;
         vote += (X[2] > 0.0) - (X[2] < 0.0); /* sgn(Z) of eq. (4.59) */
@@ -177,23 +232,34 @@ size_t epi__points_ls(const double R[9], const double t[3], const double f[2], c
     return nfront;
 }
 
-void epi__fmat_from_pose(const double R[9], const double t[3], const double f[2], const double pp1[2],
-                         const double pp2[2], double F_out[9])
+/* K^-1 = [1/fx, -s/(fx fy), -(cx - s cy/fy)/fx; 0, 1/fy, -cy/fy; 0, 0, 1],
+ * written so that s = 0 gives exactly [1/f, 0, -cx/f; 0, 1/f, -cy/f; 0 0 1] */
+static void epi__camera_inverse(const double K[9], double Ki[9])
 {
-    double tx[9] = { 0 }, E[9], K1i[9] = { 0 }, K2it[9] = { 0 }, tmp[9], F[9];
+    memset(Ki, 0, 9 * sizeof(double));
+    Ki[0] = 1.0 / K[0];
+    Ki[4] = 1.0 / K[4];
+    if (K[1] != 0.0) {
+        Ki[1] = -K[1] / (K[0] * K[4]);
+        Ki[2] = -(K[2] - K[1] * K[5] / K[4]) / K[0];
+    } else {
+        Ki[2] = -K[2] / K[0];
+    }
+    Ki[5] = -K[5] / K[4];
+    Ki[8] = 1.0;
+}
+
+void epi__fmat_from_pose(const double R[9], const double t[3], const double K1[9], const double K2[9],
+                         double F_out[9])
+{
+    double tx[9] = { 0 }, E[9], K1i[9], K2i[9], K2it[9], tmp[9], F[9];
     tx[1] = -t[2]; tx[2] = t[1];
     tx[3] = t[2];  tx[5] = -t[0];
     tx[6] = -t[1]; tx[7] = t[0];
     epi__mat3_mul(tx, R, E);
-    K1i[0] = K1i[4] = 1.0 / f[0];
-    K1i[2] = -pp1[0] / f[0];
-    K1i[5] = -pp1[1] / f[0];
-    K1i[8] = 1.0;
-    /* K2^-T */
-    K2it[0] = K2it[4] = 1.0 / f[1];
-    K2it[6] = -pp2[0] / f[1];
-    K2it[7] = -pp2[1] / f[1];
-    K2it[8] = 1.0;
+    epi__camera_inverse(K1, K1i);
+    epi__camera_inverse(K2, K2i);
+    epi__mat3_transpose(K2i, K2it); /* K2^-T */
     epi__mat3_mul(E, K1i, tmp);
     epi__mat3_mul(K2it, tmp, F);
     epi__normalize9(F);
@@ -219,7 +285,7 @@ epi_status epi_motion_from_fmat(const double F[9], const double f[2], const doub
                                 const double *x1, const double *x2, size_t n, double R_out[9], double t_out[3])
 {
     epi__frame fr;
-    double u[9], Rp[9], tp[3], R[9], t[3];
+    double u[9], Rp[9], tp[3], R[9], t[3], K1[9], K2[9];
     long vote = 0;
     if (F == NULL || f == NULL || pp1 == NULL || pp2 == NULL || x1 == NULL || x2 == NULL || R_out == NULL ||
         t_out == NULL || n < 1)
@@ -241,10 +307,12 @@ epi_status epi_motion_from_fmat(const double F[9], const double f[2], const doub
     epi__frame_F_to_u_cov(&fr, F, NULL, u, NULL);
     if (!epi__all_finite(u, 9))
         return EPI_E_NUMERICAL;
-    EPI_TRY(epi__motion_u(&fr, u, f, x1, x2, n, Rp, tp));
+    epi__camera_ideal(f[0], pp1, K1);
+    epi__camera_ideal(f[1], pp2, K2);
+    EPI_TRY(epi__motion_u(&fr, u, K1, K2, x1, x2, n, Rp, tp));
     epi__pose_from_chapter(Rp, tp, R, t);
     /* cheirality, eq. (4.59): (4.40) fixed the sign of t relative to F's */
-    epi__points_ls(R, t, f, pp1, pp2, x1, x2, n, NULL, NULL, &vote);
+    epi__points_ls(R, t, K1, K2, x1, x2, n, NULL, NULL, &vote);
     if (vote < 0) {
         t[0] = -t[0]; t[1] = -t[1]; t[2] = -t[2];
     }
@@ -258,7 +326,7 @@ epi_status epi_motion_from_fmat(const double F[9], const double f[2], const doub
 epi_status epi_fundamental_from_pose(const double R[9], const double t[3], const double f[2], const double pp1[2],
                                      const double pp2[2], double F_out[9])
 {
-    double F[9];
+    double F[9], K1[9], K2[9];
     if (R == NULL || t == NULL || f == NULL || pp1 == NULL || pp2 == NULL || F_out == NULL)
         return EPI_E_INVALID_ARG;
     if (!epi__all_finite(R, 9) || !epi__all_finite(t, 3) || !epi__all_finite(f, 2) || !epi__all_finite(pp1, 2) ||
@@ -271,7 +339,9 @@ epi_status epi_fundamental_from_pose(const double R[9], const double t[3], const
         epi__overlaps(F_out, sizeof F, pp1, 2 * sizeof(double)) ||
         epi__overlaps(F_out, sizeof F, pp2, 2 * sizeof(double)))
         return EPI_E_ALIASING;
-    epi__fmat_from_pose(R, t, f, pp1, pp2, F);
+    epi__camera_ideal(f[0], pp1, K1);
+    epi__camera_ideal(f[1], pp2, K2);
+    epi__fmat_from_pose(R, t, K1, K2, F);
     if (!epi__all_finite(F, 9) || epi__norm9(F) == 0.0)
         return EPI_E_NUMERICAL;
     memcpy(F_out, F, sizeof F);

@@ -47,11 +47,29 @@ epi_status epi__focal_compute(epi__msg *msg, int method, const double F[9], cons
 
 /* --- motion and 3-D points (motion.c) ----------------------------------- */
 
-/** Chapter pose from the paper F @p u of frame @p fr and f = {f1, f2}:
- *  E of (4.23), t by (4.40) over the n points, R by (4.41)-(4.42).
+/* --- cameras ------------------------------------------------------------
+ * Every step below takes a full camera matrix per image, K row-major
+ * [fx s cx; 0 fy cy; 0 0 1] (fx, fy > 0); the ideal pinhole of the chapter
+ * (square pixels, no skew) is K = [f 0 cx; 0 f cy; 0 0 1]. The formulas are
+ * written so that for that K they perform exactly the chapter's operations
+ * (skew terms skipped when s = 0, fy / fx = 1 exactly): results for ideal
+ * cameras do not depend on which form was used. */
+
+/** K = [f 0 pp_x; 0 f pp_y; 0 0 1]. */
+void epi__camera_ideal(double f, const double pp[2], double K_out[9]);
+
+/** 1 if K is a valid camera: finite, upper triangular with last row
+ *  (0, 0, 1), fx, fy > 0 and a finite inverse. */
+int epi__camera_valid(const double K[9]);
+
+/** Chapter pose from the paper F @p u of frame @p fr (origins at the
+ *  principal points K1[2], K1[5] and K2[2], K2[5]) and the cameras K1, K2:
+ *  E of (4.23) generalised to E = B1^T u B2 (B maps the scaled line of
+ *  sight (fx/f0) K^-1 x to the frame's point), t by (4.40) over the n
+ *  points, R by (4.41)-(4.42).
  *  @return EPI_OK or EPI_E_DEGENERATE (E of rank < 2), EPI_E_NUMERICAL. */
-epi_status epi__motion_u(const epi__frame *fr, const double u[9], const double f[2], const double *x1,
-                         const double *x2, size_t n, double Rp_out[9], double tp_out[3]);
+epi_status epi__motion_u(const epi__frame *fr, const double u[9], const double K1[9], const double K2[9],
+                         const double *x1, const double *x2, size_t n, double Rp_out[9], double tp_out[3]);
 
 /** Public pose (X2 = R X1 + t) from the chapter's (X1 = t + R X2). */
 void epi__pose_from_chapter(const double Rp[9], const double tp[3], double R_out[9], double t_out[3]);
@@ -61,13 +79,13 @@ void epi__pose_from_chapter(const double Rp[9], const double tp[3], double R_out
  *  front of both cameras. *vote_out (may be NULL): sum of sgn(Z) of (4.59).
  *  A point whose equations have rank < 3 (on the baseline) gets its
  *  minimum-norm solution and is not in front. @return points in front. */
-size_t epi__points_ls(const double R[9], const double t[3], const double f[2], const double pp1[2],
-                      const double pp2[2], const double *x1, const double *x2, size_t n, double *X_out,
+size_t epi__points_ls(const double R[9], const double t[3], const double K1[9], const double K2[9],
+                      const double *x1, const double *x2, size_t n, double *X_out,
                       unsigned char *front_out, long *vote_out);
 
 /** User F = K2^-T [t]x R K1^-1 for the public pose (unit norm, sign fixed). */
-void epi__fmat_from_pose(const double R[9], const double t[3], const double f[2], const double pp1[2],
-                         const double pp2[2], double F_out[9]);
+void epi__fmat_from_pose(const double R[9], const double t[3], const double K1[9], const double K2[9],
+                         double F_out[9]);
 
 /** Closest rotation to A (SVD, det +1), eq. (4.42) style. */
 epi_status epi__closest_rotation(const double A[9], double R_out[9]);
@@ -77,12 +95,12 @@ int epi__is_rotation(const double R[9], double tol);
 /* --- maximum-likelihood pose for fixed focal lengths (refine.c) --------- */
 
 /** Minimise the reprojection error E (4.52) over the public pose (R, t),
- *  |t| = 1, for the fixed focal lengths f, the points of d being optimally
+ *  |t| = 1, for the fixed cameras K1, K2 (E in the user's pixels), the points of d being optimally
  *  triangulated (4.43)-(4.51) at every evaluation. R, t are updated in
  *  place (from the closed-form pose of 4.5.1); *E_out receives E (px^2).
  *  @return EPI_OK or EPI_E_NUMERICAL (R, t unchanged). */
-epi_status epi__refine_pose(const epi__data *d, const double f[2], const double pp1[2], const double pp2[2],
-                            int max_iter, double R[9], double t[3], double *E_out);
+epi_status epi__refine_pose(const epi__data *d, const double K1[9], const double K2[9], int max_iter, double R[9],
+                            double t[3], double *E_out);
 
 /* --- homography diagnosis (homography.c) -------------------------------- */
 

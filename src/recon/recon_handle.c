@@ -21,6 +21,10 @@ struct epi_recon {
     double pp1[2], pp2[2];
     int has_world;
     double Rc[9], tc[3];
+    /* cameras (epi_recon_set_cameras): while set they override the focal
+     * method, F1, F2 and the principal points */
+    int has_cam;
+    double K1[9], K2[9];
     epi_fmat *fm; /* the F step */
     /* results of the last successful run */
     int has_result;
@@ -193,6 +197,26 @@ epi_status epi_recon_set_world_frame(epi_recon *rec, const double Rc[9], const d
     return EPI_OK;
 }
 
+epi_status epi_recon_set_cameras(epi_recon *rec, const double K1[9], const double K2[9])
+{
+    if (rec == NULL)
+        return EPI_E_INVALID_ARG;
+    epi__msg_clear(&rec->msg);
+    if (K1 == NULL && K2 == NULL) {
+        rec->has_cam = 0;
+        return EPI_OK;
+    }
+    EPI_FAIL_IF(K1 == NULL || K2 == NULL, &rec->msg, EPI_E_INVALID_ARG,
+                "give both camera matrices, or both NULL to unset them");
+    EPI_FAIL_IF(!epi__camera_valid(K1) || !epi__camera_valid(K2), &rec->msg, EPI_E_INVALID_CAMERA,
+                "camera matrix K%d is invalid: it must be finite, [fx s cx; 0 fy cy; 0 0 1] (row-major) with "
+                "fx, fy > 0 and a finite inverse", epi__camera_valid(K1) ? 2 : 1);
+    memcpy(rec->K1, K1, sizeof rec->K1);
+    memcpy(rec->K2, K2, sizeof rec->K2);
+    rec->has_cam = 1;
+    return EPI_OK;
+}
+
 const char *epi_recon_last_message(const epi_recon *rec)
 {
     if (rec == NULL)
@@ -209,6 +233,7 @@ typedef struct epi__cand {
     epi_status st;   /* < 0: this hypothesis failed (msg says why) */
     int method;
     double f[2], sd[2];
+    double K1[9], K2[9]; /* the cameras of this hypothesis */
     double R[9], t[3];
     double E;        /* reprojection error (4.52), px^2 */
     int tri_conv;
@@ -217,7 +242,7 @@ typedef struct epi__cand {
     epi__msg msg;
 } epi__cand;
 
-/* Motion (4.40)-(4.42) for the focal lengths of c, then the optimal
+/* Motion (4.40)-(4.42) for the cameras of c, then the optimal
  * triangulation for E = t x R (4.44)-(4.52). */
 static epi_status epi__recon_solve(const epi_recon *rec, const double F[9], const double *x1, const double *x2,
                                    size_t n, epi__cand *c)
@@ -226,11 +251,11 @@ static epi_status epi__recon_solve(const epi_recon *rec, const double F[9], cons
     epi__data d;
     double u[9], Rp[9], tp[3], FE[9], uE[9];
     epi_status st;
-    fr.c1x = rec->pp1[0]; fr.c1y = rec->pp1[1];
-    fr.c2x = rec->pp2[0]; fr.c2y = rec->pp2[1];
-    fr.f0 = sqrt(c->f[0] * c->f[1]);
+    fr.c1x = c->K1[2]; fr.c1y = c->K1[5];
+    fr.c2x = c->K2[2]; fr.c2y = c->K2[5];
+    fr.f0 = sqrt(c->K1[0] * c->K2[0]);
     epi__frame_F_to_u_cov(&fr, F, NULL, u, NULL);
-    st = epi__motion_u(&fr, u, c->f, x1, x2, n, Rp, tp);
+    st = epi__motion_u(&fr, u, c->K1, c->K2, x1, x2, n, Rp, tp);
     if (st < 0)
         return epi__fail(&c->msg, st, "motion: the essential matrix has rank < 2 for f = (%g, %g)", c->f[0], c->f[1]);
     epi__pose_from_chapter(Rp, tp, c->R, c->t);
@@ -241,11 +266,11 @@ static epi_status epi__recon_solve(const epi_recon *rec, const double F[9], cons
     d.tilde = NULL;
     if (c->method != EPI_FOCAL_FREE && (int)EPI__RP(rec, EPI_RECON_REFINE_POSE)) {
         double E;
-        if (epi__refine_pose(&d, c->f, rec->pp1, rec->pp2, (int)EPI__RP(rec, EPI_RECON_MAX_ITER), c->R, c->t, &E) < 0)
+        if (epi__refine_pose(&d, c->K1, c->K2, (int)EPI__RP(rec, EPI_RECON_MAX_ITER), c->R, c->t, &E) < 0)
             return epi__fail(&c->msg, EPI_E_NUMERICAL, "pose refinement: the reprojection error is not finite");
     }
     /* step (1) of 4.5.2: recompute E = t x R, i.e. F for these focal lengths */
-    epi__fmat_from_pose(c->R, c->t, c->f, rec->pp1, rec->pp2, FE);
+    epi__fmat_from_pose(c->R, c->t, c->K1, c->K2, FE);
     epi__frame_F_to_u_cov(&fr, FE, NULL, uE, NULL);
     st = epi__triangulate(&d, uE, (int)EPI__RP(rec, EPI_RECON_MAX_ITER), c->tilde, c->err, &c->E);
     if (st < 0)
@@ -291,12 +316,13 @@ static epi_status epi__recon_reserve(epi_recon *rec, size_t n)
 static epi_status epi__recon_pipeline(epi_recon *rec, const double *x1, const double *x2, size_t n,
                                       double *scratch)
 {
-    const int method = (int)EPI__RP(rec, EPI_RECON_FOCAL_METHOD);
+    /* cameras set: the calibrated case, whatever the focal method */
+    const int method = rec->has_cam ? EPI_FOCAL_KNOWN : (int)EPI__RP(rec, EPI_RECON_FOCAL_METHOD);
     const int htest = (int)EPI__RP(rec, EPI_RECON_HOMOGRAPHY_TEST);
     epi__degen dg;
     epi__cand cand[2];
     epi__homog_result hr;
-    double F[9], VF[81], J_F = 0.0, sigma = 0.0, ss = 0.0, f0g, scale = 1.0, fk[2];
+    double F[9], VF[81], J_F = 0.0, sigma = 0.0, ss = 0.0, f0g, scale = 1.0, fk[2], pp1[2], pp2[2];
     epi_status st_f, st;
     int ncand, k, best = -1, has_cov, warnings = 0, focal_used;
     size_t i, nfront;
@@ -306,6 +332,16 @@ static epi_status epi__recon_pipeline(epi_recon *rec, const double *x1, const do
     dg.tol = EPI__RP(rec, EPI_RECON_DEGENERACY_TOL);
     fk[0] = EPI__RP(rec, EPI_RECON_F1);
     fk[1] = EPI__RP(rec, EPI_RECON_F2);
+    memcpy(pp1, rec->pp1, sizeof pp1);
+    memcpy(pp2, rec->pp2, sizeof pp2);
+    if (rec->has_cam) {
+        /* the homography diagnosis and the image scale use the square-pixel
+         * camera of the same area, sqrt(fx fy) */
+        fk[0] = sqrt(rec->K1[0] * rec->K1[4]);
+        fk[1] = sqrt(rec->K2[0] * rec->K2[4]);
+        pp1[0] = rec->K1[2]; pp1[1] = rec->K1[5];
+        pp2[0] = rec->K2[2]; pp2[1] = rec->K2[5];
+    }
 
     /* ---- F (section 4.3) */
     if (epi_fmat_set_param(rec->fm, EPI_FMAT_METHOD, EPI__RP(rec, EPI_RECON_FMAT_METHOD)) < 0 ||
@@ -321,8 +357,8 @@ static epi_status epi__recon_pipeline(epi_recon *rec, const double *x1, const do
         epi_fmat_get_info(rec->fm, EPI_FMAT_INFO_SIGMA, &sigma);
     }
     for (i = 0; i < n; i++) {
-        double a = x1[2 * i] - rec->pp1[0], b = x1[2 * i + 1] - rec->pp1[1];
-        double c = x2[2 * i] - rec->pp2[0], d = x2[2 * i + 1] - rec->pp2[1];
+        double a = x1[2 * i] - pp1[0], b = x1[2 * i + 1] - pp1[1];
+        double c = x2[2 * i] - pp2[0], d = x2[2 * i + 1] - pp2[1];
         ss += a * a + b * b + c * c + d * d;
     }
     f0g = sqrt(ss / (2.0 * (double)n)); /* image scale about the principal points */
@@ -336,7 +372,7 @@ static epi_status epi__recon_pipeline(epi_recon *rec, const double *x1, const do
          * far below any real noise lets "explains exactly" work */
         double floor2 = 1e-16 * f0g * f0g;
         int nfocal = method == EPI_FOCAL_KNOWN ? 0 : (method == EPI_FOCAL_FREE ? 2 : 1);
-        st = epi__homography_test(x1, x2, n, rec->pp1, rec->pp2, nfocal, fk, J_F, floor2, &hr);
+        st = epi__homography_test(x1, x2, n, pp1, pp2, nfocal, fk, J_F, floor2, &hr);
         if (st == EPI_OK && hr.explains) {
             EPI__RI(rec, EPI_RECON_INFO_HOMOGRAPHY_RESIDUAL) = hr.J_H;
             if (hr.rotation)
@@ -363,15 +399,25 @@ static epi_status epi__recon_pipeline(epi_recon *rec, const double *x1, const do
         c->method = method == EPI_FOCAL_AUTO ? (k == 0 ? EPI_FOCAL_EQUALISED : EPI_FOCAL_FIXED) : method;
         c->tilde = scratch + (size_t)k * 5 * n;
         c->err = c->tilde + 4 * n;
-        if (c->method == EPI_FOCAL_KNOWN) {
+        if (rec->has_cam) {
+            memcpy(c->K1, rec->K1, sizeof c->K1);
+            memcpy(c->K2, rec->K2, sizeof c->K2);
+            c->f[0] = rec->K1[0];
+            c->f[1] = rec->K2[0];
+            c->st = EPI_OK;
+        } else if (c->method == EPI_FOCAL_KNOWN) {
             c->f[0] = fk[0];
             c->f[1] = fk[1];
             c->st = EPI_OK;
         } else {
-            c->st = epi__focal_compute(&c->msg, c->method, F, rec->pp1, rec->pp2, has_cov ? VF : NULL, f0g, &dg,
+            c->st = epi__focal_compute(&c->msg, c->method, F, pp1, pp2, has_cov ? VF : NULL, f0g, &dg,
                                        c->f, c->sd);
             if (!has_cov)
                 c->sd[0] = c->sd[1] = HUGE_VAL;
+        }
+        if (!rec->has_cam) {
+            epi__camera_ideal(c->f[0], pp1, c->K1);
+            epi__camera_ideal(c->f[1], pp2, c->K2);
         }
         if (c->st >= 0)
             c->st = epi__recon_solve(rec, F, x1, x2, n, c);
@@ -400,12 +446,11 @@ static epi_status epi__recon_pipeline(epi_recon *rec, const double *x1, const do
             rec->c2[2 * i + 1] = x2[2 * i + 1] - c->tilde[4 * i + 3];
         }
         memcpy(rec->err, c->err, n * sizeof(double));
-        epi__points_ls(c->R, c->t, c->f, rec->pp1, rec->pp2, rec->c1, rec->c2, n, rec->X, rec->front, &vote);
+        epi__points_ls(c->R, c->t, c->K1, c->K2, rec->c1, rec->c2, n, rec->X, rec->front, &vote);
         if (vote < 0) { /* the mirror image: reverse t and every X */
             c->t[0] = -c->t[0]; c->t[1] = -c->t[1]; c->t[2] = -c->t[2];
         }
-        nfront = epi__points_ls(c->R, c->t, c->f, rec->pp1, rec->pp2, rec->c1, rec->c2, n, rec->X, rec->front,
-                                NULL);
+        nfront = epi__points_ls(c->R, c->t, c->K1, c->K2, rec->c1, rec->c2, n, rec->X, rec->front, NULL);
         /* ---- scale (4.5.3) */
         if ((int)EPI__RP(rec, EPI_RECON_SCALE) == EPI_SCALE_BASELINE) {
             scale = EPI__RP(rec, EPI_RECON_BASELINE);
@@ -500,11 +545,11 @@ epi_status epi_recon_run(epi_recon *rec, const double *x1, const double *x2, siz
     epi__msg_clear(&rec->msg);
     rec->has_result = 0;
     EPI_TRY(epi__check_points(&rec->msg, x1, x2, n));
-    EPI_FAIL_IF(!rec->has_pp, &rec->msg, EPI_E_NO_PRINCIPAL_POINT,
+    EPI_FAIL_IF(!rec->has_pp && !rec->has_cam, &rec->msg, EPI_E_NO_PRINCIPAL_POINT,
                 "the principal points are not set; give them (epi_recon_set_principal_points) or the image size "
                 "(epi_recon_set_image_size)");
     method = (int)EPI__RP(rec, EPI_RECON_FOCAL_METHOD);
-    EPI_FAIL_IF(method == EPI_FOCAL_KNOWN && !(EPI__RP(rec, EPI_RECON_F1) > 0.0 && EPI__RP(rec, EPI_RECON_F2) > 0.0),
+    EPI_FAIL_IF(!rec->has_cam && method == EPI_FOCAL_KNOWN && !(EPI__RP(rec, EPI_RECON_F1) > 0.0 && EPI__RP(rec, EPI_RECON_F2) > 0.0),
                 &rec->msg, EPI_E_INVALID_ARG, "EPI_FOCAL_KNOWN needs EPI_RECON_F1 and EPI_RECON_F2 (px, > 0)");
     if ((int)EPI__RP(rec, EPI_RECON_SCALE) == EPI_SCALE_DISTANCE) {
         double pi = EPI__RP(rec, EPI_RECON_POINT_I), pj = EPI__RP(rec, EPI_RECON_POINT_J);

@@ -35,11 +35,11 @@ static void epi__ref_pose(const double R0[9], const double t0[3], const double b
         t[k] /= nrm;
 }
 
-static void epi__ref_u(const epi__frame *fr, const double R[9], const double t[3], const double f[2],
-                       const double pp1[2], const double pp2[2], double u[9])
+static void epi__ref_u(const epi__frame *fr, const double R[9], const double t[3], const double K1[9],
+                       const double K2[9], double u[9])
 {
     double F[9];
-    epi__fmat_from_pose(R, t, f, pp1, pp2, F);
+    epi__fmat_from_pose(R, t, K1, K2, F);
     epi__frame_F_to_u(fr, F, u);
 }
 
@@ -51,8 +51,8 @@ static double epi__ref_cost(const epi__data *d, const double u[9], int max_iter)
     return E;
 }
 
-epi_status epi__refine_pose(const epi__data *d, const double f[2], const double pp1[2], const double pp2[2],
-                            int max_iter, double R[9], double t[3], double *E_out)
+epi_status epi__refine_pose(const epi__data *d, const double K1[9], const double K2[9], int max_iter, double R[9],
+                            double t[3], double *E_out)
 {
     double b1[3], b2[3], a[3] = { 1.0, 0.0, 0.0 }, nrm, lambda = 1e-3, u[9], E;
     int it, k;
@@ -66,7 +66,7 @@ epi_status epi__refine_pose(const epi__data *d, const double f[2], const double 
     for (k = 0; k < 3; k++)
         b1[k] /= nrm;
     epi__cross3(t, b1, b2);
-    epi__ref_u(&d->fr, R, t, f, pp1, pp2, u);
+    epi__ref_u(&d->fr, R, t, K1, K2, u);
     E = epi__ref_cost(d, u, max_iter);
     if (!isfinite(E))
         return EPI_E_NUMERICAL;
@@ -80,10 +80,10 @@ epi_status epi__refine_pose(const epi__data *d, const double f[2], const double 
             double p[5] = { 0, 0, 0, 0, 0 };
             p[k] = h;
             epi__ref_pose(R, t, b1, b2, p, Rk, tk);
-            epi__ref_u(&d->fr, Rk, tk, f, pp1, pp2, uk[k + 1]);
+            epi__ref_u(&d->fr, Rk, tk, K1, K2, uk[k + 1]);
         }
         epi__ref_pose(R, t, b1, b2, zero, Rk, tk);
-        epi__ref_u(&d->fr, Rk, tk, f, pp1, pp2, uk[0]);
+        epi__ref_u(&d->fr, Rk, tk, K1, K2, uk[0]);
         for (i = 0; i < d->n; i++) {
             double Jc[5][4];
             epi__triangulate_one(d, uk[0], i, max_iter, tl0, NULL);
@@ -115,7 +115,7 @@ epi_status epi__refine_pose(const epi__data *d, const double f[2], const double 
                 continue;
             }
             epi__ref_pose(R, t, b1, b2, dp, Rn, tn);
-            epi__ref_u(&d->fr, Rn, tn, f, pp1, pp2, un);
+            epi__ref_u(&d->fr, Rn, tn, K1, K2, un);
             En = epi__ref_cost(d, un, max_iter);
             if (En < E) {
                 improved = (E - En) > 1e-9 * E; /* E to 9 digits: far below its noise */

@@ -107,6 +107,7 @@ epi_status epi_triangulate_points(const double R[9], const double t[3], const do
                                   const double pp2[2], const double *x1, const double *x2, size_t n, double *X_out,
                                   unsigned char *in_front_out)
 {
+    double K1[9], K2[9];
     size_t nfront, b2, i;
     if (R == NULL || t == NULL || f == NULL || pp1 == NULL || pp2 == NULL || x1 == NULL || x2 == NULL ||
         X_out == NULL || n < 1)
@@ -131,13 +132,15 @@ epi_status epi_triangulate_points(const double R[9], const double t[3], const do
         if (in_front_out != NULL && epi__overlaps(in_front_out, n, X_out, 3 * n * sizeof(double)))
             return EPI_E_ALIASING;
     }
+    epi__camera_ideal(f[0], pp1, K1);
+    epi__camera_ideal(f[1], pp2, K2);
     /* check pass: every solution finite (without writing), then write */
     for (i = 0; i < n; i++) {
         double X[3];
-        epi__points_ls(R, t, f, pp1, pp2, x1 + 2 * i, x2 + 2 * i, 1, X, NULL, NULL);
+        epi__points_ls(R, t, K1, K2, x1 + 2 * i, x2 + 2 * i, 1, X, NULL, NULL);
         if (!epi__all_finite(X, 3))
             return EPI_E_NUMERICAL;
     }
-    nfront = epi__points_ls(R, t, f, pp1, pp2, x1, x2, n, X_out, in_front_out, NULL);
+    nfront = epi__points_ls(R, t, K1, K2, x1, x2, n, X_out, in_front_out, NULL);
     return nfront == n ? EPI_OK : EPI_W_POINTS_BEHIND;
 }
