@@ -25,7 +25,7 @@ from typing import Any, Callable, Dict, List, NamedTuple, Optional, Tuple
 
 import numpy as np
 
-from . import _arrays
+from . import _arrays, _cameras
 from ._epipolar import ffi, lib
 from ._errors import STATUS_NAMES, raise_error, status_message, warn_status, warning_class
 from ._options import ParamSpace, enum_names
@@ -105,7 +105,8 @@ class Reconstruction:
         focal_method: the focal-length method used (for "auto" the winner).
         R: (3, 3) rotation, t: (3,) translation, ``X2 = R @ X1 + t``;
             ``|t|`` = :attr:`scale` (1 unless a scale was chosen).
-        K1, K2: (3, 3) intrinsic matrices from f1, f2 and the principal points.
+        K1, K2: (3, 3) camera matrices: those given (``K1=``, ``K2=``), else
+            from f1, f2 and the principal points.
         points3d: (N, 3) points in camera-1 (or the chosen world) coordinates.
         x1_corrected, x2_corrected: (N, 2) optimally corrected image points,
             px, whose lines of sight meet exactly.
@@ -148,7 +149,8 @@ class Reconstruction:
     principal_points: Tuple[np.ndarray, np.ndarray]
 
     def __init__(self, arrays: Dict[str, np.ndarray], info: Dict[str, Any], status: int, message: str,
-                 principal_points: Tuple[np.ndarray, np.ndarray]) -> None:
+                 principal_points: Tuple[np.ndarray, np.ndarray],
+                 cameras: Optional[Tuple[np.ndarray, np.ndarray]] = None) -> None:
         self.__dict__.update(info)
         self.__dict__.update(arrays)
         self.info = info
@@ -157,14 +159,19 @@ class Reconstruction:
         self.status = status
         self.message = message
         self.principal_points = principal_points
+        self._cameras = cameras
 
     @property
     def K1(self) -> np.ndarray:
+        if self._cameras is not None:
+            return self._cameras[0].copy()
         pp = self.principal_points[0]
         return np.array([[self.f1, 0.0, pp[0]], [0.0, self.f1, pp[1]], [0.0, 0.0, 1.0]])
 
     @property
     def K2(self) -> np.ndarray:
+        if self._cameras is not None:
+            return self._cameras[1].copy()
         pp = self.principal_points[1]
         return np.array([[self.f2, 0.0, pp[0]], [0.0, self.f2, pp[1]], [0.0, 0.0, 1.0]])
 
@@ -188,6 +195,11 @@ class Reconstructor:
             error wins), "free" (f1 != f2), "equalised", "fixed", "known".
         image_size: (width, height) in px instead of principal_point: the
             principal points are put at ((width - 1) / 2, (height - 1) / 2).
+        K1, K2: optional (3, 3) camera matrices ``[[fx, s, cx], [0, fy, cy],
+            [0, 0, 1]]`` of image 1 and image 2 (OpenCV's cameraMatrix, px):
+            the calibrated case with real cameras (non-square pixels,
+            skew); they override focal_lengths, focal_method and
+            principal_point (see epipolar._cameras).
         world_frame: optional (Rc, tc): points3d are returned as
             ``Rc @ X1 + tc`` (eq. 4.60); R, t stay the relative pose.
         **options: the other C parameters in lower case: ``fmat_method``
@@ -201,20 +213,27 @@ class Reconstructor:
     """
 
     def __init__(self, principal_point: Any = None, focal_lengths: Any = None, focal_method: Optional[str] = None,
-                 *, image_size: Any = None, world_frame: Any = None, **options: Any) -> None:
+                 *, image_size: Any = None, world_frame: Any = None, K1: Any = None, K2: Any = None,
+                 **options: Any) -> None:
         handle = lib.epi_recon_create()
         if handle == ffi.NULL:
             raise MemoryError("epi_recon_create: out of memory")
         self._h = ffi.gc(handle, lib.epi_recon_free)
         self._lock = threading.Lock()
         self._pp: Optional[Tuple[np.ndarray, np.ndarray]] = None
+        self._cameras: Optional[Tuple[np.ndarray, np.ndarray]] = None
         self.set(principal_point=principal_point, focal_lengths=focal_lengths, focal_method=focal_method,
-                 image_size=image_size, world_frame=world_frame, **options)
+                 image_size=image_size, world_frame=world_frame, K1=K1, K2=K2, **options)
 
     def set(self, principal_point: Any = None, focal_lengths: Any = None, focal_method: Optional[str] = None,
-            *, image_size: Any = None, world_frame: Any = None, **options: Any) -> "Reconstructor":
+            *, image_size: Any = None, world_frame: Any = None, K1: Any = None, K2: Any = None,
+            **options: Any) -> "Reconstructor":
         """Change the settings (arguments as for the constructor; None keeps
-        the current value). Returns self."""
+        the current value; :meth:`set_cameras` (None, None) unsets the
+        cameras). Returns self."""
+        cameras = _cameras.camera_pair(K1, K2)
+        if cameras is not None and focal_lengths is not None:
+            raise ValueError("give the camera matrices K1, K2 or focal_lengths, not both")
         if principal_point is not None and image_size is not None:
             raise ValueError("give principal_point or image_size, not both")
         if focal_lengths is not None:
@@ -254,7 +273,25 @@ class Reconstructor:
                     raise_error(st, lib.epi_recon_last_message(h), "world_frame")
             if pp is not None or size is not None:
                 self._pp = self._read_principal_points()
+            if cameras is not None:
+                _cameras.set_cameras(h, cameras)
+                self._cameras = (cameras[0].copy(), cameras[1].copy())
         return self
+
+    def set_cameras(self, K1: Any, K2: Any) -> "Reconstructor":
+        """Set the camera matrices (as ``K1=``, ``K2=``), or with
+        ``(None, None)`` unset them: the focal method, focal lengths and
+        principal points apply again. Returns self."""
+        cameras = _cameras.camera_pair(K1, K2)
+        with self._lock:
+            _cameras.set_cameras(self._h, cameras)
+            self._cameras = None if cameras is None else (cameras[0].copy(), cameras[1].copy())
+        return self
+
+    @property
+    def cameras(self) -> Optional[Tuple[np.ndarray, np.ndarray]]:
+        """The camera matrices (K1, K2) set, or None."""
+        return None if self._cameras is None else (self._cameras[0].copy(), self._cameras[1].copy())
 
     def _read_principal_points(self) -> Optional[Tuple[np.ndarray, np.ndarray]]:
         pp1, pp2 = np.empty(2), np.empty(2)
@@ -345,11 +382,16 @@ class Reconstructor:
                 if s < 0:
                     raise_error(s, None, what)
             out["in_front"] = in_front
-            pp = self._pp if self._pp is not None else self._read_principal_points()
+            cams = self._cameras
+            if cams is not None:
+                pp = (cams[0][:2, 2].copy(), cams[1][:2, 2].copy())
+            else:
+                pp = self._pp if self._pp is not None else self._read_principal_points()
         if st > 0:
             _emit_warnings(st, message, int(info.get("warnings") or 0), stacklevel + 1)
-        assert pp is not None  # a successful run had principal points
-        return Reconstruction(out, info, st, message, (pp[0].copy(), pp[1].copy()))
+        assert pp is not None  # a successful run had principal points or cameras
+        return Reconstruction(out, info, st, message, (pp[0].copy(), pp[1].copy()),
+                              None if cams is None else (cams[0].copy(), cams[1].copy()))
 
 
 def _emit_warnings(status: int, message: str, mask: int, stacklevel: int) -> None:
@@ -362,7 +404,7 @@ def _emit_warnings(status: int, message: str, mask: int, stacklevel: int) -> Non
 
 
 def reconstruct(x1: Any, x2: Any, principal_point: Any = None, focal_lengths: Any = None,
-                focal_method: str = "auto", **options: Any) -> Reconstruction:
+                focal_method: str = "auto", *, K1: Any = None, K2: Any = None, **options: Any) -> Reconstruction:
     """Two-view 3-D reconstruction from N >= 8 correspondences.
 
     Estimates F (Gold Standard unless ``fmat_method`` says otherwise), the
@@ -371,11 +413,15 @@ def reconstruct(x1: Any, x2: Any, principal_point: Any = None, focal_lengths: An
     Arguments and options are those of :class:`Reconstructor`; the result is
     a :class:`Reconstruction`. With known K (``focal_lengths`` given),
     R, t and the points agree with cv2.recoverPose / cv2.triangulatePoints.
+    ``K1=``, ``K2=`` give full camera matrices (non-square pixels, skew):
+    the calibrated case; principal_point is then not needed.
     """
     a, b = _arrays.point_pair(x1, x2)  # before any C call
+    cameras = _cameras.camera_pair(K1, K2)
     if focal_lengths is not None and focal_method not in ("auto", "known"):
         raise ValueError("focal_lengths are given, so focal_method must be 'known', got %r" % (focal_method,))
     rec = Reconstructor(principal_point, focal_lengths, None if focal_lengths is not None else focal_method,
+                        K1=None if cameras is None else cameras[0], K2=None if cameras is None else cameras[1],
                         **options)
     return rec._run(a, b, 2)
 

@@ -83,6 +83,24 @@ public final class Reconstruction implements AutoCloseable {
     return new double[][] {pp1, pp2};
   }
 
+  /**
+   * The camera matrices of image 1 and image 2, each double[3][3] {{fx, s, cx}, {0, fy, cy}, {0,
+   * 0, 1}} px (OpenCV's cameraMatrix): the calibrated case with real cameras (non-square pixels,
+   * skew). While set they override the focal method, the focal lengths and the principal points
+   * (the pose is refined on the reprojection error in these images' pixels). Pass nulls to unset
+   * them. A matrix the library refuses throws E_INVALID_CAMERA and keeps the old cameras.
+   *
+   * @since 1.1
+   */
+  public Reconstruction setCameras(double[][] k1, double[][] k2) {
+    if (k1 == null && k2 == null) {
+      handle().setCameras(null, null);
+      return this;
+    }
+    handle().setCameras(matrix3(k1, "k1"), matrix3(k2, "k2"));
+    return this;
+  }
+
   /** How the focal lengths are found (default AUTO). */
   public Reconstruction setFocalMethod(FocalMethod m) {
     return set(ReconParam.FOCAL_METHOD, Objects.requireNonNull(m, "method").value());
@@ -146,17 +164,10 @@ public final class Reconstruction implements AutoCloseable {
     }
     Objects.requireNonNull(rc, "rc");
     Objects.requireNonNull(tc, "tc");
-    if (rc.length != 3 || tc.length != 3) {
-      throw new IllegalArgumentException("rc must be 3 x 3 and tc must hold 3 values");
+    if (tc.length != 3) {
+      throw new IllegalArgumentException("tc must hold 3 values");
     }
-    double[] r = new double[9];
-    for (int i = 0; i < 3; i++) {
-      if (rc[i] == null || rc[i].length != 3) {
-        throw new IllegalArgumentException("rc[" + i + "] must hold 3 values");
-      }
-      System.arraycopy(rc[i], 0, r, 3 * i, 3);
-    }
-    handle().setWorldFrame(r, tc);
+    handle().setWorldFrame(matrix3(rc, "rc"), tc);
     return this;
   }
 
@@ -215,6 +226,22 @@ public final class Reconstruction implements AutoCloseable {
   /** @return the generated handle, for the C API's functions not wrapped here. */
   public ReconHandle getHandle() {
     return handle();
+  }
+
+  /** A double[3][3] as its 9 row-major entries. */
+  private static double[] matrix3(double[][] m, String name) {
+    Objects.requireNonNull(m, name);
+    if (m.length != 3) {
+      throw new IllegalArgumentException(name + " must be 3 x 3, got " + m.length + " rows");
+    }
+    double[] r = new double[9];
+    for (int i = 0; i < 3; i++) {
+      if (m[i] == null || m[i].length != 3) {
+        throw new IllegalArgumentException(name + "[" + i + "] must hold 3 values");
+      }
+      System.arraycopy(m[i], 0, r, 3 * i, 3);
+    }
+    return r;
   }
 
   private static double[] point(double[] p, String name) {
