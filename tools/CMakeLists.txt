@@ -1,7 +1,7 @@
 # The epipolar command-line tool: public API only, installed with the library.
 add_executable(epipolar_cli
   epipolar.c
-  cli/names.c cli/json.c cli/geom.c cli/input.c cli/files.c cli/scene.c
+  cli/names.c cli/json.c cli/geom.c cli/input.c cli/files.c cli/scene.c cli/cameras.c
   cli/fundamental.c cli/reconstruct.c cli/demo.c
   io/corr_text.c io/vgg.c)
 target_include_directories(epipolar_cli PRIVATE cli io)

@@ -40,6 +40,8 @@ static const epi_cli_optdef epi_cli_optdefs[] = {
     { "image-size", 1, C_F | C_R },
     { "focal", 1, C_R },
     { "focal-method", 1, C_R },
+    { "K1", 1, C_R },
+    { "K2", 1, C_R },
     { "baseline", 1, C_R },
     { "focal-sd-warn", 1, C_R },
     { "sigma", 1, C_D },
@@ -158,6 +160,11 @@ static const char epi_cli_help_reconstruct[] =
     "  --image-size WxH[,WxH]  image size(s); the principal point defaults to the\n"
     "                    centre; also the frames of the SVG plot\n"
     "  --focal F1[,F2]   known focal lengths in pixels (implies --focal-method known)\n"
+    "  --K1 FX,FY,CX,CY[,SKEW]|FILE  camera matrix of image 1 in pixels (a file: the\n"
+    "                    9 entries of K row by row); real cameras, non-square pixels\n"
+    "                    and skew: the calibrated case, instead of --focal and\n"
+    "                    --principal-point\n"
+    "  --K2 ...          camera matrix of image 2 (default: that of --K1)\n"
     "  --focal-method M  auto (default: the better of equalised and fixed), free,\n"
     "                    equalised, fixed, known\n"
     "  --baseline L      scale the result so that |t| = L\n"
@@ -374,6 +381,12 @@ static int epi_cli_set(epi_cli_opts *o, int cmd, const char *name, const char *v
         o->focal[0] = v[0];
         o->focal[1] = k == 2 ? v[1] : v[0];
         o->n_focal = k;
+    } else if (strcmp(name, "K1") == 0 || strcmp(name, "K2") == 0) {
+        char why[300];
+        int w = name[1] - '1';
+        if (epi_cli_camera_parse(val, o->K + 9 * w, why, sizeof why) < 0)
+            return epi_cli_bad_value(name, val, why);
+        o->has_K[w] = 1;
     } else if (strcmp(name, "focal-method") == 0) {
         if ((o->focal_method = epi_cli_focal_parse(val)) < 0)
             return epi_cli_bad_value(name, val, "expected auto, free, equalised, fixed or known");

@@ -51,6 +51,8 @@ typedef struct epi_cli_opts {
     int n_focal;          /* 0, 1 or 2 known focal lengths */
     double focal[2];
     int focal_method;     /* enum epi_focal_method, -1 = default */
+    int has_K[2];         /* --K1, --K2 given */
+    double K[18];         /* K1, K2 row-major (--K1 alone: both images) */
     double baseline;      /* > 0: EPI_SCALE_BASELINE */
     double focal_sd_warn; /* < 0: default */
     /* demo */
@@ -149,6 +151,16 @@ int epi_cli_decompose_P(const double P[12], double K[9], double R[9], double t[3
 /** Image size (width, height) read from a PNG or JPEG header.
  *  @return 0, or -1 if the file is not a PNG/JPEG we understand. */
 int epi_cli_image_size(const char *path, double *w_out, double *h_out);
+/** --K1 / --K2 value: "fx,fy,cx,cy[,skew]" or a file of the 9 entries of K.
+ *  @return 0, or -1 with a message in err. (cameras.c) */
+int epi_cli_camera_parse(const char *val, double K_out[9], char *err, size_t errlen);
+/** Option conflicts of --K1/--K2. @return 0 or EPI_EXIT_USAGE (printed). */
+int epi_cli_cameras_check(const epi_cli_opts *o);
+/** With --K1: epi_recon_set_cameras (K2 = K1 without --K2) and the
+ *  principal points of the cameras. @return 0 or EPI_EXIT_USAGE (printed). */
+int epi_cli_cameras_apply(const epi_cli_opts *o, epi_recon *rec, double pp1_out[2], double pp2_out[2]);
+/** "K1", "K2" of the JSON options, when given. */
+void epi_cli_cameras_json(epi_json *j, const epi_cli_opts *o);
 
 typedef struct epi_svg_data {
     size_t n;

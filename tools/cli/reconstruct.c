@@ -70,6 +70,10 @@ static int epi_cli_recon_setup(const epi_cli_opts *o, size_t n, const double pp1
             return EPI_EXIT_USAGE;
         }
     }
+    if (epi_cli_cameras_apply(o, rec, r->pp1, r->pp2) != 0) {
+        epi_recon_free(rec);
+        return EPI_EXIT_USAGE;
+    }
     if (pp1 != NULL && pp2 != NULL) {
         epi_status st = epi_recon_set_principal_points(rec, pp1, pp2);
         if (st < 0) {
@@ -81,6 +85,8 @@ static int epi_cli_recon_setup(const epi_cli_opts *o, size_t n, const double pp1
         memcpy(r->pp2, pp2, sizeof r->pp2);
     }
     epi_recon_get_param(rec, EPI_RECON_FOCAL_METHOD, &r->focal_method);
+    if (o->has_K[0])
+        r->focal_method = EPI_FOCAL_KNOWN; /* the cameras override the focal method */
     epi_recon_get_param(rec, EPI_RECON_FMAT_METHOD, &r->fmat_method);
     *rec_out = rec;
     return 0;
@@ -215,8 +221,9 @@ static void epi_cli_vgg_truth(const epi_cli_input *in, epi_cli_truth *g)
  * input order: the per-point arrays of the JSON keep one entry per input
  * correspondence, null for an outlier, so that entry i is always input
  * correspondence i. */
-static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli_recon_result *r,
-                               const epi_cli_truth *g, const char *pp_source, const epi_cli_robust *rb)
+static void epi_cli_recon_json(FILE *out, const epi_cli_opts *o, const epi_cli_input *in,
+                               const epi_cli_recon_result *r, const epi_cli_truth *g, const char *pp_source,
+                               const epi_cli_robust *rb)
 {
     epi_json j;
     double d[3];
@@ -242,6 +249,7 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
         epi_json_null(&j, "principal_point2");
     }
     epi_json_str(&j, "principal_point_source", pp_source);
+    epi_cli_cameras_json(&j, o);
     epi_json_obj_end(&j);
     epi_json_status(&j, "status", r->st, r->detail);
     epi_cli_robust_json(&j, rb);
@@ -399,6 +407,8 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
                       epi_cli_focal_name(o->focal_method));
         return EPI_EXIT_USAGE;
     }
+    if (epi_cli_cameras_check(o) != 0)
+        return EPI_EXIT_USAGE;
     if (o->focal_method == EPI_FOCAL_KNOWN && o->n_focal == 0) {
         epi_cli_error("--focal-method known needs --focal F1[,F2]");
         return EPI_EXIT_USAGE;
@@ -412,7 +422,9 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
     show = !o->json && !o->quiet;
     /* principal points: given, or the centre of the image size (given, or
      * read from the image files), as epi_recon_set_image_size defines it */
-    if (o->n_pp > 0) {
+    if (o->has_K[0]) {
+        pp_source = "--K1/--K2";
+    } else if (o->n_pp > 0) {
         memcpy(pp, o->pp, sizeof pp);
         have_pp = 1;
         pp_source = "--principal-point";
@@ -502,7 +514,7 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
     }
     epi_cli_vgg_truth(&in, &g);
     if (o->json)
-        epi_cli_recon_json(stdout, &in, &r, &g, pp_source, &rb);
+        epi_cli_recon_json(stdout, o, &in, &r, &g, pp_source, &rb);
     /* the mask is the robust step's result: written even when the reconstruction then fails */
     rc_mask = 0;
     if (o->inliers != NULL && !robust_failed)

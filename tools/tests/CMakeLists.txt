@@ -21,7 +21,7 @@ endif()
 set(_cli_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 foreach(_t help_version usage_errors input_errors input_formats fundamental_json fundamental_text svg demo
            reconstruct vgg_synthetic vgg_merton robust_fundamental robust_usage robust_reconstruct
-           robust_demo)
+           robust_demo cameras)
   add_test(NAME cli_${_t}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.py
             --exe $<TARGET_FILE:epipolar_cli> --data ${EPI_SHARED_DATA} --workdir ${_cli_work} ${_t})

@@ -640,6 +640,63 @@ def test_reconstruct():
     check(rc == 4, "unwritable PLY: exit %d" % rc)
 
 
+def test_cameras():
+    """--K1/--K2: real cameras (non-square pixels, skew) on the command line or in a file."""
+    K1 = [[812.0, 6.0, 318.0], [0.0, 786.0, 244.0], [0.0, 0.0, 1.0]]
+    K2 = [[779.0, -11.0, 331.0], [0.0, 801.0, 236.0], [0.0, 0.0, 1.0]]
+    rng = random.Random(5)
+    R = rotation([0.1, 1.0, 0.05], math.radians(12.0))
+    t = [-0.96, 0.1, 0.2]
+    tn = math.sqrt(sum(v * v for v in t))
+    t = [v / tn for v in t]
+    lines = []
+    for _ in range(80):
+        X = [rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5), rng.uniform(4.0, 8.0)]
+        Y = [a + b for a, b in zip(mat_vec(R, X), t)]
+        p1 = [(K1[0][0] * X[0] + K1[0][1] * X[1]) / X[2] + K1[0][2], K1[1][1] * X[1] / X[2] + K1[1][2]]
+        p2 = [(K2[0][0] * Y[0] + K2[0][1] * Y[1]) / Y[2] + K2[0][2], K2[1][1] * Y[1] / Y[2] + K2[1][2]]
+        lines.append("%.9f %.9f %.9f %.9f" % (p1[0] + rng.gauss(0, 0.2), p1[1] + rng.gauss(0, 0.2),
+                                              p2[0] + rng.gauss(0, 0.2), p2[1] + rng.gauss(0, 0.2)))
+    path = tmpfile("cams.txt", "\n".join(lines) + "\n")
+    kfile = tmpfile("k2.txt", "# camera 2\n779 -11 331\n0 801 236\n0 0 1\n")
+    js, err = run_json(["reconstruct", "--K1", "812,786,318,244,6", "--K2", kfile, path])
+    check(js["status"]["code"] >= 0, "status %s" % js["status"])
+    check(js["options"]["K1"] == K1 and js["options"]["K2"] == K2, "options %s" % js["options"])
+    check(js["options"]["principal_point2"] == [331, 236] and js["options"]["principal_point_source"] == "--K1/--K2",
+          "principal points %s" % js["options"])
+    check(js["focal"]["method_used"] == "known" and js["focal"]["f1"] == 812 and js["focal"]["f2"] == 779,
+          "focal %s" % js["focal"])
+    er, et = rot_angle_deg(flat(js["R"]), R), vec_angle_deg(js["t"], t)
+    # the square-pixel model of the same cameras, for comparison
+    jq, _ = run_json(["reconstruct", "--principal-point", "318,244,331,236", "--focal",
+                      "%.6f,%.6f" % (math.sqrt(812 * 786), math.sqrt(779 * 801)), path])
+    eq = vec_angle_deg(jq["t"], t)
+    check(er < 0.1 and et < 0.5 and et < 0.5 * eq,
+          "R %g deg, t %g deg from the truth (square-pixel model: t %g deg)" % (er, et, eq))
+    # reprojection error in the images' pixels: near its expectation (n - 5) sigma^2
+    check(0.5 * 75 * 0.04 < js["reprojection_error"] < 1.5 * 75 * 0.04, "E = %g px^2" % js["reprojection_error"])
+    # --K1 alone: the same camera for both images
+    j1, _ = run_json(["reconstruct", "--K1", kfile, path])
+    check(j1["options"]["K2"] == K2 and j1["options"]["K1"] == K2, "--K1 alone: %s" % j1["options"])
+    rc, out, err = run(["reconstruct", "--K1", "812,786,318,244,6", "--K2", kfile, path])
+    check(rc == 0 and "--K1/--K2" in out and "known" in out, "text: exit %d\n%s%s" % (rc, out, err))
+    # bad cameras and conflicts: usage errors (exit 2) that name the problem
+    bad = tmpfile("bad.txt", "779 0 331\n0 801 236\n0 0 2\n")
+    for args, what in ((["--K1", "0,786,318,244"], "EPI_E_INVALID_CAMERA"),
+                       (["--K1", "812,-786,318,244"], "EPI_E_INVALID_CAMERA"),
+                       (["--K1", bad], "EPI_E_INVALID_CAMERA"),
+                       (["--K1", "812,786,318"], "fx,fy,cx,cy"),
+                       (["--K1", "812,786,318,244,1,2"], "fx,fy,cx,cy"),
+                       (["--K1", "812,786,nan,244"], "fx,fy,cx,cy"),
+                       (["--K1", os.path.join(WORK, "missing.txt")], "readable file"),
+                       (["--K1", tmpfile("short.txt", "1 2 3\n4 5 6\n")], "9 entries"),
+                       (["--K2", kfile], "--K2 needs --K1"),
+                       (["--K1", kfile, "--focal", "800"], "cannot be combined"),
+                       (["--K1", kfile, "--principal-point", "320,240"], "cannot be combined")):
+        rc, out, err = run(["reconstruct"] + args + [path])
+        check(rc == 2 and what in err, "%s: exit %d\n%s" % (args, rc, err))
+
+
 def write_vgg(d, s, broken=None):
     """A VGG folder from a scene: corners in shuffled order, tracks with '*' and -1, camera matrices."""
     rng = random.Random(2)
