@@ -478,6 +478,80 @@ static void make_recon_seeds(void)
     }
 }
 
+/* ------------------------------------------------------------ cameras */
+
+/* cameras_fuzzer.c's decode_camera: fx, fy/fx, skew, principal point */
+static void cameras_put_camera(epi_fz_out *o, int fx, double aspect, int skew, int cx, int cy)
+{
+    epi_fz_put_range(o, 0, 4000, (uint32_t)(fx - 100));
+    epi_fz_put_range(o, 0, 400, (uint32_t)floor((aspect - 0.8) / 0.001 + 0.5));
+    epi_fz_put_range(o, 0, 100, (uint32_t)(skew + 50));
+    epi_fz_put_range(o, 0, 1000, (uint32_t)cx);
+    epi_fz_put_range(o, 0, 1000, (uint32_t)cy);
+}
+
+static void make_cameras_seeds(void)
+{
+    static epi_synth_scene sc;
+    static epi_fz_out o;
+    static const char *names[4] = { "decoded-skew-aspect", "decoded-square", "decoded-one-camera",
+                                    "decoded-over-noisy" };
+    const double w0[3] = { 0.02, -0.25, 0.03 }, C0[3] = { 1.8, 0.2, 0.4 };
+    epi_synth_rng r;
+    size_t i;
+    int k, c;
+    /* mode 1: real cameras and a camera pair, with and without noise */
+    for (k = 0; k < 4; k++) {
+        memset(&o, 0, sizeof o);
+        epi_synth_seed(&r, (uint64_t)(90 + k));
+        epi_fz_put_range(&o, 0, 1, 1);
+        epi_fz_put_range(&o, 0, 1, k == 3);
+        epi_fz_put_range(&o, 0, 9, 9);
+        cameras_put_camera(&o, 1100, k == 1 ? 1.0 : 0.97, k == 1 ? 0 : 12, 450, 350);
+        epi_fz_put_range(&o, 0, 1, k == 2);
+        if (k != 2)
+            cameras_put_camera(&o, 1000, k == 1 ? 1.0 : 1.03, k == 1 ? 0 : -7, 430, 370);
+        epi_fz_put_range(&o, 0, 64 - 8, 60 - 8); /* 60 points */
+        for (c = 0; c < 3; c++)
+            epi_fz_put_range(&o, 0, 65536, (uint32_t)floor(w0[c] / 0.6 * 32768.0 + 32768.5));
+        for (c = 0; c < 3; c++)
+            epi_fz_put_range(&o, 0, 65536, (uint32_t)floor(C0[c] / 2.0 * 32768.0 + 32768.5));
+        for (i = 0; i < 3 * 60; i++) {
+            uint16_t q = (uint16_t)(65535.0 * epi_synth_uniform(&r));
+            memcpy(o.buf + o.size, &q, 2);
+            o.size += 2;
+        }
+        if (k == 3)
+            for (i = 0; i < 2 * 60; i++) {
+                int16_t q = (int16_t)(20.0 * epi_synth_gauss(&r));
+                memcpy(o.buf + o.size, &q, 2);
+                o.size += 2;
+            }
+        emit("cameras", names[k], &o);
+    }
+    /* mode 0: raw matrices, valid and refused, on the sphere scene */
+    epi_synth_make(&sc, EPI_SYNTH_SPHERE, 1200.0);
+    for (k = 0; k < 3; k++) {
+        double K[9] = { sc.f1, 0, sc.pp1[0], 0, sc.f1, sc.pp1[1], 0, 0, 1 };
+        memset(&o, 0, sizeof o);
+        if (k == 1)
+            K[8] = 2.0; /* last row not (0, 0, 1) */
+        if (k == 2)
+            K[4] = NAN;
+        for (c = 0; c < 2; c++)
+            for (i = 0; i < 9; i++)
+                epi_fz_put_double(&o, K[i]);
+        for (i = 0; i < sc.n; i++) {
+            epi_fz_put_double(&o, sc.x1[2 * i]); epi_fz_put_double(&o, sc.x1[2 * i + 1]);
+            epi_fz_put_double(&o, sc.x2[2 * i]); epi_fz_put_double(&o, sc.x2[2 * i + 1]);
+        }
+        epi_fz_put_range(&o, 0, 1, 0);
+        epi_fz_put_range(&o, 0, 1, k > 0);
+        epi_fz_put_range(&o, 0, 9, 9);
+        emit("cameras", k == 0 ? "raw-square" : (k == 1 ? "raw-last-row" : "raw-nan"), &o);
+    }
+}
+
 /* ------------------------------------------------------------ io */
 
 static void io_emit_text(const char *name, int which, const char *text)
@@ -544,7 +618,7 @@ int main(int argc, char **argv)
 {
     int k, all = argc < 3;
     if (argc < 2) {
-        fprintf(stderr, "usage: %s OUTDIR [fmat_estimate|params|io|recon ...]\n", argv[0]);
+        fprintf(stderr, "usage: %s OUTDIR [fmat_estimate|params|io|recon|cameras ...]\n", argv[0]);
         return 2;
     }
     outdir = argv[1];
@@ -559,6 +633,8 @@ int main(int argc, char **argv)
             make_io_seeds();
         if (all || strcmp(t, "recon") == 0)
             make_recon_seeds();
+        if (all || strcmp(t, "cameras") == 0)
+            make_cameras_seeds();
         if (all)
             break;
     }

@@ -183,6 +183,7 @@ EPI_API const char *epi_status_message(epi_status s);
  *   epi_recon_set_principal_points,
  *   epi_recon_set_world_frame ....... OK, INVALID_ARG, NONFINITE
  *   epi_recon_get_principal_points .. OK, INVALID_ARG, NO_PRINCIPAL_POINT
+ *   epi_recon_set_cameras ........... OK, INVALID_ARG, INVALID_CAMERA
  *   epi_recon_run ................... OK, W_NOT_CONVERGED, W_HOMOGRAPHY,
  *       W_FOCAL_UNCERTAIN, W_POINTS_BEHIND, INVALID_ARG, NO_MEMORY,
  *       NONFINITE, OVERFLOW, NUMERICAL, TOO_FEW_POINTS, DEGENERATE,
@@ -440,7 +441,8 @@ EPI_API epi_status epi_seven_point(const double *x1, const double *x2, double F_
  * Conventions: pixels x right, y down; camera frame x right, y down,
  * z forward; the pose maps camera-1 to camera-2 coordinates X2 = R X1 + t,
  * R row-major; x2^T F x1 = 0. Cameras are ideal pinholes: square pixels, no
- * skew, known principal point (required), focal lengths f1, f2 in px.
+ * skew, known principal point (required), focal lengths f1, f2 in px; or,
+ * calibrated, full camera matrices K1, K2 (epi_recon_set_cameras).
  *
  * Every failure mode of section 4.6 has its own status (-40 .. -59) and a
  * message telling the user what to do; docs/reconstruction.md has the table.

@@ -1,6 +1,7 @@
 # Reliability gates (docs/reliability.md):
 #   rel_matrix_<row>   the bad-input matrix, one ctest per row, one Check test per cell (shared library)
 #   rel_recon_<row>    the same for the reconstruction API
+#   rel_cameras_<row>  the same for epi_recon_set_cameras and runs with cameras
 #   rel_args           every pointer argument NULL, every input NaN/Inf, every output aliased
 #   rel_limits         iteration caps: no method exceeds MAX_ITER; non-convergence is a warning
 #   rel_threads        8 threads with their own handles = 1 thread, bit for bit (run under TSan in CI;
@@ -46,6 +47,10 @@ if(EXISTS ${EPI_REL_DIR}/check_recon_matrix.c)
   epi_rel_exe(check_rel_recon SOURCES check_recon_matrix.c)
   epi_rel_cases(check_rel_recon rel_recon null count nonfinite degenerate state params blocks)
 endif()
+
+# epi_recon_set_cameras and runs with cameras
+epi_rel_exe(check_rel_cameras SOURCES check_cameras_matrix.c)
+epi_rel_cases(check_rel_cameras rel_cameras null nonfinite invalid data state)
 
 foreach(_t limits threads args)
   epi_rel_exe(check_rel_${_t} SOURCES check_${_t}.c)

@@ -21,7 +21,8 @@
 enum {
     S_FMAT_CREATE, S_FMAT_ESTIMATE, S_FMAT_RESULTS, S_KCR, S_SAMPSON, S_SEVEN,
     S_RECON_CREATE, S_RECON_SETUP, S_RECON_RUN, S_RECON_RESULTS,
-    S_FOCAL, S_MOTION, S_TRI_OPT, S_TRI_PTS, S_FROM_POSE
+    S_FOCAL, S_MOTION, S_TRI_OPT, S_TRI_PTS, S_FROM_POSE,
+    S_RECON_CAMERAS /* epi_recon_set_cameras, then the run */
 };
 
 typedef struct ctx {
@@ -85,6 +86,10 @@ static void prepare(ctx *c)
         }
         if (c->scenario == S_RECON_RESULTS)
             ck_assert_int_ge(epi_recon_run(c->r, sc.x1, sc.x2, sc.n), 0);
+        break;
+    case S_RECON_CAMERAS:
+        c->r = epi_recon_create();
+        ck_assert_ptr_nonnull(c->r);
         break;
     default:
         break;
@@ -162,6 +167,14 @@ static epi_status call(ctx *c)
         const double f[2] = { sc.f1, sc.f2 };
         return epi_fundamental_from_pose(sc.R, sc.t, f, sc.pp1, sc.pp2, o);
     }
+    case S_RECON_CAMERAS: {
+        /* non-square pixels and skew (variant 1) or the ideal camera (0) */
+        const double K1[9] = { sc.f1, c->variant ? 4.0 : 0.0, sc.pp1[0], 0, sc.f1 * (c->variant ? 0.97 : 1.0),
+                               sc.pp1[1], 0, 0, 1 };
+        const double K2[9] = { sc.f2, c->variant ? -9.0 : 0.0, sc.pp2[0], 0, sc.f2, sc.pp2[1], 0, 0, 1 };
+        EPI_TRY(epi_recon_set_cameras(c->r, K1, K2));
+        return epi_recon_run(c->r, nx1, nx2, sc.n);
+    }
     default:
         return EPI_E_INVALID_ARG;
     }
@@ -180,7 +193,7 @@ static void check_failed_state(ctx *c)
         ck_assert_int_eq(epi_fmat_get_info(c->e, EPI_FMAT_INFO_RESIDUAL, &v), EPI_E_NO_RESULT);
         ck_assert_str_ne(epi_fmat_last_message(c->e), "");
     }
-    if (c->scenario == S_RECON_RUN) {
+    if (c->scenario == S_RECON_RUN || c->scenario == S_RECON_CAMERAS) {
         double v;
         ck_assert_int_eq(epi_recon_get_info(c->r, EPI_RECON_INFO_F1, &v), EPI_E_NO_RESULT);
         ck_assert_str_ne(epi_recon_last_message(c->r), "");
@@ -286,6 +299,8 @@ START_TEST(triangulate_points) { alloc_loop(S_TRI_PTS, 0); }
 END_TEST
 START_TEST(from_pose) { alloc_loop(S_FROM_POSE, 0); }
 END_TEST
+START_TEST(recon_cameras) { alloc_loop(S_RECON_CAMERAS, _i); }
+END_TEST
 
 START_TEST(injector_works)
 {
@@ -328,6 +343,7 @@ int main(void)
     tcase_add_test(tc, triangulate_optimal);
     tcase_add_test(tc, triangulate_points);
     tcase_add_test(tc, from_pose);
+    tcase_add_loop_test(tc, recon_cameras, 0, 2);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);
