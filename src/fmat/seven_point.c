@@ -16,7 +16,7 @@
  * for the rare nearly dependent first columns, Gauss-Jordan elimination of
  * the whole system with complete pivoting (a few hundred flops, no LAPACK
  * call: the robust loop solves tens of thousands of samples, this is its
- * hot spot), the cubic in closed form polished by Newton steps. G here is
+ * hot spot), the cubic by epi__poly3_roots (src/linalg/poly.c). G here is
  * the transpose of the papers' F in the same frame.
  */
 #include "methods.h"
@@ -311,74 +311,6 @@ static int epi__null2(const double *q1, const double *q2, double N1[9], double N
     return epi__null2_complete(A, big, N1, N2);
 }
 
-static inline double epi__cubic_eval(const double c[4], double t)
-{
-    return ((c[3] * t + c[2]) * t + c[1]) * t + c[0];
-}
-
-/* Real roots of c[3] t^3 + c[2] t^2 + c[1] t + c[0] with c[3] != 0: in the
- * depressed form t = s - b/3, s^3 + p s + q = 0, Cardano (one real root)
- * or the trigonometric form (three: s_k = 2 sqrt(-p/3) cos(phi - 2 pi k/3),
- * with cos(phi - 2 pi/3 k) expanded in cos phi and sin phi: one sincos, not
- * three cosines), then up to two Newton steps on the original polynomial.
- * @return the number of roots. */
-static int epi__cubic_roots(const double c[4], double t_out[3])
-{
-    const double inv3 = 1.0 / c[3];
-    const double b = c[2] * inv3, cc = c[1] * inv3, d = c[0] * inv3;
-    const double b3 = b * (1.0 / 3.0);
-    const double p3 = (cc - b * b3) * (1.0 / 3.0); /* p / 3 */
-    const double hq = b3 * (b3 * b3 - 0.5 * cc) + 0.5 * d; /* q / 2 = b^3/27 - b c/6 + d/2 */
-    const double disc = hq * hq + p3 * p3 * p3; /* q^2/4 + p^3/27 */
-    int m, i, k;
-    if (disc > 0.0 || p3 >= 0.0) { /* one real root (or a triple root at p = q = 0) */
-        double s = sqrt(disc > 0.0 ? disc : 0.0);
-        double A = -cbrt(hq >= 0.0 ? hq + s : hq - s); /* no cancellation */
-        double B = A != 0.0 ? -p3 / A : 0.0;
-        t_out[0] = A + B - b3;
-        m = 1;
-    } else { /* three real roots */
-        const double sq = sqrt(-p3), sq3 = sq * sq * sq; /* r = 2 sq */
-        double arg = -hq / sq3; /* 3 q / (p r) */
-        double phi, cs, sn;
-        if (arg > 1.0)
-            arg = 1.0;
-        if (arg < -1.0)
-            arg = -1.0;
-        phi = acos(arg) * (1.0 / 3.0);
-        cs = cos(phi);
-        sn = sin(phi);
-        t_out[0] = 2.0 * sq * cs - b3;
-        t_out[1] = sq * (1.7320508075688772 * sn - cs) - b3; /* cos(phi - 2 pi/3) */
-        t_out[2] = sq * (-1.7320508075688772 * sn - cs) - b3; /* cos(phi - 4 pi/3) */
-        m = 3;
-    }
-    for (i = 0; i < m; i++) {
-        double t = t_out[i], f = epi__cubic_eval(c, t);
-        for (k = 0; k < 2; k++) {
-            /* a step that is refused (or impossible) would be refused
-             * again from the same t; after a step below 2^-40 (1 + |t|)
-             * the next one changes t by its square (times f''/2f'):
-             * rounding, unless two roots nearly coincide, where t is
-             * uncertain to about sqrt(eps) anyway */
-            const double df = (3.0 * c[3] * t + 2.0 * c[2]) * t + c[1], step = f / df;
-            double tn, fn;
-            if (!(df != 0.0 && isfinite(step)))
-                break;
-            tn = t - step;
-            fn = epi__cubic_eval(c, tn);
-            if (!(fabs(fn) <= fabs(f)))
-                break;
-            t = tn;
-            f = fn;
-            if (fabs(step) <= 0x1p-40 * (1.0 + fabs(t)))
-                break;
-        }
-        t_out[i] = t;
-    }
-    return m;
-}
-
 int epi__seven_point_solve(const double *q1, const double *q2, double G_out[27])
 {
     double N1[9], N2[9], cof1[9], cof2[9], c[4], roots[3], G[27], det1, det2;
@@ -414,7 +346,7 @@ int epi__seven_point_solve(const double *q1, const double *q2, double G_out[27])
         memcpy(G_out, G, (size_t)count * 9 * sizeof(double));
         return count;
     }
-    m = epi__cubic_roots(c, roots);
+    m = epi__poly3_roots(c, roots);
     for (k = 0; k < m; k++) {
         const double t = roots[k];
         double *g = G + 9 * count;

@@ -34,6 +34,11 @@ epi_status epi__la_sym_pinv(int n, const double *A, int r, double *out);
 /** Solve A x = b for a general n x n A (LU with pivoting). */
 epi_status epi__la_solve(int n, const double *A, const double *b, double *x_out);
 
+/** Real roots of c[3] x^3 + c[2] x^2 + c[1] x + c[0] (c[3] != 0) into r,
+ *  ascending, a multiple root once (poly.c). @return their number, 1..3
+ *  (0 when c[3] = 0 or the coefficients are not finite). */
+int epi__poly3_roots(const double c[4], double r[3]);
+
 /* --- fixed-size helpers ------------------------------------------------ */
 
 static inline double epi__dot3(const double *a, const double *b)

@@ -110,72 +110,6 @@ static epi_status epi__equalise(const double u[9], double xi0, double eta0, doub
 /* Fixed focal length method, eqs. (4.34)-(4.39)                          */
 /* --------------------------------------------------------------------- */
 
-static double epi__poly3(const double p[4], double x) { return ((p[3] * x + p[2]) * x + p[1]) * x + p[0]; }
-
-/* Root of the cubic p on [lo, hi], where it is monotone and changes sign.
- * Bisection to the last bit: the coefficients may differ by 30 orders of
- * magnitude near a fixating configuration ((k, F k)^4 leads), where closed
- * forms lose the small root to cancellation. */
-static double epi__bisect3(const double p[4], double lo, double hi)
-{
-    double flo = epi__poly3(p, lo);
-    int it;
-    if (flo == 0.0)
-        return lo;
-    for (it = 0; it < 400; it++) {
-        double mid = 0.5 * (lo + hi), fm;
-        if (mid <= lo || mid >= hi)
-            break;
-        fm = epi__poly3(p, mid);
-        if (fm == 0.0)
-            return mid;
-        if ((fm < 0.0) == (flo < 0.0)) {
-            lo = mid;
-            flo = fm;
-        } else {
-            hi = mid;
-        }
-    }
-    return 0.5 * (lo + hi);
-}
-
-/* Real roots of p[3] x^3 + ... + p[0] (p[3] > 0), ascending; returns their
- * number (1..3). The critical points split the line into monotone pieces,
- * each holding at most one root. */
-static int epi__cubic_roots(const double p[4], double r[3])
-{
-    double bound = 1.0, disc, cp[4], q;
-    int i, m = 0, npts = 2;
-    for (i = 0; i < 3; i++)
-        if (fabs(p[i]) / p[3] + 1.0 > bound)
-            bound = fabs(p[i]) / p[3] + 1.0; /* Cauchy's bound on |root| */
-    cp[0] = -bound;
-    disc = p[2] * p[2] - 3.0 * p[3] * p[1]; /* of the derivative 3 p3 x^2 + 2 p2 x + p1 */
-    if (disc > 0.0) {
-        double x1, x2;
-        q = -(p[2] + (p[2] >= 0.0 ? 1.0 : -1.0) * sqrt(disc));
-        x1 = q / (3.0 * p[3]);
-        x2 = (q != 0.0) ? p[1] / q : x1;
-        cp[1] = x1 < x2 ? x1 : x2;
-        cp[2] = x1 < x2 ? x2 : x1;
-        npts = 4;
-    }
-    cp[npts - 1] = bound;
-    for (i = 0; i + 1 < npts; i++) {
-        double a = cp[i], b = cp[i + 1], fa = epi__poly3(p, a), fb = epi__poly3(p, b);
-        if (b < a)
-            continue;
-        if ((fa <= 0.0 && fb >= 0.0) || (fa >= 0.0 && fb <= 0.0)) {
-            double x = (fa == 0.0) ? a : (fb == 0.0 ? b : epi__bisect3(p, a, b));
-            if (m == 0 || x > r[m - 1])
-                r[m++] = x; /* a root at a shared end point counts once */
-        }
-        if (m == 3)
-            break;
-    }
-    return m;
-}
-
 static double epi__quartic(const double a[5], double x)
 {
     return (((a[0] * x + a[1]) * x + a[2]) * x + a[3]) * x + a[4];
@@ -208,7 +142,7 @@ static epi_status epi__fixed_xi(const double u[9], int fixating, double *xi)
     p[0] = a[3];
     if (!(p[3] > 0.0) || !epi__all_finite(p, 4))
         return EPI_E_NUMERICAL;
-    m = epi__cubic_roots(p, r);
+    m = epi__poly3_roots(p, r);
     if (m == 1) {
         *xi = r[0];
     } else if (m == 2) {
