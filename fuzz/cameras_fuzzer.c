@@ -19,7 +19,7 @@
  * rotation, |t| = INFO_SCALE, focal method KNOWN with f1 = fx, f2 = fx',
  * errors >= 0; two fresh handles give bit-identical results.
  */
-#include "fuzz_input.h"
+#include "fuzz_geometry.h"
 
 #define MAXN 64
 
@@ -41,21 +41,6 @@ static int structurally_valid(const double K[9])
 {
     return epi_fz_all_finite(K, 9) && K[3] == 0.0 && K[6] == 0.0 && K[7] == 0.0 && K[8] == 1.0 && K[0] > 0.0 &&
            K[4] > 0.0;
-}
-
-static void rotation(const double w[3], double R[9])
-{
-    double th = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]), k[3], c, s, v;
-    if (th < 1e-300) {
-        memset(R, 0, 9 * sizeof(double));
-        R[0] = R[4] = R[8] = 1;
-        return;
-    }
-    k[0] = w[0] / th; k[1] = w[1] / th; k[2] = w[2] / th;
-    c = cos(th); s = sin(th); v = 1 - c;
-    R[0] = c + k[0] * k[0] * v;        R[1] = k[0] * k[1] * v - k[2] * s; R[2] = k[0] * k[2] * v + k[1] * s;
-    R[3] = k[1] * k[0] * v + k[2] * s; R[4] = c + k[1] * k[1] * v;        R[5] = k[1] * k[2] * v - k[0] * s;
-    R[6] = k[2] * k[0] * v - k[1] * s; R[7] = k[2] * k[1] * v + k[0] * s; R[8] = c + k[2] * k[2] * v;
 }
 
 static void decode_camera(epi_fz *p, double K[9])
@@ -85,7 +70,7 @@ static size_t decode_scene(epi_fz *p, const double K1[9], const double K2[9])
         w[i] = ((double)epi_fz_range(p, 0, 65536) - 32768.0) / 32768.0 * 0.6;
     for (i = 0; i < 3; i++)
         C[i] = ((double)epi_fz_range(p, 0, 65536) - 32768.0) / 32768.0 * 2.0;
-    rotation(w, R);
+    epi_fz_rotation(w, R);
     for (i = 0; i < 3; i++)
         t[i] = -(R[3 * i] * C[0] + R[3 * i + 1] * C[1] + R[3 * i + 2] * C[2]);
     while (n < want && p->size >= 6 && tries++ < 4 * want) {
@@ -113,19 +98,6 @@ static size_t decode_scene(epi_fz *p, const double K1[9], const double K2[9])
         (i & 1 ? x2 : x1)[i] += q / 64.0;
     }
     return n;
-}
-
-static void check_rotation(const double R[9])
-{
-    int i, j, k;
-    EPI_FZ_ASSERT(epi_fz_all_finite(R, 9), "R not finite");
-    for (i = 0; i < 3; i++)
-        for (j = 0; j < 3; j++) {
-            double d = 0;
-            for (k = 0; k < 3; k++)
-                d += R[3 * i + k] * R[3 * j + k];
-            EPI_FZ_ASSERT(fabs(d - (i == j)) <= 1e-9, "R R^T (%d, %d) = %.17g", i, j, d);
-        }
 }
 
 /* set (after @p first, if given) the cameras K1, K2, run, read everything */
@@ -170,7 +142,7 @@ static void run_one(const double *first, const double K1[9], const double K2[9],
                       o->info[1], Kin1[0], Kin2[0]);
         EPI_FZ_ASSERT(o->info[EPI_RECON_INFO_REPROJECTION_ERROR - EPI_RECON_INFO_F1] >= 0, "E");
         EPI_FZ_ASSERT(epi_recon_pose(r, o->R, o->t) == EPI_OK, "pose");
-        check_rotation(o->R);
+        epi_fz_check_rotation(o->R);
         tn = sqrt(o->t[0] * o->t[0] + o->t[1] * o->t[1] + o->t[2] * o->t[2]);
         EPI_FZ_ASSERT(fabs(tn - scale) <= 1e-9 * scale, "|t| = %.17g, INFO_SCALE = %.17g", tn, scale);
         EPI_FZ_ASSERT(epi_recon_points(r, o->X, n) == EPI_OK && epi_fz_all_finite(o->X, 3 * n), "points");

@@ -26,6 +26,8 @@
 
 #define MAXN 512
 
+#include "fuzz_geometry.h" /* epi_fz_rotation, epi_fz_check_rotation */
+
 static const epi_status focal_free_st[] = { EPI_OK, EPI_E_INVALID_ARG, EPI_E_NONFINITE, EPI_E_NUMERICAL,
                                             EPI_E_FOCAL_IMAGINARY, EPI_E_FIXATING, EPI_E_SYMMETRIC,
                                             EPI_E_PURE_TRANSLATION, EPI_E_ADVANCING_CAMERA, EPI_E_ALIASING };
@@ -51,37 +53,6 @@ static const epi_status run_st[] = {
 static double x1[2 * MAXN], x2[2 * MAXN], X[3 * MAXN];
 
 /* ---------------------------------------------------------------- helpers */
-
-static void rotation(const double w[3], double R[9])
-{
-    double th = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]), k[3], c, s, v;
-    if (th < 1e-300) {
-        memset(R, 0, 9 * sizeof(double));
-        R[0] = R[4] = R[8] = 1;
-        return;
-    }
-    k[0] = w[0] / th; k[1] = w[1] / th; k[2] = w[2] / th;
-    c = cos(th); s = sin(th); v = 1 - c;
-    R[0] = c + k[0] * k[0] * v;        R[1] = k[0] * k[1] * v - k[2] * s; R[2] = k[0] * k[2] * v + k[1] * s;
-    R[3] = k[1] * k[0] * v + k[2] * s; R[4] = c + k[1] * k[1] * v;        R[5] = k[1] * k[2] * v - k[0] * s;
-    R[6] = k[2] * k[0] * v - k[1] * s; R[7] = k[2] * k[1] * v + k[0] * s; R[8] = c + k[2] * k[2] * v;
-}
-
-static void check_rotation(const double R[9])
-{
-    int i, j, k;
-    double det;
-    EPI_FZ_ASSERT(epi_fz_all_finite(R, 9), "R not finite");
-    for (i = 0; i < 3; i++)
-        for (j = 0; j < 3; j++) {
-            double d = 0;
-            for (k = 0; k < 3; k++)
-                d += R[3 * i + k] * R[3 * j + k];
-            EPI_FZ_ASSERT(fabs(d - (i == j)) <= 1e-9, "R R^T (%d, %d) = %.17g", i, j, d);
-        }
-    det = R[0] * (R[4] * R[8] - R[5] * R[7]) - R[1] * (R[3] * R[8] - R[5] * R[6]) + R[2] * (R[3] * R[7] - R[4] * R[6]);
-    EPI_FZ_ASSERT(fabs(det - 1) <= 1e-9, "det R = %.17g", det);
-}
 
 static double norm3(const double *t) { return sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]); }
 
@@ -161,7 +132,7 @@ static void check_blocks(const blocks_in *in)
     if (st < 0) {
         EPI_FZ_ASSERT(epi_fz_untouched(R, 9) && epi_fz_untouched(t, 3), "motion wrote on failure");
     } else {
-        check_rotation(R);
+        epi_fz_check_rotation(R);
         EPI_FZ_ASSERT(fabs(norm3(t) - 1) <= 1e-12, "|t| = %.17g", norm3(t));
         if (in->true_pose) {
             /* the pose reproduces F, and is the true one (points in front) */
@@ -259,7 +230,7 @@ static size_t camera_pair(epi_fz *p, blocks_in *in, size_t max_n)
         w[i] = ((double)epi_fz_range(p, 0, 65536) - 32768.0) / 32768.0 * 0.6;
     for (i = 0; i < 3; i++)
         C[i] = ((double)epi_fz_range(p, 0, 65536) - 32768.0) / 32768.0 * 2.0;
-    rotation(w, in->R);
+    epi_fz_rotation(w, in->R);
     for (i = 0; i < 3; i++) /* t = -R C */
         in->t[i] = -(in->R[3 * i] * C[0] + in->R[3 * i + 1] * C[1] + in->R[3 * i + 2] * C[2]);
     in->f[0] = 100.0 + (double)epi_fz_range(p, 0, 4000);
@@ -377,7 +348,7 @@ static void run_handle(const setting *s, size_t ns, int pp_kind, const double *p
         EPI_FZ_ASSERT(epi_recon_fundamental(r, o->F) == EPI_OK, "F");
         epi_fz_check_F(o->F);
         EPI_FZ_ASSERT(epi_recon_pose(r, o->R, o->t) == EPI_OK, "pose");
-        check_rotation(o->R);
+        epi_fz_check_rotation(o->R);
         EPI_FZ_ASSERT(fabs(norm3(o->t) - scale) <= 1e-9 * scale, "|t| = %.17g, INFO_SCALE = %.17g", norm3(o->t), scale);
         EPI_FZ_ASSERT(epi_recon_points(r, o->X, n) == EPI_OK && epi_fz_all_finite(o->X, 3 * n), "points");
         EPI_FZ_ASSERT(epi_recon_points(r, o->X, n + 1) == EPI_E_INVALID_ARG, "points with another n");

@@ -13,7 +13,6 @@
 #include "synth.h"
 #include "testutil.h"
 
-#define PI_ 3.14159265358979323846
 #define SIG 0.2 /* px, noise of the bias test */
 
 /* a sphere scene re-projected through real cameras: X2 = R X1 + t */
@@ -48,24 +47,6 @@ static void make_kscene(kscene *k, double aspect2, double skew1, double skew2)
     }
 }
 
-static double rot_err_deg(const double A[9], const double B[9])
-{
-    double d = 0;
-    int i;
-    for (i = 0; i < 9; i++)
-        d += (A[i] - B[i]) * (A[i] - B[i]);
-    d = sqrt(d) / (2 * sqrt(2.0));
-    return 2 * asin(d < 1 ? d : 1) * 180 / PI_;
-}
-
-static double dir_err_deg(const double a[3], const double b[3])
-{
-    double c[3] = { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-    double na = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]), nb = sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
-    return atan2(sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) / (na * nb),
-                 (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (na * nb)) * 180 / PI_;
-}
-
 static int cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
@@ -84,8 +65,8 @@ START_TEST(exact_recovery_with_skew_and_aspect)
     ck_assert_int_eq(epi_recon_set_cameras(r, k.K1, k.K2), EPI_OK);
     ck_assert_int_ge(epi_recon_run(r, k.x1, k.x2, n), 0); /* no principal points needed */
     ck_assert_int_eq(epi_recon_pose(r, R, t), EPI_OK);
-    ck_assert_double_lt(rot_err_deg(R, k.s.R), 1e-6);
-    ck_assert_double_lt(dir_err_deg(t, k.s.t), 1e-6);
+    ck_assert_double_lt(epi_t_rot_err_deg(R, k.s.R), 1e-6);
+    ck_assert_double_lt(epi_t_dir_err_deg(t, k.s.t), 1e-6);
     ck_assert_int_eq(epi_recon_get_info(r, EPI_RECON_INFO_REPROJECTION_ERROR, &E), EPI_OK);
     ck_assert_double_lt(E, 1e-12);
     ck_assert_int_eq(epi_recon_get_info(r, EPI_RECON_INFO_FOCAL_METHOD_USED, &m), EPI_OK);
@@ -173,8 +154,8 @@ START_TEST(full_camera_removes_the_square_pixel_bias)
         ck_assert_int_eq(epi_recon_set_cameras(a, k.K1, k.K2), EPI_OK);
         ck_assert_int_ge(epi_recon_run(a, x1, x2, k.s.n), 0);
         epi_recon_pose(a, R, t);
-        rk[d] = rot_err_deg(R, k.s.R);
-        tk[d] = dir_err_deg(t, k.s.t);
+        rk[d] = epi_t_rot_err_deg(R, k.s.R);
+        tk[d] = epi_t_dir_err_deg(t, k.s.t);
         epi_recon_get_info(a, EPI_RECON_INFO_REPROJECTION_ERROR, &e);
         E_k += e;
         ck_assert_int_eq(epi_recon_set_principal_points(b, pp1, pp2), EPI_OK);
@@ -183,8 +164,8 @@ START_TEST(full_camera_removes_the_square_pixel_bias)
         ck_assert_int_eq(epi_recon_set_param(b, EPI_RECON_F2, sqrt(k.K2[0] * k.K2[4])), EPI_OK);
         ck_assert_int_ge(epi_recon_run(b, x1, x2, k.s.n), 0);
         epi_recon_pose(b, R, t);
-        rs[d] = rot_err_deg(R, k.s.R);
-        ts[d] = dir_err_deg(t, k.s.t);
+        rs[d] = epi_t_rot_err_deg(R, k.s.R);
+        ts[d] = epi_t_dir_err_deg(t, k.s.t);
         epi_recon_get_info(b, EPI_RECON_INFO_REPROJECTION_ERROR, &e);
         E_s += e;
         epi_recon_free(a);
@@ -259,7 +240,7 @@ START_TEST(bad_cameras)
     /* the old cameras are kept: the run is calibrated and exact */
     ck_assert_int_ge(epi_recon_run(r, k.x1, k.x2, k.s.n), 0);
     ck_assert_int_eq(epi_recon_pose(r, R, t), EPI_OK);
-    ck_assert_double_lt(rot_err_deg(R, k.s.R), 1e-6);
+    ck_assert_double_lt(epi_t_rot_err_deg(R, k.s.R), 1e-6);
     epi_recon_free(r);
 }
 END_TEST

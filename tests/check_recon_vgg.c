@@ -21,7 +21,6 @@
 #include "testutil.h"
 #include "vgg.h"
 
-#define EPI_T_PI 3.14159265358979323846
 
 typedef struct gt_cam {
     double K[9], R[9], t[3];
@@ -110,22 +109,6 @@ static void to_ideal(const gt_cam *c, double *x, size_t n)
         x[2 * i] = c->K[2] + f * xn;
         x[2 * i + 1] = c->K[5] + f * yn;
     }
-}
-
-static double rot_err_deg(const double A[9], const double B[9])
-{
-    double d = 0;
-    int i;
-    for (i = 0; i < 9; i++)
-        d += (A[i] - B[i]) * (A[i] - B[i]);
-    d = sqrt(d) / (2 * sqrt(2.0));
-    return 2 * asin(d < 1 ? d : 1) * 180 / EPI_T_PI;
-}
-
-static double dir_err_deg(const double a[3], const double b[3])
-{
-    double c[3] = { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-    return atan2(sqrt(dot3(c, c)), dot3(a, b)) * 180 / EPI_T_PI;
 }
 
 /* largest eigenvector of a symmetric 4x4 matrix (cyclic Jacobi) */
@@ -333,8 +316,8 @@ static epi_status known_case(const char *set, int vi, int vj, pair_data *d, doub
         epi_recon_pose(r, R, t);
         epi_recon_points(r, X, d->p.n);
         epi_recon_get_info(r, EPI_RECON_INFO_REPROJECTION_ERROR, &E);
-        *rot = rot_err_deg(R, d->Rg);
-        *tr = dir_err_deg(t, d->tg);
+        *rot = epi_t_rot_err_deg(R, d->Rg);
+        *tr = epi_t_dir_err_deg(t, d->tg);
         rms = similarity_rms(X, d->Xw, d->p.n, &size);
         *rel3d = rms / size;
         printf("%s (%d,%d) KNOWN: status %d, n %zu, E %.2f px^2, rotation error %.3f deg, translation %.3f deg, "
@@ -440,16 +423,16 @@ START_TEST(known_cameras_every_pair)
                     ck_assert_msg(st >= 0, "%s (%d,%d): status %d: %s", sets[si].set, vi, vj, st,
                                   epi_recon_last_message(r));
                     epi_recon_pose(r, R, t);
-                    rot[si][k] = rot_err_deg(R, d.Rg);
-                    tr[si][k] = dir_err_deg(t, d.tg);
+                    rot[si][k] = epi_t_rot_err_deg(R, d.Rg);
+                    tr[si][k] = epi_t_dir_err_deg(t, d.tg);
                     printf("%s (%d,%d) cameras: status %d, n %zu, rotation error %.4f deg, translation %.4f deg\n",
                            sets[si].set, vi, vj, st, d.p.n, rot[si][k], tr[si][k]);
                     ck_assert_int_ge(known_case(sets[si].set, vi, vj, &d, &mrot, &mtr, &mrel), 0);
                     epi_recon_free(r); /* the square-pixel model on the raw corners, for comparison */
                     if (run(&d, EPI_FOCAL_KNOWN, d.p.x1, d.p.x2, &r) >= 0) {
                         epi_recon_pose(r, R, t);
-                        sq_rot[np[0] + np[1]] = rot_err_deg(R, d.Rg);
-                        sq_tr[np[0] + np[1]] = dir_err_deg(t, d.tg);
+                        sq_rot[np[0] + np[1]] = epi_t_rot_err_deg(R, d.Rg);
+                        sq_tr[np[0] + np[1]] = epi_t_dir_err_deg(t, d.tg);
                     } else {
                         sq_rot[np[0] + np[1]] = sq_tr[np[0] + np[1]] = HUGE_VAL;
                     }

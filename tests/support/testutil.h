@@ -42,6 +42,25 @@ static inline void epi_t_fill(double *v, size_t n, double x)
         v[i] = x;
 }
 
+/* angle of the rotation A B^T, degrees (from the chord |A - B|_F) */
+static inline double epi_t_rot_err_deg(const double A[9], const double B[9])
+{
+    double d = 0;
+    int i;
+    for (i = 0; i < 9; i++)
+        d += (A[i] - B[i]) * (A[i] - B[i]);
+    d = sqrt(d) / (2 * sqrt(2.0));
+    return 2 * asin(d < 1 ? d : 1) * 180 / 3.14159265358979323846;
+}
+
+/* angle between two directions, degrees (any lengths) */
+static inline double epi_t_dir_err_deg(const double a[3], const double b[3])
+{
+    double c[3] = { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+    return atan2(sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]), a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) * 180 /
+           3.14159265358979323846;
+}
+
 static inline int epi_t_all_equal(const double *v, size_t n, double x)
 {
     size_t i;
