@@ -185,6 +185,7 @@ EPI_API const char *epi_status_message(epi_status s);
  *   epi_recon_set_principal_points,
  *   epi_recon_set_world_frame ....... OK, INVALID_ARG, NONFINITE
  *   epi_recon_get_principal_points .. OK, INVALID_ARG, NO_PRINCIPAL_POINT
+ *   epi_recon_set_cameras ........... OK, INVALID_ARG, INVALID_CAMERA
  *   epi_recon_run ................... OK, W_NOT_CONVERGED, W_HOMOGRAPHY,
  *       W_FOCAL_UNCERTAIN, W_POINTS_BEHIND, INVALID_ARG, NO_MEMORY,
  *       NONFINITE, OVERFLOW, NUMERICAL, TOO_FEW_POINTS, DEGENERATE,
@@ -678,7 +679,8 @@ EPI_API epi_status epi_emat_kcr_bound(const double *x1, const double *x2, size_t
  * Conventions: pixels x right, y down; camera frame x right, y down,
  * z forward; the pose maps camera-1 to camera-2 coordinates X2 = R X1 + t,
  * R row-major; x2^T F x1 = 0. Cameras are ideal pinholes: square pixels, no
- * skew, known principal point (required), focal lengths f1, f2 in px.
+ * skew, known principal point (required), focal lengths f1, f2 in px; or,
+ * calibrated, full camera matrices K1, K2 (epi_recon_set_cameras).
  *
  * Every failure mode of section 4.6 has its own status (-40 .. -59) and a
  * message telling the user what to do; docs/reconstruction.md has the table.
@@ -817,6 +819,26 @@ EPI_API epi_status epi_recon_get_principal_points(const epi_recon *rec, double p
  *  @return EPI_OK, EPI_E_INVALID_ARG (NULL handle, only one NULL, Rc not a
  *  rotation within 1e-6), EPI_E_NONFINITE. */
 EPI_API epi_status epi_recon_set_world_frame(epi_recon *rec, const double Rc[9], const double tc[3]);
+
+/** Set the camera matrices of image 1 and image 2: the calibrated case
+ *  with real cameras (non-square pixels, skew). Each K is row-major 3x3
+ *  (OpenCV's cameraMatrix), [fx s cx; 0 fy cy; 0 0 1], fx, fy > 0 px.
+ *  While cameras are set, epi_recon_run is calibrated: the focal method is
+ *  EPI_FOCAL_KNOWN whatever EPI_RECON_FOCAL_METHOD says, and
+ *  EPI_RECON_F1, EPI_RECON_F2 and the principal points are ignored (they
+ *  are kept, and apply again once the cameras are unset); the principal
+ *  points need not be set. F = K2^-T [t]x R K1^-1; the pose is refined to
+ *  the minimum of the reprojection error in the user's pixels, and
+ *  reprojection errors and corrected points stay in those pixels;
+ *  EPI_RECON_INFO_F1, _F2 report fx of K1, K2. The diagnosis of a pure
+ *  rotation models each camera as square-pixel with f = sqrt(fx fy).
+ *  Both NULL unsets the cameras (the state after create).
+ *  @since 1.1
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL handle, only one NULL),
+ *  EPI_E_INVALID_CAMERA (not finite, last row not (0, 0, 1), K[3] != 0,
+ *  fx or fy not positive, inverse not finite); on failure the old
+ *  cameras are kept. */
+EPI_API epi_status epi_recon_set_cameras(epi_recon *rec, const double K1[9], const double K2[9]);
 
 /** Run the pipeline on @p n correspondences (pixels, interleaved x, y; the
  *  library keeps no pointer). Results are read with the getters below.

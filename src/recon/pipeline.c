@@ -19,6 +19,7 @@ typedef struct epi__cand {
     epi_status st;   /* < 0: this hypothesis failed (msg says why) */
     int method;
     double f[2], sd[2];
+    double K1[9], K2[9]; /* the cameras of this hypothesis */
     double R[9], t[3];
     double E;        /* reprojection error (4.52), px^2 */
     int tri_conv;
@@ -91,7 +92,7 @@ static epi_status epi__rp_homography(epi__rp *p)
 {
     const epi__recon_config *cfg = p->cfg;
     const int method = cfg->focal_method;
-    double floor2;
+    double floor2, fk[2];
     int nfocal;
     epi_status st;
     memset(&p->hr, 0, sizeof p->hr);
@@ -99,7 +100,13 @@ static epi_status epi__rp_homography(epi__rp *p)
         return EPI_OK;
     floor2 = EPI__RP_RESIDUAL_FLOOR * p->f0g * p->f0g;
     nfocal = method == EPI_FOCAL_KNOWN ? 0 : (method == EPI_FOCAL_FREE ? 2 : 1);
-    st = epi__homography_test(p->x1, p->x2, p->n, cfg->pp1, cfg->pp2, nfocal, cfg->f_known, p->J_F, floor2, &p->hr);
+    fk[0] = cfg->f_known[0];
+    fk[1] = cfg->f_known[1];
+    if (cfg->has_cam) { /* the rotation homography models square pixels: f = sqrt(fx fy) */
+        fk[0] = sqrt(cfg->K1[0] * cfg->K1[4]);
+        fk[1] = sqrt(cfg->K2[0] * cfg->K2[4]);
+    }
+    st = epi__homography_test(p->x1, p->x2, p->n, cfg->pp1, cfg->pp2, nfocal, fk, p->J_F, floor2, &p->hr);
     if (st != EPI_OK || !p->hr.explains)
         return EPI_OK;
     p->out->info[EPI_RECON_INFO_HOMOGRAPHY_RESIDUAL - EPI_RECON_INFO_F1] = p->hr.J_H;
@@ -115,7 +122,7 @@ static epi_status epi__rp_homography(epi__rp *p)
                      p->hr.J_H, p->J_F);
 }
 
-/* Motion (4.40)-(4.42) for the focal lengths of c, then the optimal
+/* Motion (4.40)-(4.42) for the cameras of c, then the optimal
  * triangulation for E = t x R (4.44)-(4.52). */
 static epi_status epi__rp_solve(const epi__rp *p, epi__cand *c)
 {
@@ -124,11 +131,11 @@ static epi_status epi__rp_solve(const epi__rp *p, epi__cand *c)
     epi__data d;
     double u[9], Rp[9], tp[3], FE[9], uE[9];
     epi_status st;
-    fr.c1x = cfg->pp1[0]; fr.c1y = cfg->pp1[1];
-    fr.c2x = cfg->pp2[0]; fr.c2y = cfg->pp2[1];
-    fr.f0 = sqrt(c->f[0] * c->f[1]);
+    fr.c1x = c->K1[2]; fr.c1y = c->K1[5];
+    fr.c2x = c->K2[2]; fr.c2y = c->K2[5];
+    fr.f0 = sqrt(c->K1[0] * c->K2[0]);
     epi__frame_F_to_u_cov(&fr, p->F, NULL, u, NULL);
-    st = epi__motion_u(&fr, u, c->f, p->x1, p->x2, p->n, Rp, tp);
+    st = epi__motion_u(&fr, u, c->K1, c->K2, p->x1, p->x2, p->n, Rp, tp);
     if (st < 0)
         return epi__fail(&c->msg, st, "motion: the essential matrix has rank < 2 for f = (%g, %g)", c->f[0], c->f[1]);
     epi__pose_from_chapter(Rp, tp, c->R, c->t);
@@ -139,11 +146,11 @@ static epi_status epi__rp_solve(const epi__rp *p, epi__cand *c)
     d.tilde = NULL;
     if (c->method != EPI_FOCAL_FREE && cfg->refine_pose) {
         double E;
-        if (epi__refine_pose(&d, c->f, cfg->pp1, cfg->pp2, cfg->max_iter, c->R, c->t, &E) < 0)
+        if (epi__refine_pose(&d, c->K1, c->K2, cfg->max_iter, c->R, c->t, &E) < 0)
             return epi__fail(&c->msg, EPI_E_NUMERICAL, "pose refinement: the reprojection error is not finite");
     }
     /* step (1) of 4.5.2: recompute E = t x R, i.e. F for these focal lengths */
-    epi__fmat_from_pose(c->R, c->t, c->f, cfg->pp1, cfg->pp2, FE);
+    epi__fmat_from_pose(c->R, c->t, c->K1, c->K2, FE);
     epi__frame_F_to_u_cov(&fr, FE, NULL, uE, NULL);
     st = epi__triangulate(&d, uE, cfg->max_iter, c->tilde, c->err, &c->E);
     if (st < 0)
@@ -188,6 +195,13 @@ static epi_status epi__rp_focal(epi__rp *p, double *scratch)
                                        p->f0g, &cfg->dg, c->f, c->sd);
             if (!p->has_cov)
                 c->sd[0] = c->sd[1] = HUGE_VAL;
+        }
+        if (cfg->has_cam) {
+            memcpy(c->K1, cfg->K1, sizeof c->K1);
+            memcpy(c->K2, cfg->K2, sizeof c->K2);
+        } else {
+            epi__camera_ideal(c->f[0], cfg->pp1, c->K1);
+            epi__camera_ideal(c->f[1], cfg->pp2, c->K2);
         }
         if (c->st >= 0)
             c->st = epi__rp_solve(p, c);
@@ -242,11 +256,11 @@ static epi_status epi__rp_points(epi__rp *p)
         out->c2[2 * i + 1] = p->x2[2 * i + 1] - c->tilde[4 * i + 3];
     }
     memcpy(out->err, c->err, n * sizeof(double));
-    epi__points_ls(c->R, c->t, c->f, cfg->pp1, cfg->pp2, out->c1, out->c2, n, out->X, out->front, &vote);
+    epi__points_ls(c->R, c->t, c->K1, c->K2, out->c1, out->c2, n, out->X, out->front, &vote);
     if (vote < 0) { /* the mirror image: reverse t and every X */
         c->t[0] = -c->t[0]; c->t[1] = -c->t[1]; c->t[2] = -c->t[2];
     }
-    p->nfront = epi__points_ls(c->R, c->t, c->f, cfg->pp1, cfg->pp2, out->c1, out->c2, n, out->X, out->front, NULL);
+    p->nfront = epi__points_ls(c->R, c->t, c->K1, c->K2, out->c1, out->c2, n, out->X, out->front, NULL);
     EPI_TRY(epi__rp_scale(p));
     for (i = 0; i < 3 * n; i++)
         out->X[i] *= p->scale;

@@ -22,6 +22,10 @@ struct epi_recon {
     double pp1[2], pp2[2];
     int has_world;
     double Rc[9], tc[3];
+    /* cameras (epi_recon_set_cameras): while set they override the focal
+     * method, F1, F2 and the principal points */
+    int has_cam;
+    double K1[9], K2[9];
     epi_fmat *fm; /* the F step */
     /* results of the last successful run */
     int has_result;
@@ -172,6 +176,26 @@ epi_status epi_recon_set_world_frame(epi_recon *rec, const double Rc[9], const d
     return EPI_OK;
 }
 
+epi_status epi_recon_set_cameras(epi_recon *rec, const double K1[9], const double K2[9])
+{
+    if (rec == NULL)
+        return EPI_E_INVALID_ARG;
+    epi__msg_clear(&rec->msg);
+    if (K1 == NULL && K2 == NULL) {
+        rec->has_cam = 0;
+        return EPI_OK;
+    }
+    EPI_FAIL_IF(K1 == NULL || K2 == NULL, &rec->msg, EPI_E_INVALID_ARG,
+                "give both camera matrices, or both NULL to unset them");
+    EPI_FAIL_IF(!epi__camera_valid(K1) || !epi__camera_valid(K2), &rec->msg, EPI_E_INVALID_CAMERA,
+                "camera matrix K%d is invalid: it must be finite, [fx s cx; 0 fy cy; 0 0 1] (row-major) with "
+                "fx, fy > 0 and a finite inverse", epi__camera_valid(K1) ? 2 : 1);
+    memcpy(rec->K1, K1, sizeof rec->K1);
+    memcpy(rec->K2, K2, sizeof rec->K2);
+    rec->has_cam = 1;
+    return EPI_OK;
+}
+
 const char *epi_recon_last_message(const epi_recon *rec)
 {
     if (rec == NULL)
@@ -207,6 +231,16 @@ static void epi__recon_config_of(const epi_recon *rec, epi__recon_config *c)
     c->has_world = rec->has_world;
     memcpy(c->Rc, rec->Rc, sizeof c->Rc);
     memcpy(c->tc, rec->tc, sizeof c->tc);
+    c->has_cam = rec->has_cam;
+    memcpy(c->K1, rec->K1, sizeof c->K1);
+    memcpy(c->K2, rec->K2, sizeof c->K2);
+    if (rec->has_cam) { /* the calibrated case, whatever the focal method */
+        c->focal_method = EPI_FOCAL_KNOWN;
+        c->f_known[0] = rec->K1[0];
+        c->f_known[1] = rec->K2[0];
+        c->pp1[0] = rec->K1[2]; c->pp1[1] = rec->K1[5];
+        c->pp2[0] = rec->K2[2]; c->pp2[1] = rec->K2[5];
+    }
 }
 
 static epi_status epi__recon_reserve(epi_recon *rec, size_t n)
@@ -242,11 +276,11 @@ epi_status epi_recon_run(epi_recon *rec, const double *x1, const double *x2, siz
     epi__msg_clear(&rec->msg);
     rec->has_result = 0;
     EPI_TRY(epi__check_points(&rec->msg, x1, x2, n));
-    EPI_FAIL_IF(!rec->has_pp, &rec->msg, EPI_E_NO_PRINCIPAL_POINT,
+    EPI_FAIL_IF(!rec->has_pp && !rec->has_cam, &rec->msg, EPI_E_NO_PRINCIPAL_POINT,
                 "the principal points are not set; give them (epi_recon_set_principal_points) or the image size "
                 "(epi_recon_set_image_size)");
     method = (int)EPI__RP(rec, EPI_RECON_FOCAL_METHOD);
-    EPI_FAIL_IF(method == EPI_FOCAL_KNOWN && !(EPI__RP(rec, EPI_RECON_F1) > 0.0 && EPI__RP(rec, EPI_RECON_F2) > 0.0),
+    EPI_FAIL_IF(!rec->has_cam && method == EPI_FOCAL_KNOWN && !(EPI__RP(rec, EPI_RECON_F1) > 0.0 && EPI__RP(rec, EPI_RECON_F2) > 0.0),
                 &rec->msg, EPI_E_INVALID_ARG, "EPI_FOCAL_KNOWN needs EPI_RECON_F1 and EPI_RECON_F2 (px, > 0)");
     if ((int)EPI__RP(rec, EPI_RECON_SCALE) == EPI_SCALE_DISTANCE) {
         double pi = EPI__RP(rec, EPI_RECON_POINT_I), pj = EPI__RP(rec, EPI_RECON_POINT_J);
