@@ -71,22 +71,32 @@ function(epi_configure_library target)
   set_target_properties(${target} PROPERTIES C_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-add_library(epipolar SHARED ${EPI_SOURCES})
+# The sources compile once, into an OBJECT library that both the shared and
+# the static library are made of (position-independent, hidden visibility).
+# EPI_BUILDING_DLL only matters on Windows (dllexport), where a static build
+# would want its own compile without it.
+add_library(epipolar_objects OBJECT ${EPI_SOURCES})
+epi_configure_library(epipolar_objects)
+target_compile_definitions(epipolar_objects PRIVATE EPI_BUILDING_DLL)
+
+add_library(epipolar SHARED $<TARGET_OBJECTS:epipolar_objects>)
 epi_configure_library(epipolar)
-target_compile_definitions(epipolar PRIVATE EPI_BUILDING_DLL)
 target_link_options(epipolar PRIVATE "LINKER:--version-script=${EPI_MAP}" "LINKER:--no-undefined")
 set_target_properties(epipolar PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${EPI_SOVERSION}
   LINK_DEPENDS ${EPI_MAP}
   EXPORT_NAME epipolar)
 
-add_library(epipolar_static STATIC ${EPI_SOURCES})
+add_library(epipolar_static STATIC $<TARGET_OBJECTS:epipolar_objects>)
 epi_configure_library(epipolar_static)
 target_compile_definitions(epipolar_static PUBLIC EPI_STATIC)
 set_target_properties(epipolar_static PROPERTIES OUTPUT_NAME epipolar EXPORT_NAME epipolar_static)
 
 add_library(epipolar::epipolar ALIAS epipolar)
 add_library(epipolar::epipolar_static ALIAS epipolar_static)
+
+# the CLI's readers (tools/io), one internal library for every user
+add_subdirectory(tools/io)
 
 # ---------------------------------------------------------------- install
 install(TARGETS epipolar epipolar_static EXPORT epipolarTargets

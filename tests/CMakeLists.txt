@@ -6,11 +6,10 @@ pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
 set(EPI_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "VGG data used by the tests")
 
 add_library(epi_test_support STATIC
-  support/synth.c
-  ${PROJECT_SOURCE_DIR}/tools/io/vgg.c)
-target_include_directories(epi_test_support PUBLIC support ${PROJECT_SOURCE_DIR}/tools/io)
+  support/synth.c)
+target_include_directories(epi_test_support PUBLIC support)
 target_compile_options(epi_test_support PRIVATE ${EPI_WARNINGS})
-target_link_libraries(epi_test_support PUBLIC m)
+target_link_libraries(epi_test_support PUBLIC epi_io m)
 
 file(GLOB EPI_CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/check_*.c)
 foreach(src IN LISTS EPI_CHECK_SOURCES)

@@ -2,11 +2,10 @@
 add_executable(epipolar_cli
   epipolar.c
   cli/names.c cli/json.c cli/geom.c cli/input.c cli/files.c cli/scene.c
-  cli/fundamental.c cli/reconstruct.c cli/demo.c
-  io/corr_text.c io/vgg.c)
-target_include_directories(epipolar_cli PRIVATE cli io)
+  cli/fundamental.c cli/reconstruct.c cli/demo.c)
+target_include_directories(epipolar_cli PRIVATE cli)
 target_compile_options(epipolar_cli PRIVATE ${EPI_WARNINGS})
-target_link_libraries(epipolar_cli PRIVATE epipolar m)
+target_link_libraries(epipolar_cli PRIVATE epipolar epi_io m)
 set_target_properties(epipolar_cli PROPERTIES OUTPUT_NAME epipolar)
 if(NOT APPLE)
   # run from the build tree and from an installed prefix alike

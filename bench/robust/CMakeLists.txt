@@ -10,11 +10,11 @@ if(NOT DEFINED EPI_SHARED_DATA)
   set(EPI_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
 
-add_executable(epi_bench_robust robust.c robust_scene.c ${PROJECT_SOURCE_DIR}/tools/io/vgg.c)
-target_include_directories(epi_bench_robust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tools/io)
+add_executable(epi_bench_robust robust.c robust_scene.c)
+target_include_directories(epi_bench_robust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(epi_bench_robust PRIVATE "$<$<COMPILE_LANGUAGE:C>:${EPI_WARNINGS}>")
 target_compile_definitions(epi_bench_robust PRIVATE EPI_SHARED_DATA="${EPI_SHARED_DATA}")
-target_link_libraries(epi_bench_robust PRIVATE epipolar Threads::Threads m)
+target_link_libraries(epi_bench_robust PRIVATE epipolar epi_io Threads::Threads m)
 set_target_properties(epi_bench_robust PROPERTIES OUTPUT_NAME robust)
 
 # OpenCV (libopencv-dev) in the same process when it is installed; CI does

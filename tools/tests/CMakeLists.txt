@@ -6,10 +6,9 @@ if(NOT DEFINED EPI_SHARED_DATA)
   set(EPI_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "VGG data used by the tests")
 endif()
 
-add_executable(check_cli_readers check_readers.c ../io/corr_text.c ../io/vgg.c)
-target_include_directories(check_cli_readers PRIVATE ../io)
+add_executable(check_cli_readers check_readers.c)
 target_compile_options(check_cli_readers PRIVATE ${EPI_WARNINGS})
-target_link_libraries(check_cli_readers PRIVATE PkgConfig::EPI_CLI_CHECK m)
+target_link_libraries(check_cli_readers PRIVATE epi_io PkgConfig::EPI_CLI_CHECK m)
 add_test(NAME cli_readers COMMAND check_cli_readers)
 set_tests_properties(cli_readers PROPERTIES LABELS cli)
 
