@@ -7,12 +7,11 @@
 #include "methods.h"
 
 /* An alternation that still moves F by more than EPI__GS_STALL_STEP after
- * EPI__GS_STALL_ITER rounds will not settle. On consistent data (bench/robust
- * and section 6 scenes, N = 10-1000, sigma = 0.1-6 px, 6400 estimates) the
- * largest step after round 5 was 3e-4 and after round 10 4e-9; on random
- * point sets, which no F explains, the steps stay at 0.1-0.35 and the
- * corrections near 90 px a point while the rounds run to EPI_FMAT_MAX_ITER
- * (600 ms at N = 1000, against 3 ms for EFNS). */
+ * EPI__GS_STALL_ITER rounds will not settle. On consistent data the steps
+ * fall by orders of magnitude within a few rounds; on point sets that no F
+ * explains they stay large, the corrections stay at tens of pixels, and
+ * without this rule the rounds would run to EPI_FMAT_MAX_ITER at many
+ * times the cost of EFNS. */
 #define EPI__GS_STALL_ITER 10
 #define EPI__GS_STALL_STEP 1e-3
 

@@ -41,7 +41,7 @@
  *
  * Scale. The fixed points with Q u = 0 do not depend on the units of J,
  * but the others do. J is used as in eq. (14), in px^2, as in 000's
- * experiments (an earlier 1/tr M scaling only compensated the transposed
+ * experiments (a 1/tr M scaling would compensate only the transposed
  * Q). The J terms then outweigh the constraint term by about 1e6, and
  * CFNS behaves as 000 reports (Figs. 4-8, 10, Table 1): off det u = 0, u+
  * is not orthogonal to u, no direction reduces det u without making P g of
@@ -49,14 +49,8 @@
  * unconstrained ML solution (det F != 0, J equal to ML's to about 10
  * digits, smallest singular value of N about 3 |det u| / |c| > 0). The
  * caller's final SVD correction then gives the accuracy of SVD-corrected
- * ML. Measured (synthetic scenes, sigma = 1 px, 20 seeds each, default
- * frame): from LS or Taubin, 5-6 iterations on average, ML_SVD's residual
- * in 58 of 60 cases (the other 2 reached the constrained optimum); from
- * SVD-corrected LS, the optimum in 47 of 60, ML_SVD's in 11, another
- * stationary point in 2; from the true F, the optimum in 45 of 60; from
- * ML_OPTIMAL, the optimum in 60 of 60, 3-5 iterations. The VGG pairs
- * (merton_college_1, model_house) behave the same way: from Taubin, ML_SVD's
- * residual in 5 of 6 pairs; from ML_OPTIMAL, EFNS's.
+ * ML (check_fmat's CFNS tests: from LS or Taubin it ends at ML_SVD's
+ * residual in most cases; from ML_OPTIMAL at the constrained optimum).
  */
 #include <float.h>
 

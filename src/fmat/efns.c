@@ -17,21 +17,17 @@
 #include "methods.h"
 
 /* Far from convergence the paper's midpoint decides which stationary point
- * the iteration settles on; the split relaxation takes over only once the
- * steps are this small. Using it from the start reached a stationary point
- * other than the minimum in 1% of trials at sigma = 3 px on the two-planes
- * scene (J 20-40% above LM7's), against 0.1% for the midpoint alone.
- * Switching at 1e-2 is as safe as at 1e-3: on the two scenes of 000
- * section 6 at sigma = 0.3-6 px (1000 trials each) every estimate that
- * converges is the one a switch at 1e-3 gives, to 4e-11, and J exceeds
- * LM7's in as many trials (none up to 3 px; 5, 17, 22, 33 at 4, 5, 6, 8 px
- * on the two planes); it saves 2-2.5 of 8-17 iterations there (bench/speed
- * at N = 100: 7.9 -> 6.4). */
+ * the iteration settles on (the split relaxation from the start can settle
+ * on a stationary point other than the minimum at large noise: the check
+ * efns_finds_the_minimum_at_large_noise of tests/check_fmat.c); the split
+ * relaxation takes over only once the steps are this small, where both
+ * reach the same point and the split one in fewer iterations (bench/speed
+ * prints the iteration counts). */
 #define EPI__EFNS_LOCAL 1e-2
-/* The single step of a trial fit (robust estimation) keeps the earlier
- * switch: with the full step above 1e-3 the refit settled on worse inlier
- * sets (3000 calls at N = 100 with 10% mismatches: squared error 1.080 ->
- * 1.108 times the outlier-free optimum's). */
+/* The single step of a trial fit (robust estimation) switches later: a
+ * full step while F is still far from its fit settles the refit on worse
+ * inlier sets (bench/robust measures the error against the outlier-free
+ * optimum). */
 #define EPI__EFNS_LOCAL_TRIAL 1e-3
 
 /* Y = P X P with P = I - c c^T (|c| = 1), in O(81): X - c w^T - w c^T + (c.w) c c^T, w = X c */

@@ -4,10 +4,9 @@
  * (001 section 4.6). Kanatani's geometric AIC (J + 2 (d N + p) sigma^2,
  * F: d = 3, p = 7; H: d = 2, p = 8) prefers H when
  * J_H - J_F < 2 (N - 1) sigma^2 with sigma^2 = J_F / (N - 7). But when a
- * homography holds, F is not unique and over-fits the noise: J_F is about
- * 0.83 of (N - 7) sigma^2 at N = 100 and 0.67 at N = 30 (simulation, see
- * src/recon/homography_diagnosis.c), which puts the AIC boundary inside the
- * distribution and misses about one pure rotation in 20. We compare the two
+ * homography holds, F is not unique and over-fits the noise (J_F below
+ * (N - 7) sigma^2, see src/recon/homography_diagnosis.c), which puts the
+ * AIC boundary inside the distribution and misses pure rotations. We compare the two
  * models' noise estimates instead, the rule the reconstruction uses too:
  *     H explains the data when J_H / (2N - 8) <= 2 J_F / (N - 7),
  * i.e. when the parallax p per point satisfies p^2 < 2 sigma^2 (the AIC

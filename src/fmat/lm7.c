@@ -3,7 +3,7 @@
  * small rotations (Lie-algebra method). The gradient in theta is
  * 2 (u_theta, X u) (eq. 105; eq. 51 drops the factor 2).
  *
- * Deviations from the printed procedure, each for a measured reason:
+ * Deviations from the printed procedure, each for a reason:
  *
  * 1. The search runs in the normalised frame (each image centred at its
  *    centroid, f0 = RMS distance), whatever frame the caller uses; the
@@ -13,28 +13,22 @@
  *    unit square (e.g. centred at (300, 300) with f0 = 2000 for points
  *    within 150 px), J is up to 2e2 times more sensitive to the third row
  *    and column of F than to the 2x2 block, the rotations mix them, and
- *    the quadratic model of J holds only for rotations of about 1e-2: LM
- *    crawled (two planes, sigma = 1 px, from Taubin: 5 of 20 seeds
- *    converged in 100 iterations in that frame, 9-16 of 20 in the frames
- *    (0,0)/300, (300,300)/1000, (600,0)/auto; with the exact Hessian of 2.
- *    still only 11-14 of 20; in the normalised frame 20 of 20, and the
- *    same F to 1e-10 in all twelve frames (0,0), (300,300), (600,0) x f0
- *    auto, 300, 1000, 2000). This is the normalisation f0 serves in 000
- *    (footnote 5).
+ *    the quadratic model of J holds only for rotations of about 1e-2, and
+ *    LM crawls there, exact Hessian or not. In the normalised frame it
+ *    converges, to the same F in every caller's frame. This is the
+ *    normalisation f0 serves in 000 (footnote 5).
  * 2. Newton instead of Gauss-Newton: H is the exact Hessian
  *        J^T (grad^2 J) J + sum_k (grad J)_k d^2 u_k / dp^2,
  *    with grad^2 J of eq. (107)-(108) and the second derivatives of the
  *    chart F(p) = R(w) U D(t + dt) V^T R(w')^T. Eq. (53) drops terms of
  *    order (u, xi); at the constrained minimum grad J is not 0, and the
- *    neglected terms made convergence linear with ratios up to 0.9 (two
- *    planes, sigma = 2-3 px, 20 seeds: mean 26-53 iterations, 1-2 not
- *    converged in 100), where Newton takes 10-11 on average, at most 30
- *    (sigma = 1 px: 11.6 -> 6.8 from Taubin, 10.4 -> 5.0 from ML_OPTIMAL).
+ *    neglected terms make the convergence linear with ratios near 1 on
+ *    noisy two-plane scenes, where Newton converges quadratically.
  * 3. The damping is c D[H_GN], the diagonal of the Gauss-Newton matrix
  *    2 J^T M J of eq. (53), which is positive where the exact H may not be.
  *    c is kept >= 1e-16: below that, H + c D[.] equals H in double
- *    precision, and an unbounded c / 10 (it fell to 1e-191 in one run)
- *    would make the next rejection cost some 190 trial steps. A failed
+ *    precision, and an unbounded c / 10 could fall by hundreds of orders of
+ *    magnitude, each of which the next rejection would have to climb back. A failed
  *    solve raises c like a rejected step instead of ending the search.
  * Steps 10-11 (acceptance of J' < J or J' ~ J, stop when F' ~ F, c <- c/10)
  * are as printed.

@@ -60,7 +60,7 @@ epi_status epi__fmat_gold_standard(epi__msg *msg, const epi__data *d, double u[9
 /* epi__u_distance and epi__u_align (unit-vector comparisons): kernels.h */
 
 /* ======================================================================
- * Robust estimation (issue 8): robust.c, seven_point.c
+ * Robust estimation: src/fmat/robust/, seven_point.c
  * ====================================================================== */
 
 #include <stdint.h>

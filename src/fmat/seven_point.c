@@ -35,11 +35,9 @@
  * below this (the relative error of p8 is about 8 eps over this ratio),
  * or when an entry of the two null vectors before the change of basis
  * exceeds EPI__7PT_V_LIMIT (the pivot columns of the differences are
- * then ill-conditioned and the change of basis cancels digits). Measured
- * on random samples of robust_scene data: 0.5% of the samples go to the
- * fallback, and the worst residual |q2^T G q1| and |det G| of the rest is
- * that of Gauss-Jordan on the whole system (6e-14); with 1e-5 and no
- * limit, 4e-13. */
+ * then ill-conditioned and the change of basis cancels digits). With these
+ * limits few samples take the fallback, and the residuals |q2^T G q1| and
+ * |det G| of the others are those of Gauss-Jordan on the whole system. */
 #define EPI__7PT_P8_TOL 1e-4
 #define EPI__7PT_V_LIMIT 1e4
 

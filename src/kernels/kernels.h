@@ -70,7 +70,8 @@ void epi__sign_fix9(double v[9]);
  * (h_i the rows of H). Their Sampson error is g^T (J J^T)^-1 g, J the
  * gradients of g with respect to (x1, y1, x2, y2). Inline: the
  * reconstruction's Levenberg-Marquardt evaluates it ten times per point
- * and iteration (a call into another file cost its pipeline 25%). */
+ * and iteration, so a call across files would be a large part of its cost
+ * (bench/speed times epi_recon_run). */
 
 /** The rows g1, g2 as linear forms in h = (H11, H12, ..., H33). */
 static inline void epi__homography_rows(const double a[3], const double b[3], double rows[2][9])
@@ -174,7 +175,7 @@ epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], do
 epi_status epi__accum_hessian(const epi__data *d, const double u[9], double M[81], double L[81], double H[81]);
 /** out[i] = (xi_i, V xi_i) / (u, V0[xi_i] u) for the n points of d (V
  *  symmetric 9 x 9): the leverage of point i for a fit at u whose
- *  covariance is V (robust.c). HUGE_VAL where (u, V0 u) vanishes. */
+ *  covariance is V (src/fmat/robust/refit.c). HUGE_VAL where (u, V0 u) vanishes. */
 void epi__leverage_forms(const epi__data *d, const double u[9], const double V[81], double *out);
 /** J of eq. (14) at u (in px^2); a huge value if some (u, V0 u) vanishes. */
 double epi__residual(const epi__data *d, const double u[9]);
@@ -206,9 +207,9 @@ epi_status epi__cov_u(const epi__data *d, const double u[9], double sigma2, doub
 epi_status epi__cov_u_from_M(const double u[9], const double M[81], double sigma2, double V_out[81]);
 
 /* ======================================================================
- * Optimal triangulation for a fixed F (optimal_correction.c) -- owned by the
- * reconstruction (issue 3); shared with the F estimators, which use it to
- * report the reprojection error of any method.
+ * Optimal triangulation for a fixed F (optimal_correction.c): a step of the
+ * reconstruction, shared with the F estimators, which use it to report the
+ * reprojection error of any method.
  *
  * 001 eqs. (4.43)-(4.52), i.e. 000 section 7 "Procedure" with F held fixed:
  * each correspondence is corrected to x^ = x - x~ by iterating the

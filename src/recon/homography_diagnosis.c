@@ -11,20 +11,20 @@
  * p = 8) prefers H when J_H - J_F < 2 (N - 1) sigma^2 with sigma^2 =
  * J_F / (N - 7). But when a homography does hold, F is not unique (a
  * 3-parameter family fits the noise-free data) and fits the noise better
- * than the regular count N - 7 says: by simulation J_F is 0.83 of
- * (N - 7) sigma^2 at N = 100 and 0.67 at N = 30, which puts the AIC
- * boundary inside the distribution and misses 1 pure rotation in 20 at
- * N = 100. We compare the two noise estimates instead: H explains the data
- * when J_H / (2N - 8) <= 2 J_F / (N - 7) (never missed in 300 trials at
- * N = 100 or 400, 1 in 10 at N = 30; for an F with parallax p per point it
- * means p^2 < 2 sigma^2, against p^2 < sigma^2 for the AIC).
+ * than the regular count N - 7 says (E[J_F] is then below (N - 7)
+ * sigma^2, the more so the fewer the points), which puts the AIC boundary
+ * inside the distribution of J_H - J_F and misses pure rotations. We
+ * compare the two noise estimates instead: H explains the data when
+ * J_H / (2N - 8) <= 2 J_F / (N - 7) (for an F with parallax p per point it
+ * means p^2 < 2 sigma^2, against p^2 < sigma^2 for the AIC); the failure
+ * modes of tests/check_recon.c exercise it with and without noise.
  * A rotation homography (p_rot = 3 + the number of unknown focal lengths)
  * is nested in the general one, and the question is whether any
  * translation is visible at all: under a pure rotation J_rot - J_H is
  * sigma^2 chi^2 with 8 - p_rot degrees of freedom, sigma^2 = J_H / (2N - 8)
  * (unbiased when H holds), and the rotation is rejected above the 99.9%
- * point. (The AIC margin 2 (8 - p_rot) sigma^2 rejects a true rotation one
- * time in six.) Residuals are Sampson errors in px^2.
+ * point (the AIC margin 2 (8 - p_rot) sigma^2 is a far lower quantile and
+ * would reject true rotations often). Residuals are Sampson errors in px^2.
  * No allocation: each Gauss-Newton system is accumulated point by point.
  */
 
