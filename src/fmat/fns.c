@@ -14,13 +14,10 @@ epi_status epi__fmat_fns(epi__msg *msg, const epi__data *d, double u[9], const e
             X[i] = M[i] - L[i]; /* eq. (20) */
         EPI_FAIL_IF(epi__la_sym_eig(9, X, eval, evec) < 0, msg, EPI_E_NUMERICAL, "FNS: eigen-decomposition failed");
         memcpy(un, evec, sizeof un); /* eq. (23): smallest eigenvalue */
-        epi__u_align(un, u);
-        if (epi__u_distance(un, u) < o->tol) {
-            memcpy(u, un, sizeof un);
+        if (epi__u_accept(u, un, o->tol)) {
             it->converged = 1;
             break;
         }
-        memcpy(u, un, sizeof un);
     }
     return EPI_OK;
 }

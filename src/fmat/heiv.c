@@ -73,13 +73,10 @@ epi_status epi__fmat_heiv(epi__msg *msg, const epi__data *d, double u[9], const 
             un[8] -= zbar[r] * evec[r];
         un[8] /= f02;
         epi__normalize9(un);
-        epi__u_align(un, u);
-        if (epi__u_distance(un, u) < o->tol) {
-            memcpy(u, un, sizeof un);
+        if (epi__u_accept(u, un, o->tol)) {
             it->converged = 1;
             break;
         }
-        memcpy(u, un, sizeof un);
     }
     return EPI_OK;
 }

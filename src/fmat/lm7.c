@@ -141,13 +141,7 @@ static void epi__lm7_project(const double Jm[63], const double B[81], double out
 {
     double BJ[63];
     int i, j, l;
-    for (i = 0; i < 9; i++)
-        for (j = 0; j < 7; j++) {
-            double s = 0.0;
-            for (l = 0; l < 9; l++)
-                s += B[9 * i + l] * Jm[7 * l + j];
-            BJ[7 * i + j] = s;
-        }
+    epi__mat_mul(9, 9, 7, B, Jm, BJ);
     for (i = 0; i < 7; i++)
         for (j = 0; j < 7; j++) {
             double s = 0.0;

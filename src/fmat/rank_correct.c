@@ -19,8 +19,8 @@ epi_status epi__fmat_svd_correct(epi__msg *msg, double u[9])
 epi_status epi__fmat_optimal_correct(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o,
                                      epi__iterinfo *it)
 {
-    double M[81], V0u[81], c[9], Vc[9], P[81], PV[81], un[9];
-    int k, i, j, l;
+    double M[81], V0u[81], c[9], Vc[9], un[9];
+    int k, i;
     EPI_FAIL_IF(epi__accum_ml(d, u, M, NULL, NULL) < 0, msg, EPI_E_NUMERICAL,
                 "optimal correction: a weight (u, V0 u) vanished");
     /* eq. (16): V0[u] = M^-_8 */
@@ -45,23 +45,7 @@ epi_status epi__fmat_optimal_correct(epi__msg *msg, const epi__data *d, double u
             it->converged = 1;
             break;
         }
-        for (i = 0; i < 9; i++) /* eq. (18) */
-            for (j = 0; j < 9; j++)
-                P[9 * i + j] = (i == j ? 1.0 : 0.0) - u[i] * u[j];
-        for (i = 0; i < 9; i++)
-            for (j = 0; j < 9; j++) {
-                double s = 0.0;
-                for (l = 0; l < 9; l++)
-                    s += P[9 * i + l] * V0u[9 * l + j];
-                PV[9 * i + j] = s;
-            }
-        for (i = 0; i < 9; i++)
-            for (j = 0; j <= i; j++) {
-                double s = 0.0;
-                for (l = 0; l < 9; l++)
-                    s += PV[9 * i + l] * P[9 * l + j];
-                V0u[9 * i + j] = V0u[9 * j + i] = s;
-            }
+        epi__project_sym(u, V0u, V0u); /* eq. (18) */
     }
     return EPI_OK;
 }

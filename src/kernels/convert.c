@@ -132,13 +132,7 @@ static void epi__cov_through(void (*map)(const epi__frame *, const double *, dou
                 s += ((i == k ? 1.0 : 0.0) - y[i] * y[k]) * A[9 * k + j];
             J[9 * i + j] = s / nrm;
         }
-    for (i = 0; i < 9; i++)
-        for (j = 0; j < 9; j++) {
-            double s = 0.0;
-            for (k = 0; k < 9; k++)
-                s += J[9 * i + k] * Vx[9 * k + j];
-            JV[9 * i + j] = s;
-        }
+    epi__mat_mul(9, 9, 9, J, Vx, JV);
     /* the upper triangle, mirrored: V_y is symmetric to the bit (computed
      * apart, the two triangles of J V J^T differed in the 8th digit on a
      * fuzz input with J = 3e67 px^2 and entries near 1e-64) */

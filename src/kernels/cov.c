@@ -15,6 +15,23 @@ void epi__tangent_projector(const double u[9], double P[81])
             P[9 * i + j] = (i == j ? 1.0 : 0.0) - u[i] * u[j] - c[i] * c[j];
 }
 
+void epi__project_sym(const double u[9], const double X[81], double Y[81])
+{
+    double P[81], PX[81];
+    int i, j, l;
+    for (i = 0; i < 9; i++)
+        for (j = 0; j < 9; j++)
+            P[9 * i + j] = (i == j ? 1.0 : 0.0) - u[i] * u[j];
+    epi__mat_mul(9, 9, 9, P, X, PX);
+    for (i = 0; i < 9; i++) /* the lower triangle, mirrored: Y is symmetric to the bit */
+        for (j = 0; j <= i; j++) {
+            double s = 0.0;
+            for (l = 0; l < 9; l++)
+                s += PX[9 * i + l] * P[9 * l + j];
+            Y[9 * i + j] = Y[9 * j + i] = s;
+        }
+}
+
 epi_status epi__cov_u(const epi__data *d, const double u[9], double sigma2, double V_out[81])
 {
     double M[81];
@@ -28,22 +45,10 @@ epi_status epi__cov_u_from_M(const double u[9], const double M[81], double sigma
      * 7 (u and its cofactor are both normal to U), so the pseudo-inverse is
      * of rank 7, not the 8 printed in eq. (12). */
     double P[81], PM[81], PMP[81], inv[81];
-    int i, j, k;
+    int i, j;
     epi__tangent_projector(u, P);
-    for (i = 0; i < 9; i++)
-        for (j = 0; j < 9; j++) {
-            double s = 0.0;
-            for (k = 0; k < 9; k++)
-                s += P[9 * i + k] * M[9 * k + j];
-            PM[9 * i + j] = s;
-        }
-    for (i = 0; i < 9; i++)
-        for (j = 0; j < 9; j++) {
-            double s = 0.0;
-            for (k = 0; k < 9; k++)
-                s += PM[9 * i + k] * P[9 * k + j];
-            PMP[9 * i + j] = s;
-        }
+    epi__mat_mul(9, 9, 9, P, M, PM);
+    epi__mat_mul(9, 9, 9, PM, P, PMP);
     for (i = 0; i < 9; i++) /* exact symmetry for the eigen-solver */
         for (j = 0; j < i; j++)
             PMP[9 * i + j] = PMP[9 * j + i] = 0.5 * (PMP[9 * i + j] + PMP[9 * j + i]);

@@ -203,6 +203,10 @@ double epi__det9(const double u[9]);
 void epi__tangent_projector(const double u[9], double P_out[81]);
 /** sigma2 (P_U M P_U)^-_7 with M = sum xi xi^T / (u, V0 u) (eq. 12). */
 epi_status epi__cov_u(const epi__data *d, const double u[9], double sigma2, double V_out[81]);
+/** Y = P X P with P = I - u u^T (|u| = 1, X symmetric): X projected onto
+ *  the tangent space of the unit sphere at u (000 eqs. 18 and 37). Y may
+ *  be X. */
+void epi__project_sym(const double u[9], const double X[81], double Y[81]);
 /** The same from M = sum xi xi^T / (u, V0 u) already accumulated at u. */
 epi_status epi__cov_u_from_M(const double u[9], const double M[81], double sigma2, double V_out[81]);
 
@@ -244,6 +248,9 @@ epi_status epi__triangulate(const epi__data *d, const double u[9], int max_iter,
 double epi__u_distance(const double a[9], const double b[9]);
 /** Flip u to the hemisphere of ref. */
 void epi__u_align(double u[9], const double ref[9]);
+/** The update of an iteration: un flipped to u's hemisphere, then copied
+ *  into u. @return 1 if it moved u by less than tol (converged). */
+int epi__u_accept(double u[9], double un[9], double tol);
 
 /* ---------------------------------------------------------------------
  * Order statistics (select.c)

@@ -14,6 +14,15 @@ double epi__u_distance(const double a[9], const double b[9])
     return sqrt(dp < dm ? dp : dm);
 }
 
+int epi__u_accept(double u[9], double un[9], double tol)
+{
+    int converged;
+    epi__u_align(un, u);
+    converged = epi__u_distance(un, u) < tol;
+    memcpy(u, un, 9 * sizeof(double));
+    return converged;
+}
+
 void epi__u_align(double u[9], const double ref[9])
 {
     int i;

@@ -103,6 +103,20 @@ static inline void epi__mat3_mul(const double *A, const double *B, double *C)
             C[3 * i + j] = A[3 * i] * B[j] + A[3 * i + 1] * B[3 + j] + A[3 * i + 2] * B[6 + j];
 }
 
+/** C = A B for row-major A (n x m) and B (m x p), each entry summed from
+ *  0 in the order of l; C must not overlap A or B. */
+static inline void epi__mat_mul(int n, int m, int p, const double *A, const double *B, double *C)
+{
+    int i, j, l;
+    for (i = 0; i < n; i++)
+        for (j = 0; j < p; j++) {
+            double s = 0.0;
+            for (l = 0; l < m; l++)
+                s += A[m * i + l] * B[p * l + j];
+            C[p * i + j] = s;
+        }
+}
+
 static inline void epi__mat3_transpose(const double *A, double *T)
 {
     int i, j;

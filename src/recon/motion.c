@@ -120,15 +120,7 @@ static int epi__point_ls(const double R[9], const double t[3], const double f[2]
                 N[3 * i + j] += A[r][i] * A[r][j];
         }
     /* cofactors: N^-1 = C^T / det (N symmetric) */
-    C[0] = N[4] * N[8] - N[5] * N[7];
-    C[1] = N[5] * N[6] - N[3] * N[8];
-    C[2] = N[3] * N[7] - N[4] * N[6];
-    C[3] = N[2] * N[7] - N[1] * N[8];
-    C[4] = N[0] * N[8] - N[2] * N[6];
-    C[5] = N[1] * N[6] - N[0] * N[7];
-    C[6] = N[1] * N[5] - N[2] * N[4];
-    C[7] = N[2] * N[3] - N[0] * N[5];
-    C[8] = N[0] * N[4] - N[1] * N[3];
+    epi__cofactor(N, C);
     det = N[0] * C[0] + N[1] * C[1] + N[2] * C[2];
     tr = N[0] + N[4] + N[8];
     if (det > 1e-12 * tr * tr * tr) {
