@@ -63,7 +63,8 @@ static epi_status epi__rs_local_opt(epi__rs *s, epi__rs_model *c)
  * compete with (bench/robust section 3). */
 static int epi__rs_lo_worth(const epi__rs *s, const epi__rs_model *c)
 {
-    return s->o->kind == EPI_FMAT_ROBUST_LO_RANSAC && (double)c->count >= EPI__LO_MIN_CHANCE * s->sprt_delta * (double)s->n &&
+    return s->o->kind == EPI_FMAT_ROBUST_LO_RANSAC &&
+           (double)c->count >= EPI__LO_MIN_CHANCE * s->sprt_delta * (double)s->n &&
            (!s->have || (double)c->count >= EPI__LO_MIN_BEST * (double)s->count);
 }
 
