@@ -2,9 +2,8 @@
 add_executable(epipolar_cli
   epipolar.c
   cli/names.c cli/json.c cli/geom.c cli/input.c cli/files.c cli/scene.c cli/cameras.c
-  cli/fundamental.c cli/reconstruct.c cli/demo.c cli/suggest.c
-  io/corr_text.c io/vgg.c)
-target_include_directories(epipolar_cli PRIVATE cli io)
+  cli/fundamental.c cli/reconstruct.c cli/demo.c cli/suggest.c)
+target_include_directories(epipolar_cli PRIVATE cli)
 # colmap-verify reads and writes COLMAP databases with libsqlite3
 pkg_check_modules(SQLITE3 QUIET IMPORTED_TARGET sqlite3)
 if(SQLITE3_FOUND)
@@ -15,7 +14,7 @@ else()
   message(STATUS "epipolar colmap-verify: libsqlite3 not found, the command only says so")
 endif()
 target_compile_options(epipolar_cli PRIVATE ${EPI_WARNINGS})
-target_link_libraries(epipolar_cli PRIVATE epipolar m)
+target_link_libraries(epipolar_cli PRIVATE epipolar epi_io m)
 set_target_properties(epipolar_cli PROPERTIES OUTPUT_NAME epipolar)
 if(NOT APPLE)
   # run from the build tree and from an installed prefix alike
