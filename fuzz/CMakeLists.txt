@@ -65,4 +65,4 @@ add_executable(epi_make_seeds ${EPI_FUZZ_DIR}/make_seeds.c ${PROJECT_SOURCE_DIR}
 target_include_directories(epi_make_seeds PRIVATE ${EPI_FUZZ_DIR} ${PROJECT_SOURCE_DIR}/tests/support
                                                   ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(epi_make_seeds PRIVATE ${EPI_WARNINGS})
-target_link_libraries(epi_make_seeds PRIVATE m)
+target_link_libraries(epi_make_seeds PRIVATE epipolar m) # the parameter query (param_query.h)

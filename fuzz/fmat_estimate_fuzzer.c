@@ -3,7 +3,7 @@
  *
  * Input layout (fuzz_input.h): choices from the tail, in this order:
  *   method 0..8, init 0..2, solver 0..2, payload mode 0..2,
- *   up to 3 extra parameters (index into fuzz/param_spec.h, how 0..2:
+ *   up to 3 extra parameters (index into the parameter query, fuzz/param_query.h, how 0..2:
  *   inside the bounds / at or just outside a bound / raw double, value),
  *   call shape 0..15 (normal, short n, huge n, NULL arguments, aliasing);
  * the rest (the front) is the payload: correspondences x1 y1 x2 y2 as
@@ -29,7 +29,7 @@
  *     status, F and info values.
  */
 #include "fuzz_input.h"
-#include "param_spec.h"
+#include "param_query.h"
 
 #define EPI_FZ_MAX_N 512
 /* keep single inputs fast: a long iteration limit only repeats the loop */

@@ -12,7 +12,7 @@
 #include <sys/stat.h>
 
 #include "fuzz_input.h"
-#include "param_spec.h"
+#include "param_query.h"
 #include "synth.h"
 
 static const char *outdir;

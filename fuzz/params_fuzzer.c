@@ -1,7 +1,7 @@
 /*
  * Fuzz target: sequences of parameter calls (set, get, bounds) on an
  * epi_fmat and an epi_recon handle, checked against a shadow model built
- * only from the header's contract (param_spec.h):
+ * only from the library's parameter query (param_query.h):
  *   - epi_*_param_bounds gives lo <= hi for the documented keys, the same
  *     answer every time, and EPI_E_INVALID_ARG for any other key;
  *   - set succeeds exactly when the key is known, lo <= value <= hi and
@@ -10,6 +10,8 @@
  *     handle has a message;
  *   - the defaults of a fresh handle lie inside the bounds;
  *   - NULL handles and NULL outputs give EPI_E_INVALID_ARG;
+ *   - epi_*_param_info agrees with the bounds, its default is valid, the
+ *     keys enumerate in order, an ENUM's choices are accepted by set;
  *   - now and then the fmat handle estimates F on a small fixed problem
  *     with the current parameters: the status is documented, F is valid,
  *     and a fresh handle given the same parameters returns bit-identical F.
@@ -17,7 +19,7 @@
  * doubles used as values.
  */
 #include "fuzz_input.h"
-#include "param_spec.h"
+#include "param_query.h"
 
 #define MAXP 32
 
@@ -68,6 +70,7 @@ static void problem(double *x1, double *x2, size_t n)
 }
 
 typedef struct side {
+    int recon; /* 0 epi_fmat, 1 epi_recon: the side of epi_specs */
     const epi_param_spec *spec;
     size_t count;
     double model[MAXP], lo[MAXP], hi[MAXP];
@@ -92,6 +95,47 @@ static epi_status p_bounds(const side *s, int key, double *lo, double *hi)
                 : epi_recon_param_bounds((epi_recon_param)key, lo, hi);
 }
 
+static epi_status p_info(const side *s, int key, const char **name, int *kind, double *def, double *lo, double *hi)
+{
+    return s->f ? epi_fmat_param_info((epi_fmat_param)key, name, kind, def, lo, hi, NULL)
+                : epi_recon_param_info((epi_recon_param)key, name, kind, def, lo, hi, NULL);
+}
+
+static epi_status p_choice(const side *s, int key, size_t index, const char **name, double *value)
+{
+    return s->f ? epi_fmat_param_choice((epi_fmat_param)key, index, name, value, NULL)
+                : epi_recon_param_choice((epi_recon_param)key, index, name, value, NULL);
+}
+
+/* the query of parameter idx agrees with the bounds and with set_param */
+static void check_query(side *s, size_t idx, uint32_t pick)
+{
+    const char *name = NULL, *cname = NULL;
+    int kind = -1, key = s->spec[idx].key, k2 = 0;
+    double def = NAN, lo = NAN, hi = NAN, cv = NAN;
+    size_t c, nc = 0;
+    EPI_FZ_ASSERT(p_info(s, key, &name, &kind, &def, &lo, &hi) == EPI_OK, "info of %s", s->spec[idx].name);
+    EPI_FZ_ASSERT(p_info(s, key, NULL, NULL, NULL, NULL, NULL) == EPI_OK, "info with NULL outputs");
+    EPI_FZ_ASSERT(name != NULL && kind == s->spec[idx].kind, "info of %s: kind %d", s->spec[idx].name, kind);
+    EPI_FZ_ASSERT(epi_fz_same_bits(&lo, &s->lo[idx], 1) && epi_fz_same_bits(&hi, &s->hi[idx], 1),
+                  "info bounds of %s differ from param_bounds", name);
+    EPI_FZ_ASSERT(epi_spec_valid_value(s->recon, &s->spec[idx], def, lo, hi), "default of %s = %g", name, def);
+    EPI_FZ_ASSERT((s->f ? epi_fmat_param_key(idx, &k2) : epi_recon_param_key(idx, &k2)) == EPI_OK && k2 == key,
+                  "key %zu", idx);
+    EPI_FZ_ASSERT((s->f ? epi_fmat_param_key(s->count + pick % 4, &k2) : epi_recon_param_key(s->count + pick % 4, &k2)) ==
+                      EPI_E_INVALID_ARG,
+                  "key past the end");
+    while (p_choice(s, key, nc, NULL, NULL) == EPI_OK && nc < 1000)
+        nc++;
+    EPI_FZ_ASSERT((kind == EPI_PARAM_ENUM) == (nc > 0), "%s: kind %d with %zu choices", name, kind, nc);
+    if (nc == 0)
+        return;
+    c = pick % nc;
+    EPI_FZ_ASSERT(p_choice(s, key, c, &cname, &cv) == EPI_OK && cname != NULL, "choice %zu of %s", c, name);
+    EPI_FZ_ASSERT(p_set(s, key, cv) == EPI_OK, "choice %s of %s rejected", cname, name);
+    s->model[idx] = cv;
+}
+
 static const char *p_message(const side *s)
 {
     return s->f ? epi_fmat_last_message(s->f) : epi_recon_last_message(s->r);
@@ -105,7 +149,7 @@ static void init_side(side *s)
         EPI_FZ_ASSERT(p_bounds(s, key, &s->lo[k], &s->hi[k]) == EPI_OK, "bounds of %s", s->spec[k].name);
         EPI_FZ_ASSERT(s->lo[k] <= s->hi[k], "%s: lo %g > hi %g", s->spec[k].name, s->lo[k], s->hi[k]);
         EPI_FZ_ASSERT(p_get(s, key, &s->model[k]) == EPI_OK, "get %s", s->spec[k].name);
-        EPI_FZ_ASSERT(epi_spec_valid(s->spec[k].integer, s->model[k], s->lo[k], s->hi[k]),
+        EPI_FZ_ASSERT(epi_spec_valid_value(s->recon, &s->spec[k], s->model[k], s->lo[k], s->hi[k]),
                       "default of %s = %g is not a valid value", s->spec[k].name, s->model[k]);
     }
 }
@@ -157,6 +201,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     sides[0].spec = epi_fmat_param_spec;
     sides[0].count = EPI_NFMAT_PARAMS;
     sides[0].f = epi_fmat_create();
+    sides[1].recon = 1;
     sides[1].spec = epi_recon_param_spec;
     sides[1].count = EPI_NRECON_PARAMS;
     sides[1].r = epi_recon_create();
@@ -168,7 +213,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     while (p.size > 0 && ops++ < 256) {
         side *s = &sides[epi_fz_range(&p, 0, 1)];
-        int op = (int)epi_fz_range(&p, 0, 6);
+        int op = (int)epi_fz_range(&p, 0, 7);
         size_t idx = epi_fz_range(&p, 0, (uint32_t)s->count - 1);
         int key = s->spec[idx].key, integer = s->spec[idx].integer;
         double v = 0, a = 0, b = 0;
@@ -195,7 +240,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             v = epi_fz_front_double(&p);
         do_set:
             st = p_set(s, key, v);
-            if (epi_spec_valid(integer, v, s->lo[idx], s->hi[idx])) {
+            if (epi_spec_valid_value(s->recon, &s->spec[idx], v, s->lo[idx], s->hi[idx])) {
                 EPI_FZ_ASSERT(st == EPI_OK, "set %s = %.17g gave %d", s->spec[idx].name, v, st);
                 s->model[idx] = v;
             } else {
@@ -229,12 +274,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             EPI_FZ_ASSERT(p_set(s, bad, 1.0) == EPI_E_INVALID_ARG, "set bad key %d", bad);
             EPI_FZ_ASSERT(p_get(s, bad, &v) == EPI_E_INVALID_ARG && v == 7.0, "get bad key %d", bad);
             EPI_FZ_ASSERT(p_bounds(s, bad, &a, &b) == EPI_E_INVALID_ARG, "bounds of bad key %d", bad);
+            EPI_FZ_ASSERT(p_info(s, bad, NULL, NULL, NULL, NULL, NULL) == EPI_E_INVALID_ARG, "info of bad key %d", bad);
+            EPI_FZ_ASSERT(p_choice(s, bad, 0, NULL, NULL) == EPI_E_INVALID_ARG, "choice of bad key %d", bad);
             if (bad < 200 || bad >= 500) /* also not a result key */
                 EPI_FZ_ASSERT((s->f ? epi_fmat_get_info(s->f, (epi_fmat_info)bad, &v)
                                     : epi_recon_get_info(s->r, (epi_recon_info)bad, &v)) == EPI_E_INVALID_ARG,
                               "info of bad key %d", bad);
             break;
         }
+        case 6: /* the query */
+            check_query(s, idx, epi_fz_range(&p, 0, 255));
+            break;
         default:
             if (s->f != NULL)
                 estimate_twice(s, x1, x2, 40);

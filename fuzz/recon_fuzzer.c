@@ -22,7 +22,7 @@
  * from it reproduces it; a second fresh handle gives bit-identical results.
  */
 #include "fuzz_input.h"
-#include "param_spec.h"
+#include "param_query.h"
 
 #define MAXN 512
 
@@ -314,13 +314,18 @@ static void run_handle(const setting *s, size_t ns, int pp_kind, const double *p
     EPI_FZ_ASSERT(r != NULL, "epi_recon_create returned NULL");
     for (k = 0; k < ns; k++) {
         double lo, hi, before, after;
-        int integer = epi_spec_integer(epi_recon_param_spec, EPI_NRECON_PARAMS, s[k].key);
+        const epi_param_spec *ps = NULL;
+        size_t j;
         epi_status st;
+        for (j = 0; j < EPI_NRECON_PARAMS; j++)
+            if (epi_recon_param_spec[j].key == s[k].key)
+                ps = &epi_recon_param_spec[j];
+        EPI_FZ_ASSERT(ps != NULL, "key %d is not a parameter of epi_recon", s[k].key);
         EPI_FZ_ASSERT(epi_recon_param_bounds((epi_recon_param)s[k].key, &lo, &hi) == EPI_OK, "bounds %d", s[k].key);
         epi_recon_get_param(r, (epi_recon_param)s[k].key, &before);
         st = epi_recon_set_param(r, (epi_recon_param)s[k].key, s[k].value);
         epi_recon_get_param(r, (epi_recon_param)s[k].key, &after);
-        if (epi_spec_valid(integer, s[k].value, lo, hi))
+        if (epi_spec_valid_value(1, ps, s[k].value, lo, hi))
             EPI_FZ_ASSERT(st == EPI_OK && after == s[k].value, "set %d = %.17g: %d", s[k].key, s[k].value, st);
         else
             EPI_FZ_ASSERT(st == EPI_E_INVALID_ARG && epi_fz_same_bits(&before, &after, 1), "set %d = %.17g: %d",

@@ -156,6 +156,11 @@ enum epi_status_code {
  *  ("unknown status" for values that are not defined). */
 EPI_API const char *epi_status_message(epi_status s);
 
+/** @return the C name of status @p s ("EPI_E_DEGENERATE"), static and
+ *  never NULL: "EPI_W_UNKNOWN" / "EPI_E_UNKNOWN" for undefined positive /
+ *  negative values (@since 1.1). */
+EPI_API const char *epi_status_name(epi_status s);
+
 /* ----------------------------------------------------------------------
  * Statuses by function (docs/reliability.md has the table; the tests and
  * fuzz targets check every returned status against it). For every

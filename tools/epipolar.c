@@ -59,6 +59,7 @@ static const char epi_cli_usage[] =
     "usage: epipolar fundamental [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
     "       epipolar reconstruct [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
     "       epipolar demo [OPTIONS]\n"
+    "       epipolar params [--markdown]\n"
     "       epipolar --help | --version | COMMAND --help\n";
 
 static const char epi_cli_help_main[] =
@@ -72,6 +73,7 @@ static const char epi_cli_help_main[] =
     "  demo          the papers' two-planar-grids scene with noise: every method\n"
     "                side by side against the KCR bound, then the reconstruction;\n"
     "                writes epipolar-demo.{txt,svg,ply} to the current directory\n"
+    "  params        every parameter: name, kind, default, bounds, choices, meaning\n"
     "\n"
     "Input (fundamental, reconstruct):\n"
     "  FILE          one correspondence \"x1 y1 x2 y2\" per line (pixels), separated\n"
@@ -467,6 +469,8 @@ int main(int argc, char **argv)
                epi_version_string());
         return epi_cli_print("Kanatani-Sugaya fundamental matrix and two-view reconstruction.\n");
     }
+    if (strcmp(argv[1], "params") == 0)
+        return epi_cli_params(argc, argv);
     if (strcmp(argv[1], "fundamental") == 0) {
         cmd = C_F;
         help = epi_cli_help_fundamental;

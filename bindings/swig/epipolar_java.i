@@ -21,8 +21,9 @@
  *                   double *x1_out, double *x2_out (2n),
  *                   double *err_out (n), double *X_out (3n), unsigned char *in_front_out (n)
  *   fixed: const double F[9], double F_out[9], cov_out[81], ... (the C size)
- *   single outputs: double *value_out, *lo_out, *hi_out, *f_out, *sd_out, *E_out (double[],
- *                   length >= 1), int *count_out (int[], length >= 1)
+ *   single outputs: double *value_out, *lo_out, *hi_out, *default_out, *f_out, *sd_out, *E_out (double[],
+ *                   length >= 1), int *count_out, *key_out, *kind_out (int[], length >= 1),
+ *                   const char **name_out, **doc_out (String[], length >= 1)
  *   const double *cov_F: 81 doubles or null.
  * The header names its parameters by these rules; a pointer no rule covers
  * would become a SWIGTYPE_p_ class, which the build rejects.
@@ -344,3 +345,37 @@ public final class"
 %}
 %enddef
 %epi_int_out(int *count_out)
+%epi_int_out(int *key_out)
+%epi_int_out(int *kind_out)
+%epi_fixed(double *default_out, 1, 1, 1)
+
+/* A static string output (const char **name_out): String[] of length >= 1;
+ * the library's strings are ASCII and static, so nothing is freed. */
+%define %epi_string_out(PARAM)
+%typemap(jni) PARAM "jobjectArray"
+%typemap(jtype) PARAM "String[]"
+%typemap(jstype) PARAM "String[]"
+%typemap(javain) PARAM "$javainput"
+%typemap(in) PARAM (const char *temp) %{
+  $1 = NULL;
+  temp = NULL;
+  if ($input) {
+    if ((*jenv)->GetArrayLength(jenv, $input) < 1) {
+      epi_swig_java_badlen(jenv, "$1_name", (*jenv)->GetArrayLength(jenv, $input), "at least ", 1);
+      return $null;
+    }
+    $1 = ($1_ltype)&temp;
+  }
+%}
+%typemap(argout) PARAM %{
+  if ($1 && *$1 && !EPI_SWIG_PENDING) {
+    jstring epi_s = (*jenv)->NewStringUTF(jenv, *$1);
+    if (epi_s) {
+      (*jenv)->SetObjectArrayElement(jenv, $input, 0, epi_s);
+      (*jenv)->DeleteLocalRef(jenv, epi_s);
+    }
+  }
+%}
+%enddef
+%epi_string_out(const char **name_out)
+%epi_string_out(const char **doc_out)

@@ -11,6 +11,10 @@
 #include "../core/param_table.inc"
 
 #define EPI__NPARAM (sizeof epi__fmat_param_table_defs / sizeof epi__fmat_param_table_defs[0])
+/* the last result key of enum epi_fmat_info: it sizes info[], and EPI__INFO
+ * rejects any key past it at compile time */
+#define EPI__FMAT_INFO_LAST EPI_FMAT_INFO_DEGENERATE_SAMPLES
+#define EPI__NFINFO (EPI__FMAT_INFO_LAST - EPI_FMAT_INFO_RESIDUAL + 1)
 
 struct epi_fmat {
     epi__allocator alloc;
@@ -22,7 +26,7 @@ struct epi_fmat {
     double u[9];           /* paper representation of the result */
     double M[81];          /* sum xi xi^T / (u, V0 u) at u, for the covariance */
     epi__frame fr;
-    double info[16];       /* indexed by key - EPI_FMAT_INFO_RESIDUAL */
+    double info[EPI__NFINFO]; /* indexed by key - EPI_FMAT_INFO_RESIDUAL */
     int has_reprojection;
     int has_robust;        /* the result came from robust estimation: mask and robust info are valid */
     size_t n;              /* correspondences of the result */
@@ -110,7 +114,9 @@ const char *epi_fmat_last_message(const epi_fmat *est)
 }
 
 #define EPI__P(est, key) ((est)->param[epi__fmat_param_index(key)])
-#define EPI__INFO(est, key) ((est)->info[(key) - EPI_FMAT_INFO_RESIDUAL])
+/* a result key as an index of info[]; a key past EPI__FMAT_INFO_LAST does not compile */
+#define EPI__INFO(est, key) ((est)->info[(key) - EPI_FMAT_INFO_RESIDUAL + 0 * EPI__INFO_CHECK(key)])
+#define EPI__INFO_CHECK(key) (int)sizeof(char[(key) >= EPI_FMAT_INFO_RESIDUAL && (key) <= EPI__FMAT_INFO_LAST ? 1 : -1])
 
 /* The unconstrained or constrained start chosen by EPI_FMAT_INIT. */
 static epi_status epi__fmat_start(epi_fmat *est, const epi__data *d, int init, const epi__opts *o,
@@ -428,7 +434,7 @@ epi_status epi_fmat_get_info(const epi_fmat *est, epi_fmat_info key, double *val
 {
     long long k = (long long)key - (long long)EPI_FMAT_INFO_RESIDUAL; /* in long long: no overflow for any key */
     if (est == NULL || value_out == NULL || k < 0 ||
-        k > (long long)(EPI_FMAT_INFO_DEGENERATE_SAMPLES - EPI_FMAT_INFO_RESIDUAL))
+        k >= (long long)EPI__NFINFO)
         return EPI_E_INVALID_ARG;
     if (!est->has_result || (key == EPI_FMAT_INFO_REPROJECTION_ERROR && !est->has_reprojection) ||
         ((key == EPI_FMAT_INFO_ROBUST_SCORE || key == EPI_FMAT_INFO_ROBUST_THRESHOLD) && !est->has_robust))

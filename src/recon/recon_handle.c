@@ -16,7 +16,10 @@
 #include "../core/param_table.inc"
 
 #define EPI__RNPARAM (sizeof epi__recon_param_table_defs / sizeof epi__recon_param_table_defs[0])
-#define EPI__RNINFO 14
+/* the last result key of enum epi_recon_info: it sizes info[], and EPI__RI
+ * rejects any key past it at compile time */
+#define EPI__RECON_INFO_LAST EPI_RECON_INFO_FMAT_RESIDUAL
+#define EPI__RNINFO (EPI__RECON_INFO_LAST - EPI_RECON_INFO_F1 + 1)
 
 struct epi_recon {
     epi__allocator alloc;
@@ -37,7 +40,8 @@ struct epi_recon {
 };
 
 #define EPI__RP(rec, key) ((rec)->param[epi__recon_param_index(key)])
-#define EPI__RI(rec, key) ((rec)->info[(key) - EPI_RECON_INFO_F1])
+#define EPI__RI(rec, key) ((rec)->info[(key) - EPI_RECON_INFO_F1 + 0 * EPI__RI_CHECK(key)])
+#define EPI__RI_CHECK(key) (int)sizeof(char[(key) >= EPI_RECON_INFO_F1 && (key) <= EPI__RECON_INFO_LAST ? 1 : -1])
 
 static int epi__recon_param_index(epi_recon_param p)
 {

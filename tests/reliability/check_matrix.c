@@ -8,7 +8,7 @@
 #include <float.h>
 #include <stdlib.h>
 
-#include "param_spec.h"
+#include "param_query.h"
 #include "rel_util.h"
 
 static epi_synth_scene sc;
@@ -533,6 +533,8 @@ START_TEST(unknown_keys)
 {
     static const int bad[] = { 0, -1, 99, 110, 119, 127, 199, 300, 1000, INT32_MIN, INT32_MAX };
     double v = REL_SENTINEL, lo = REL_SENTINEL, hi = REL_SENTINEL;
+    const char *name = NULL;
+    int kind = -12345, key = -12345;
     size_t k;
     ck_assert_int_eq(epi_fmat_estimate(est, x1, x2, sc.n, F), EPI_OK);
     for (k = 0; k < REL_COUNT(bad); k++) {
@@ -541,8 +543,21 @@ START_TEST(unknown_keys)
         ck_assert_int_eq(epi_fmat_param_bounds((epi_fmat_param)bad[k], &lo, &hi), EPI_E_INVALID_ARG);
         if (bad[k] < 200 || bad[k] > 299)
             ck_assert_int_eq(epi_fmat_get_info(est, (epi_fmat_info)bad[k], &v), EPI_E_INVALID_ARG);
+        ck_assert_int_eq(epi_fmat_param_info((epi_fmat_param)bad[k], &name, &kind, &v, &lo, &hi, &name),
+                         EPI_E_INVALID_ARG);
+        ck_assert_int_eq(epi_fmat_param_choice((epi_fmat_param)bad[k], 0, &name, &v, &name), EPI_E_INVALID_ARG);
     }
+    /* an index past the end, a NULL key_out, a choice of a non-ENUM */
+    ck_assert_int_eq(epi_fmat_param_key(epi_fmat_param_count(), &key), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_fmat_param_key((size_t)-1, &key), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_fmat_param_key(0, NULL), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_fmat_param_choice(EPI_FMAT_TOL, 0, &name, &v, NULL), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_fmat_param_choice(EPI_FMAT_METHOD, 1000, &name, &v, NULL), EPI_E_INVALID_ARG);
     ck_assert(rel_untouched(&v, 1) && rel_untouched(&lo, 1) && rel_untouched(&hi, 1));
+    ck_assert(name == NULL && kind == -12345 && key == -12345);
+    /* every output of the queries may be NULL */
+    ck_assert_int_eq(epi_fmat_param_info(EPI_FMAT_METHOD, NULL, NULL, NULL, NULL, NULL, NULL), EPI_OK);
+    ck_assert_int_eq(epi_fmat_param_choice(EPI_FMAT_METHOD, 0, NULL, NULL, NULL), EPI_OK);
 }
 END_TEST
 
@@ -555,9 +570,16 @@ START_TEST(status_messages)
         const char *m = epi_status_message(codes[i]);
         ck_assert_ptr_nonnull(m);
         ck_assert_str_ne(m, "unknown status");
-        for (j = 0; j < i; j++)
+        ck_assert_str_ne(epi_status_name(codes[i]), codes[i] > 0 ? "EPI_W_UNKNOWN" : "EPI_E_UNKNOWN");
+        for (j = 0; j < i; j++) {
             ck_assert_str_ne(m, epi_status_message(codes[j]));
+            ck_assert_str_ne(epi_status_name(codes[i]), epi_status_name(codes[j]));
+        }
     }
+    ck_assert_str_eq(epi_status_name(8), "EPI_W_UNKNOWN");
+    ck_assert_str_eq(epi_status_name(-8), "EPI_E_UNKNOWN");
+    ck_assert_str_eq(epi_status_name(INT32_MIN), "EPI_E_UNKNOWN");
+    ck_assert_str_eq(epi_status_name(INT32_MAX), "EPI_W_UNKNOWN");
     ck_assert_str_eq(epi_status_message(8), "unknown status");
     ck_assert_str_eq(epi_status_message(-8), "unknown status");
     ck_assert_str_eq(epi_status_message(INT32_MIN), "unknown status");

@@ -5,7 +5,7 @@
  */
 #include <stdlib.h>
 
-#include "param_spec.h"
+#include "param_query.h"
 #include "rel_util.h"
 
 static epi_synth_scene sc;
@@ -517,6 +517,8 @@ START_TEST(unknown_keys)
 {
     static const int bad[] = { 0, -1, 299, 350, 399, 414, 500, 1000, INT32_MIN, INT32_MAX };
     double v = REL_SENTINEL, lo = REL_SENTINEL, hi = REL_SENTINEL;
+    const char *name = NULL;
+    int kind = -12345, key = -12345;
     size_t k;
     ck_assert_int_ge(epi_recon_run(rec, x1, x2, sc.n), 0);
     for (k = 0; k < REL_COUNT(bad); k++) {
@@ -524,8 +526,19 @@ START_TEST(unknown_keys)
         ck_assert_int_eq(epi_recon_get_param(rec, (epi_recon_param)bad[k], &v), EPI_E_INVALID_ARG);
         ck_assert_int_eq(epi_recon_param_bounds((epi_recon_param)bad[k], &lo, &hi), EPI_E_INVALID_ARG);
         ck_assert_int_eq(epi_recon_get_info(rec, (epi_recon_info)bad[k], &v), EPI_E_INVALID_ARG);
+        ck_assert_int_eq(epi_recon_param_info((epi_recon_param)bad[k], &name, &kind, &v, &lo, &hi, &name),
+                         EPI_E_INVALID_ARG);
+        ck_assert_int_eq(epi_recon_param_choice((epi_recon_param)bad[k], 0, &name, &v, &name), EPI_E_INVALID_ARG);
     }
+    ck_assert_int_eq(epi_recon_param_key(epi_recon_param_count(), &key), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_recon_param_key((size_t)-1, &key), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_recon_param_key(0, NULL), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_recon_param_choice(EPI_RECON_F1, 0, &name, &v, NULL), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_recon_param_choice(EPI_RECON_SCALE, 1000, &name, &v, NULL), EPI_E_INVALID_ARG);
     ck_assert(rel_untouched(&v, 1) && rel_untouched(&lo, 1) && rel_untouched(&hi, 1));
+    ck_assert(name == NULL && kind == -12345 && key == -12345);
+    ck_assert_int_eq(epi_recon_param_info(EPI_RECON_SCALE, NULL, NULL, NULL, NULL, NULL, NULL), EPI_OK);
+    ck_assert_int_eq(epi_recon_param_choice(EPI_RECON_SCALE, 0, NULL, NULL, NULL), EPI_OK);
 }
 END_TEST
 
@@ -539,7 +552,7 @@ START_TEST(every_key_documented)
         size_t k;
         for (k = 0; k < EPI_NRECON_PARAMS; k++)
             listed |= epi_recon_param_spec[k].key == key;
-        ck_assert_msg(known == listed, "recon key %d: library %s it, fuzz/param_spec.h %s it", key,
+        ck_assert_msg(known == listed, "recon key %d: param_bounds %s it, the query %s it", key,
                       known ? "accepts" : "rejects", listed ? "lists" : "does not list");
     }
     for (key = 100; key < 200; key++) {
@@ -547,7 +560,7 @@ START_TEST(every_key_documented)
         size_t k;
         for (k = 0; k < EPI_NFMAT_PARAMS; k++)
             listed |= epi_fmat_param_spec[k].key == key;
-        ck_assert_msg(known == listed, "fmat key %d: library %s it, fuzz/param_spec.h %s it", key,
+        ck_assert_msg(known == listed, "fmat key %d: param_bounds %s it, the query %s it", key,
                       known ? "accepts" : "rejects", listed ? "lists" : "does not list");
     }
 }

@@ -86,19 +86,20 @@ void epi_cli_input_free(epi_cli_input *in);
 
 /* ---------------------------------------------------------------- names */
 
-const char *epi_cli_method_name(int method);     /* "efns", ... */
+const char *epi_cli_method_name(int method);     /* the library's name: "efns", "gold_standard", ... */
 const char *epi_cli_method_title(int method);    /* "EFNS", ... */
 int epi_cli_method_parse(const char *s);         /* -1 if unknown */
 const char *epi_cli_init_name(int init);
 int epi_cli_init_parse(const char *s);
 const char *epi_cli_solver_name(int solver);
 int epi_cli_solver_parse(const char *s);
-const char *epi_cli_robust_name(int r);          /* "lo-ransac", ... */
+const char *epi_cli_robust_name(int r);          /* "lo_ransac", ... */
 const char *epi_cli_robust_title(int r);         /* "LO-RANSAC", ... */
 int epi_cli_robust_parse(const char *s);
 const char *epi_cli_focal_name(int fm);
 int epi_cli_focal_parse(const char *s);
-const char *epi_cli_status_name(epi_status s);   /* "EPI_OK", ... */
+/** 1 if a and b are equal ignoring case, with '_' and '-' the same ("ML_SVD" = "ml-svd"). */
+int epi_cli_same(const char *a, const char *b);
 /** What to do about status s, in plain words ("" if nothing to add). */
 const char *epi_cli_status_advice(epi_status s);
 
@@ -121,6 +122,8 @@ void epi_json_num(epi_json *j, const char *key, double v); /* non-finite -> null
 void epi_json_int(epi_json *j, const char *key, long v);
 void epi_json_bool(epi_json *j, const char *key, int v);
 void epi_json_str(epi_json *j, const char *key, const char *s); /* NULL -> null */
+/** A library choice name in the command line's spelling ("gold_standard" -> "gold-standard"). */
+void epi_json_name(epi_json *j, const char *key, const char *name);
 void epi_json_null(epi_json *j, const char *key);
 void epi_json_mat(epi_json *j, const char *key, const double *m, int rows, int cols);
 void epi_json_vec(epi_json *j, const char *key, const double *v, size_t n);
@@ -198,6 +201,8 @@ double epi_demo_uniform(epi_demo_rng *r); /* in (0, 1) */
 int epi_cli_fundamental(const epi_cli_opts *o);
 int epi_cli_reconstruct(const epi_cli_opts *o);
 int epi_cli_demo(const epi_cli_opts *o);
+/** epipolar params [--markdown] (argv[1] is "params"). @return an exit code. */
+int epi_cli_params(int argc, char **argv);
 
 /** Write the --svg plot for an input and its F (frames from --image-size,
  *  the images' own size, or the points' extent); inlier (NULL: all) marks

@@ -302,10 +302,10 @@ int epi_cli_demo(const epi_cli_opts *o)
         printf("):\n");
         if (rec.st < 0) {
             printf("  FAILED: %s [%s]\n  what to do: %s\n", rec.detail[0] ? rec.detail : epi_status_message(rec.st),
-                   epi_cli_status_name(rec.st), epi_cli_status_advice(rec.st));
+                   epi_status_name(rec.st), epi_cli_status_advice(rec.st));
         } else {
             double ax[3], ang;
-            printf("Status         %s (%s)\n", epi_status_message(rec.st), epi_cli_status_name(rec.st));
+            printf("Status         %s (%s)\n", epi_status_message(rec.st), epi_status_name(rec.st));
             epi_cli_recon_print(stdout, &rec);
             epi_cli_axis_angle(s.R, ax, &ang);
             printf("Truth          f1 = f2 = %.0f px; R = %.4f deg about (%.4f, %.4f, %.4f);\n", s.f, ang, ax[0],
@@ -404,7 +404,7 @@ int epi_cli_demo(const epi_cli_opts *o)
         epi_json_obj_end(&j);
         if (n_bad > 0) {
             epi_json_obj(&j, "robust");
-            epi_json_str(&j, "method", epi_cli_robust_name(EPI_FMAT_ROBUST_LO_RANSAC));
+            epi_json_name(&j, "method", epi_cli_robust_name(EPI_FMAT_ROBUST_LO_RANSAC));
             epi_json_num(&j, "threshold", threshold);
             epi_json_int(&j, "seed", (long)o->seed);
             epi_json_obj_end(&j);
@@ -416,7 +416,7 @@ int epi_cli_demo(const epi_cli_opts *o)
             const epi_demo_row *r = &row[m];
             int ok = r->runs - r->failures;
             epi_json_obj(&j, NULL);
-            epi_json_str(&j, "method", epi_cli_method_name(epi_demo_methods[m]));
+            epi_json_name(&j, "method", epi_cli_method_name(epi_demo_methods[m]));
             epi_json_status(&j, "status", r->st, NULL);
             if (r->st >= 0) {
                 epi_json_mat(&j, "F", r->F, 3, 3);
@@ -443,10 +443,10 @@ int epi_cli_demo(const epi_cli_opts *o)
             if (n_bad > 0) /* the EFNS row's inliers */
                 epi_json_int(&j, "n_points", (long)n_rec);
             if (rec.st >= 0) {
-                epi_json_str(&j, "fmat_method", epi_cli_method_name((int)rec.fmat_method));
+                epi_json_name(&j, "fmat_method", epi_cli_method_name((int)rec.fmat_method));
                 epi_json_mat(&j, "F", rec.F, 3, 3);
                 epi_json_obj(&j, "focal");
-                epi_json_str(&j, "method_used", epi_cli_focal_name((int)rec.focal_used));
+                epi_json_name(&j, "method_used", epi_cli_focal_name((int)rec.focal_used));
                 epi_json_num(&j, "f1", rec.f1);
                 epi_json_num(&j, "f2", rec.f2);
                 epi_json_num(&j, "f1_sd", rec.f1_sd);

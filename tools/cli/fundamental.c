@@ -147,7 +147,7 @@ void epi_cli_robust_json(epi_json *j, const epi_cli_robust *rb)
     if (rb->method == EPI_FMAT_ROBUST_NONE)
         return;
     epi_json_obj(j, "robust");
-    epi_json_str(j, "method", epi_cli_robust_name(rb->method));
+    epi_json_name(j, "method", epi_cli_robust_name(rb->method));
     if (rb->have_result) {
         epi_json_int(j, "inliers", (long)rb->inliers);
         epi_json_int(j, "outliers", (long)rb->n - (long)rb->inliers);
@@ -288,9 +288,9 @@ static void epi_cli_fmat_json(FILE *out, const epi_cli_input *in, epi_status st,
     epi_json_int(&j, "n", (long)in->n);
     epi_json_obj_end(&j);
     epi_json_obj(&j, "options");
-    epi_json_str(&j, "method", epi_cli_method_name((int)r->p_method));
-    epi_json_str(&j, "init", epi_cli_init_name((int)r->p_init));
-    epi_json_str(&j, "solver", epi_cli_solver_name((int)r->p_solver));
+    epi_json_name(&j, "method", epi_cli_method_name((int)r->p_method));
+    epi_json_name(&j, "init", epi_cli_init_name((int)r->p_init));
+    epi_json_name(&j, "solver", epi_cli_solver_name((int)r->p_solver));
     epi_json_num(&j, "f0", r->p_f0);
     epi_json_num(&j, "max_iter", r->p_max_iter);
     epi_json_num(&j, "tol", r->p_tol);
@@ -306,7 +306,7 @@ static void epi_cli_fmat_json(FILE *out, const epi_cli_input *in, epi_status st,
             sd[k] = sqrt(diag[k] > 0 ? diag[k] : 0.0);
         }
         epi_json_mat(&j, "F", r->F, 3, 3);
-        epi_json_str(&j, "method_used", epi_cli_method_name((int)r->used));
+        epi_json_name(&j, "method_used", epi_cli_method_name((int)r->used));
         epi_json_num(&j, "residual", r->J);
         epi_json_num(&j, "sigma", r->sigma);
         epi_json_num(&j, "reprojection_error", r->reproj);
@@ -399,7 +399,7 @@ int epi_cli_fundamental(const epi_cli_opts *o)
         epi_cli_fmat_json(stdout, &in, st, detail, &r, err, &rb);
     if (st < 0) {
         epi_cli_error("%s: %s [%s]", in.source, detail[0] ? detail : epi_status_message(st),
-                      epi_cli_status_name(st));
+                      epi_status_name(st));
         if (epi_cli_status_advice(st)[0])
             fprintf(stderr, "  what to do: %s\n", epi_cli_status_advice(st));
         epi_cli_robust_advice(stderr, &rb, st);
@@ -409,7 +409,7 @@ int epi_cli_fundamental(const epi_cli_opts *o)
         return EPI_EXIT_FAILED;
     }
     if (st > 0) {
-        epi_cli_warn("%s [%s]", detail[0] ? detail : epi_status_message(st), epi_cli_status_name(st));
+        epi_cli_warn("%s [%s]", detail[0] ? detail : epi_status_message(st), epi_status_name(st));
         if (epi_cli_status_advice(st)[0])
             fprintf(stderr, "  what to do: %s\n", epi_cli_status_advice(st));
     }
@@ -426,7 +426,7 @@ int epi_cli_fundamental(const epi_cli_opts *o)
                                                               : r.p_init == EPI_FMAT_INIT_TAUBIN ? EPI_FMAT_METHOD_TAUBIN
                                                                                                   : EPI_FMAT_METHOD_ML_OPTIMAL));
         printf(", f0 = %.6g px%s\n", r.f0, o->f0 > 0 ? "" : " (automatic)");
-        printf("Status         %s (%s)\n", epi_status_message(st), epi_cli_status_name(st));
+        printf("Status         %s (%s)\n", epi_status_message(st), epi_status_name(st));
         epi_cli_robust_print(stdout, &rb, "F is fitted to the inliers alone");
         printf("Iterations     %.0f, %s\n", r.iters, r.conv == 1.0 ? "converged" : "NOT converged");
         printf("F              (x2^T F x1 = 0 in pixels, unit Frobenius norm)\n");

@@ -123,6 +123,16 @@ void epi_json_str(epi_json *j, const char *key, const char *s)
         epi_json_string(j->f, s);
 }
 
+void epi_json_name(epi_json *j, const char *key, const char *name)
+{
+    char buf[64];
+    size_t i;
+    for (i = 0; name[i] != '\0' && i + 1 < sizeof buf; i++)
+        buf[i] = name[i] == '_' ? '-' : name[i];
+    buf[i] = '\0';
+    epi_json_str(j, key, buf);
+}
+
 void epi_json_null(epi_json *j, const char *key)
 {
     epi_json_member(j, key);
@@ -164,7 +174,7 @@ void epi_json_status(epi_json *j, const char *key, epi_status s, const char *det
 {
     epi_json_obj(j, key);
     epi_json_int(j, "code", s);
-    epi_json_str(j, "name", epi_cli_status_name(s));
+    epi_json_str(j, "name", epi_status_name(s));
     epi_json_str(j, "kind", s == 0 ? "ok" : s > 0 ? "warning" : "failure");
     epi_json_str(j, "message", epi_status_message(s));
     epi_json_str(j, "detail", detail != NULL ? detail : "");

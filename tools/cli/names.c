@@ -3,52 +3,29 @@
 
 #include "cli.h"
 
-typedef struct epi_cli_name {
+/* Display titles of the tables (the names and their parsing come from the
+ * library's parameter choices, epi_fmat_param_choice). */
+typedef struct epi_cli_title {
     int value;
-    const char *name;  /* command-line spelling */
-    const char *title; /* for tables */
-} epi_cli_name;
+    const char *title;
+} epi_cli_title;
 
-static const epi_cli_name epi_cli_methods[] = {
-    { EPI_FMAT_METHOD_LS, "ls", "LS (8-point)" },
-    { EPI_FMAT_METHOD_TAUBIN, "taubin", "Taubin" },
-    { EPI_FMAT_METHOD_ML_SVD, "ml-svd", "ML + SVD corr." },
-    { EPI_FMAT_METHOD_ML_OPTIMAL, "ml-optimal", "ML + optimal corr." },
-    { EPI_FMAT_METHOD_LM7, "lm7", "7-param. LM" },
-    { EPI_FMAT_METHOD_CFNS, "cfns", "CFNS" },
-    { EPI_FMAT_METHOD_EFNS, "efns", "EFNS" },
-    { EPI_FMAT_METHOD_HYBRID, "hybrid", "Hybrid" },
-    { EPI_FMAT_METHOD_GOLD_STANDARD, "gold-standard", "Gold Standard" },
+static const epi_cli_title epi_cli_method_titles[] = {
+    { EPI_FMAT_METHOD_LS, "LS (8-point)" },       { EPI_FMAT_METHOD_TAUBIN, "Taubin" },
+    { EPI_FMAT_METHOD_ML_SVD, "ML + SVD corr." }, { EPI_FMAT_METHOD_ML_OPTIMAL, "ML + optimal corr." },
+    { EPI_FMAT_METHOD_LM7, "7-param. LM" },       { EPI_FMAT_METHOD_CFNS, "CFNS" },
+    { EPI_FMAT_METHOD_EFNS, "EFNS" },             { EPI_FMAT_METHOD_HYBRID, "Hybrid" },
+    { EPI_FMAT_METHOD_GOLD_STANDARD, "Gold Standard" },
 };
-static const epi_cli_name epi_cli_inits[] = {
-    { EPI_FMAT_INIT_LS, "ls", "LS" },
-    { EPI_FMAT_INIT_TAUBIN, "taubin", "Taubin" },
-    { EPI_FMAT_INIT_ML_OPTIMAL, "ml-optimal", "ML + optimal corr." },
-};
-static const epi_cli_name epi_cli_solvers[] = {
-    { EPI_FMAT_SOLVER_FNS, "fns", "FNS" },
-    { EPI_FMAT_SOLVER_HEIV, "heiv", "HEIV" },
-    { EPI_FMAT_SOLVER_PGN, "pgn", "projective Gauss-Newton" },
-};
-static const epi_cli_name epi_cli_robusts[] = {
-    { EPI_FMAT_ROBUST_NONE, "none", "none" },
-    { EPI_FMAT_ROBUST_RANSAC, "ransac", "RANSAC" },
-    { EPI_FMAT_ROBUST_MSAC, "msac", "MSAC" },
-    { EPI_FMAT_ROBUST_LMEDS, "lmeds", "LMedS" },
-    { EPI_FMAT_ROBUST_LO_RANSAC, "lo-ransac", "LO-RANSAC" },
-};
-static const epi_cli_name epi_cli_focals[] = {
-    { EPI_FOCAL_AUTO, "auto", "auto" },
-    { EPI_FOCAL_FREE, "free", "free" },
-    { EPI_FOCAL_EQUALISED, "equalised", "equalised" },
-    { EPI_FOCAL_FIXED, "fixed", "fixed" },
-    { EPI_FOCAL_KNOWN, "known", "known" },
+static const epi_cli_title epi_cli_robust_titles[] = {
+    { EPI_FMAT_ROBUST_NONE, "none" },   { EPI_FMAT_ROBUST_RANSAC, "RANSAC" },
+    { EPI_FMAT_ROBUST_MSAC, "MSAC" },   { EPI_FMAT_ROBUST_LMEDS, "LMedS" },
+    { EPI_FMAT_ROBUST_LO_RANSAC, "LO-RANSAC" },
 };
 
 #define EPI_CLI_COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
-/* Compare ignoring case, with '_' and '-' the same ("ML_SVD" = "ml-svd"). */
-static int epi_cli_same(const char *a, const char *b)
+int epi_cli_same(const char *a, const char *b)
 {
     for (; *a && *b; a++, b++) {
         char ca = *a, cb = *b;
@@ -66,31 +43,54 @@ static int epi_cli_same(const char *a, const char *b)
     return *a == *b;
 }
 
-static int epi_cli_lookup(const epi_cli_name *t, size_t n, const char *s)
+/* the index-th choice of parameter key of epi_fmat (recon = 0) or epi_recon */
+static epi_status epi_cli_choice(int recon, int key, size_t index, const char **name, double *value)
 {
+    return recon ? epi_recon_param_choice((epi_recon_param)key, index, name, value, NULL)
+                 : epi_fmat_param_choice((epi_fmat_param)key, index, name, value, NULL);
+}
+
+static const char *epi_cli_choice_name(int recon, int key, int v)
+{
+    const char *name;
+    double value;
+    size_t i;
+    for (i = 0; epi_cli_choice(recon, key, i, &name, &value) == EPI_OK; i++)
+        if (value == (double)v)
+            return name;
+    return "?";
+}
+
+static int epi_cli_choice_parse(int recon, int key, const char *s)
+{
+    const char *name;
+    double value;
     size_t i;
     if (s == NULL)
         return -1;
-    for (i = 0; i < n; i++)
-        if (epi_cli_same(t[i].name, s))
-            return t[i].value;
+    for (i = 0; epi_cli_choice(recon, key, i, &name, &value) == EPI_OK; i++)
+        if (epi_cli_same(name, s))
+            return (int)value;
     return -1;
 }
 
-static const char *epi_cli_rev(const epi_cli_name *t, size_t n, int v, int title)
+static const char *epi_cli_title_of(const epi_cli_title *t, size_t n, int v)
 {
     size_t i;
     for (i = 0; i < n; i++)
         if (t[i].value == v)
-            return title ? t[i].title : t[i].name;
+            return t[i].title;
     return "?";
 }
 
-const char *epi_cli_method_name(int m) { return epi_cli_rev(epi_cli_methods, EPI_CLI_COUNT(epi_cli_methods), m, 0); }
-const char *epi_cli_method_title(int m) { return epi_cli_rev(epi_cli_methods, EPI_CLI_COUNT(epi_cli_methods), m, 1); }
+const char *epi_cli_method_name(int m) { return epi_cli_choice_name(0, EPI_FMAT_METHOD, m); }
+const char *epi_cli_method_title(int m)
+{
+    return epi_cli_title_of(epi_cli_method_titles, EPI_CLI_COUNT(epi_cli_method_titles), m);
+}
 int epi_cli_method_parse(const char *s)
 {
-    int v = epi_cli_lookup(epi_cli_methods, EPI_CLI_COUNT(epi_cli_methods), s);
+    int v = epi_cli_choice_parse(0, EPI_FMAT_METHOD, s);
     if (v < 0 && s != NULL) { /* a few common spellings */
         if (epi_cli_same(s, "8-point") || epi_cli_same(s, "8point") || epi_cli_same(s, "hartley"))
             v = EPI_FMAT_METHOD_LS;
@@ -101,15 +101,18 @@ int epi_cli_method_parse(const char *s)
     }
     return v;
 }
-const char *epi_cli_init_name(int i) { return epi_cli_rev(epi_cli_inits, EPI_CLI_COUNT(epi_cli_inits), i, 0); }
-int epi_cli_init_parse(const char *s) { return epi_cli_lookup(epi_cli_inits, EPI_CLI_COUNT(epi_cli_inits), s); }
-const char *epi_cli_solver_name(int s) { return epi_cli_rev(epi_cli_solvers, EPI_CLI_COUNT(epi_cli_solvers), s, 0); }
-int epi_cli_solver_parse(const char *s) { return epi_cli_lookup(epi_cli_solvers, EPI_CLI_COUNT(epi_cli_solvers), s); }
-const char *epi_cli_robust_name(int r) { return epi_cli_rev(epi_cli_robusts, EPI_CLI_COUNT(epi_cli_robusts), r, 0); }
-const char *epi_cli_robust_title(int r) { return epi_cli_rev(epi_cli_robusts, EPI_CLI_COUNT(epi_cli_robusts), r, 1); }
+const char *epi_cli_init_name(int i) { return epi_cli_choice_name(0, EPI_FMAT_INIT, i); }
+int epi_cli_init_parse(const char *s) { return epi_cli_choice_parse(0, EPI_FMAT_INIT, s); }
+const char *epi_cli_solver_name(int s) { return epi_cli_choice_name(0, EPI_FMAT_ML_SOLVER, s); }
+int epi_cli_solver_parse(const char *s) { return epi_cli_choice_parse(0, EPI_FMAT_ML_SOLVER, s); }
+const char *epi_cli_robust_name(int r) { return epi_cli_choice_name(0, EPI_FMAT_ROBUST, r); }
+const char *epi_cli_robust_title(int r)
+{
+    return epi_cli_title_of(epi_cli_robust_titles, EPI_CLI_COUNT(epi_cli_robust_titles), r);
+}
 int epi_cli_robust_parse(const char *s)
 {
-    int v = epi_cli_lookup(epi_cli_robusts, EPI_CLI_COUNT(epi_cli_robusts), s);
+    int v = epi_cli_choice_parse(0, EPI_FMAT_ROBUST, s);
     if (v < 0 && s != NULL) { /* spellings without the dash, and "off" */
         if (epi_cli_same(s, "loransac"))
             v = EPI_FMAT_ROBUST_LO_RANSAC;
@@ -120,46 +123,13 @@ int epi_cli_robust_parse(const char *s)
     }
     return v;
 }
-const char *epi_cli_focal_name(int f) { return epi_cli_rev(epi_cli_focals, EPI_CLI_COUNT(epi_cli_focals), f, 0); }
+const char *epi_cli_focal_name(int f) { return epi_cli_choice_name(1, EPI_RECON_FOCAL_METHOD, f); }
 int epi_cli_focal_parse(const char *s)
 {
-    int v = epi_cli_lookup(epi_cli_focals, EPI_CLI_COUNT(epi_cli_focals), s);
+    int v = epi_cli_choice_parse(1, EPI_RECON_FOCAL_METHOD, s);
     if (v < 0 && s != NULL && epi_cli_same(s, "equalized"))
         v = EPI_FOCAL_EQUALISED;
     return v;
-}
-
-const char *epi_cli_status_name(epi_status s)
-{
-    switch (s) {
-    case EPI_OK: return "EPI_OK";
-    case EPI_W_NOT_CONVERGED: return "EPI_W_NOT_CONVERGED";
-    case EPI_W_HOMOGRAPHY: return "EPI_W_HOMOGRAPHY";
-    case EPI_W_FOCAL_UNCERTAIN: return "EPI_W_FOCAL_UNCERTAIN";
-    case EPI_W_POINTS_BEHIND: return "EPI_W_POINTS_BEHIND";
-    case EPI_W_PLANAR_SCENE: return "EPI_W_PLANAR_SCENE";
-    case EPI_W_PURE_ROTATION: return "EPI_W_PURE_ROTATION";
-    case EPI_W_UNREFINED: return "EPI_W_UNREFINED";
-    case EPI_E_INVALID_ARG: return "EPI_E_INVALID_ARG";
-    case EPI_E_NO_MEMORY: return "EPI_E_NO_MEMORY";
-    case EPI_E_NONFINITE: return "EPI_E_NONFINITE";
-    case EPI_E_OVERFLOW: return "EPI_E_OVERFLOW";
-    case EPI_E_NUMERICAL: return "EPI_E_NUMERICAL";
-    case EPI_E_NO_RESULT: return "EPI_E_NO_RESULT";
-    case EPI_E_ALIASING: return "EPI_E_ALIASING";
-    case EPI_E_TOO_FEW_POINTS: return "EPI_E_TOO_FEW_POINTS";
-    case EPI_E_DEGENERATE: return "EPI_E_DEGENERATE";
-    case EPI_E_NO_PRINCIPAL_POINT: return "EPI_E_NO_PRINCIPAL_POINT";
-    case EPI_E_FOCAL_IMAGINARY: return "EPI_E_FOCAL_IMAGINARY";
-    case EPI_E_FIXATING: return "EPI_E_FIXATING";
-    case EPI_E_SYMMETRIC: return "EPI_E_SYMMETRIC";
-    case EPI_E_PURE_ROTATION: return "EPI_E_PURE_ROTATION";
-    case EPI_E_PLANAR_SCENE: return "EPI_E_PLANAR_SCENE";
-    case EPI_E_PURE_TRANSLATION: return "EPI_E_PURE_TRANSLATION";
-    case EPI_E_ADVANCING_CAMERA: return "EPI_E_ADVANCING_CAMERA";
-    case EPI_E_INVALID_CAMERA: return "EPI_E_INVALID_CAMERA";
-    default: return s > 0 ? "EPI_W_UNKNOWN" : "EPI_E_UNKNOWN";
-    }
 }
 
 const char *epi_cli_status_advice(epi_status s)

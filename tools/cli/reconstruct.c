@@ -145,7 +145,7 @@ static void epi_cli_recon_warnings(const epi_cli_recon_result *r)
     for (w = 1; w < 20; w++)
         if (bits & (1ul << (w - 1))) {
             epi_cli_warn("%s [%s]", (w == r->st && r->detail[0]) ? r->detail : epi_status_message(w),
-                         epi_cli_status_name(w));
+                         epi_status_name(w));
             if (epi_cli_status_advice(w)[0])
                 fprintf(stderr, "  what to do: %s\n", epi_cli_status_advice(w));
         }
@@ -232,8 +232,8 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
     epi_json_int(&j, "n", (long)in->n);
     epi_json_obj_end(&j);
     epi_json_obj(&j, "options");
-    epi_json_str(&j, "fmat_method", epi_cli_method_name((int)r->fmat_method));
-    epi_json_str(&j, "focal_method", epi_cli_focal_name((int)r->focal_method));
+    epi_json_name(&j, "fmat_method", epi_cli_method_name((int)r->fmat_method));
+    epi_json_name(&j, "focal_method", epi_cli_focal_name((int)r->focal_method));
     if (strcmp(pp_source, "none") != 0) {
         epi_json_vec(&j, "principal_point1", r->pp1, 2);
         epi_json_vec(&j, "principal_point2", r->pp2, 2);
@@ -255,14 +255,14 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
         epi_json_arr_end(&j);
         epi_json_obj(&j, "fundamental");
         epi_json_mat(&j, "F", r->F, 3, 3);
-        epi_json_str(&j, "method", epi_cli_method_name((int)r->fmat_method));
+        epi_json_name(&j, "method", epi_cli_method_name((int)r->fmat_method));
         epi_json_status(&j, "status", (int)r->fmat_status, NULL);
         epi_json_num(&j, "residual", r->J);
         epi_json_num(&j, "sigma", r->sigma);
         epi_json_num(&j, "homography_residual", r->hres);
         epi_json_obj_end(&j);
         epi_json_obj(&j, "focal");
-        epi_json_str(&j, "method_used", epi_cli_focal_name((int)r->focal_used));
+        epi_json_name(&j, "method_used", epi_cli_focal_name((int)r->focal_used));
         epi_json_num(&j, "f1", r->f1);
         epi_json_num(&j, "f2", r->f2);
         epi_json_num(&j, "f1_sd", r->f1_sd);
@@ -459,7 +459,7 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
             /* the reconstruction's own homography test diagnoses planar scenes */
             if (fst > 0 && fst != EPI_W_HOMOGRAPHY)
                 epi_cli_warn("robust estimation of F: %s [%s]", fdetail[0] ? fdetail : epi_status_message(fst),
-                             epi_cli_status_name(fst));
+                             epi_status_name(fst));
             for (i = 0; i < in.n; i++)
                 k += rb.mask[i] != 0;
             rx1 = (double *)malloc(2 * k * sizeof(double) + 1);
@@ -509,7 +509,7 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
         rc_mask = epi_cli_write_mask(o->inliers, rb.have_result ? rb.mask : NULL, in.n);
     if (r.st < 0) {
         epi_cli_error("%s: %s [%s]", in.source, r.detail[0] ? r.detail : epi_status_message(r.st),
-                      epi_cli_status_name(r.st));
+                      epi_status_name(r.st));
         if (epi_cli_status_advice(r.st)[0])
             fprintf(stderr, "  what to do: %s\n", epi_cli_status_advice(r.st));
         if (robust_failed)
@@ -527,7 +527,7 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
         printf("Input          %zu correspondences from %s\n", in.n, in.source);
         printf("Principal pts  (%.2f, %.2f) and (%.2f, %.2f) px  (%s)\n", r.pp1[0], r.pp1[1], r.pp2[0], r.pp2[1],
                pp_source);
-        printf("Status         %s (%s)\n", epi_status_message(r.st), epi_cli_status_name(r.st));
+        printf("Status         %s (%s)\n", epi_status_message(r.st), epi_status_name(r.st));
         epi_cli_robust_print(stdout, &rb, "only the inliers are reconstructed");
         epi_cli_recon_print(stdout, &r);
         if (g.ok) {

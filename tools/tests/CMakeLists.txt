@@ -13,6 +13,12 @@ target_link_libraries(check_cli_readers PRIVATE PkgConfig::EPI_CLI_CHECK m)
 add_test(NAME cli_readers COMMAND check_cli_readers)
 set_tests_properties(cli_readers PROPERTIES LABELS cli)
 
+# docs/parameters.md is the output of `epipolar params --markdown`
+add_test(NAME cli_params_doc
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:epipolar_cli> -DDOC=${PROJECT_SOURCE_DIR}/docs/parameters.md
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/parameters.md -P ${CMAKE_CURRENT_SOURCE_DIR}/check_params_doc.cmake)
+set_tests_properties(cli_params_doc PROPERTIES LABELS cli)
+
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
   message(STATUS "tools/tests: no python3, the CLI tests are not registered")
@@ -27,3 +33,4 @@ foreach(_t help_version usage_errors input_errors input_formats fundamental_json
             --exe $<TARGET_FILE:epipolar_cli> --data ${EPI_SHARED_DATA} --workdir ${_cli_work} ${_t})
   set_tests_properties(cli_${_t} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS cli)
 endforeach()
+
