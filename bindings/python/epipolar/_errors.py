@@ -227,8 +227,9 @@ _BY_NAME: Dict[str, type] = {
     "EPI_W_UNREFINED": UnrefinedWarning,
 }
 
-STATUS_NAMES: Dict[int, str] = {
-    value: name for name, value in ffi.typeof("enum epi_status_code").relements.items()
+STATUS_NAMES: Dict[int, str] = {  # the library's names (epi_status_name) of the header's codes
+    value: ffi.string(lib.epi_status_name(value)).decode("ascii")
+    for value in ffi.typeof("enum epi_status_code").relements.values()
 }
 _BY_STATUS: Dict[int, type] = {
     getattr(lib, name): cls for name, cls in _BY_NAME.items() if hasattr(lib, name)

@@ -1,17 +1,23 @@
-"""Options and result keys, read from the header's enums through cffi.
+"""Options and result keys.
 
-Option names are the C parameter names without their prefix, in lower case
-(EPI_FMAT_MAX_ITER -> ``max_iter``); enum-valued options take the C enum
-names the same way (EPI_FMAT_METHOD_GOLD_STANDARD -> ``"gold_standard"``).
-A parameter added to the header is therefore an option here without any
-change to this package.
+Options are what the library reports of each handle's parameters
+(``epi_<handle>_param_info`` and ``_param_choice``): the name
+(``max_iter``), the kind (real, integer, enum or flag), the default, the
+bounds and, for an enum, the names of its choices (``"gold_standard"``;
+``"gold-standard"`` is accepted too). A parameter added to the library is
+therefore an option here without any change to this package. Result keys
+are the C enum names of the info keys without their prefix, in lower case.
 """
 from __future__ import annotations
 
-from typing import Any, Callable, Dict, Iterable, Mapping, Optional, Tuple
+from typing import Any, Callable, Dict, NamedTuple, Optional, Tuple
 
 from ._arrays import scalar
-from ._epipolar import ffi
+from ._epipolar import ffi, lib
+
+# enum epi_param_kind
+REAL, INTEGER, ENUM, FLAG = lib.EPI_PARAM_REAL, lib.EPI_PARAM_INTEGER, lib.EPI_PARAM_ENUM, lib.EPI_PARAM_FLAG
+KIND_NAMES: Dict[int, str] = {REAL: "real", INTEGER: "integer", ENUM: "enum", FLAG: "flag"}
 
 
 def enum_names(ctype: str, prefix: str) -> Dict[str, int]:
@@ -23,25 +29,71 @@ def enum_names(ctype: str, prefix: str) -> Dict[str, int]:
     return out
 
 
-class ParamSpace:
-    """The parameters of one handle type (an enum of keys plus the enums of
-    the enum-valued parameters)."""
+def _text(p: Any) -> str:
+    return "" if p == ffi.NULL else ffi.string(p).decode("ascii", "replace")
 
-    def __init__(
-        self,
-        key_enum: str,
-        key_prefix: str,
-        choices: Mapping[str, Tuple[str, str]],
-        flags: Iterable[str] = (),
-    ) -> None:
-        self.keys: Dict[str, int] = enum_names(key_enum, key_prefix)
-        self.choices: Dict[str, Dict[str, int]] = {
-            opt: enum_names(ctype, prefix) for opt, (ctype, prefix) in choices.items() if opt in self.keys
-        }
+
+def _choice_key(name: str) -> str:
+    """The spelling choices are compared in: lower case, '-' as '_'."""
+    return name.lower().replace("-", "_")
+
+
+class Param(NamedTuple):
+    """One parameter as the library reports it."""
+
+    name: str
+    key: int
+    kind: str  # "real", "integer", "enum" or "flag"
+    default: Any
+    lo: float
+    hi: float
+    doc: str
+    choices: Dict[str, int]  # enum only: {name: value}
+
+
+class ParamSpace:
+    """The parameters of one handle type, read from the library's parameter
+    query (``epi_<handle>_param_count``, ``_key``, ``_info``, ``_choice``)."""
+
+    def __init__(self, handle: str) -> None:
+        count = getattr(lib, "epi_%s_param_count" % handle)
+        key_of = getattr(lib, "epi_%s_param_key" % handle)
+        info = getattr(lib, "epi_%s_param_info" % handle)
+        choice = getattr(lib, "epi_%s_param_choice" % handle)
+        self.handle = "epi_" + handle
+        self.keys: Dict[str, int] = {}
+        self.kinds: Dict[str, int] = {}
+        self.choices: Dict[str, Dict[str, int]] = {}
+        self.params: Dict[str, Param] = {}
+        k = ffi.new("int *")
+        name, doc = ffi.new("const char **"), ffi.new("const char **")
+        kind = ffi.new("int *")
+        d, lo, hi, v = ffi.new("double *"), ffi.new("double *"), ffi.new("double *"), ffi.new("double *")
+        for i in range(count()):
+            if key_of(i, k) != 0 or info(k[0], name, kind, d, lo, hi, doc) != 0:
+                raise RuntimeError("%s: parameter %d cannot be queried" % (self.handle, i))
+            pname = _text(name[0])
+            self.keys[pname] = k[0]
+            self.kinds[pname] = kind[0]
+            names: Dict[str, int] = {}
+            if kind[0] == ENUM:
+                c = 0
+                while choice(k[0], c, name, v, ffi.NULL) == 0:
+                    names[_text(name[0])] = int(v[0])
+                    c += 1
+                self.choices[pname] = names
+            self.params[pname] = Param(
+                pname, k[0], KIND_NAMES.get(kind[0], "real"), None, lo[0], hi[0], _text(doc[0]), names
+            )
+            self.params[pname] = self.params[pname]._replace(default=self.decode(pname, d[0]))
         self.rchoices: Dict[str, Dict[int, str]] = {
             opt: {v: k for k, v in names.items()} for opt, names in self.choices.items()
         }
-        self.flags = frozenset(f for f in flags if f in self.keys)
+        self._lookup: Dict[str, Dict[str, int]] = {
+            opt: {_choice_key(n): v for n, v in names.items()} for opt, names in self.choices.items()
+        }
+        self.flags = frozenset(n for n, kd in self.kinds.items() if kd == FLAG)
+        self.integers = frozenset(n for n, kd in self.kinds.items() if kd == INTEGER)
         self._cache: Dict[Tuple[str, type, Any], Tuple[int, float]] = {}
 
     def key(self, name: str) -> int:
@@ -61,13 +113,13 @@ class ParamSpace:
         except (KeyError, TypeError):
             pass
         key = self.key(name)
-        names = self.choices.get(name)
+        names = self._lookup.get(name)
         if names is not None and isinstance(value, str):
             try:
-                number = float(names[value.lower()])
+                number = float(names[_choice_key(value)])
             except KeyError:
                 raise ValueError(
-                    "%s must be one of %s, got %r" % (name, ", ".join(repr(n) for n in names), value)
+                    "%s must be one of %s, got %r" % (name, ", ".join(repr(n) for n in self.choices[name]), value)
                 ) from None
         elif name in self.flags and isinstance(value, bool):
             number = 1.0 if value else 0.0
@@ -82,31 +134,21 @@ class ParamSpace:
 
     def decode(self, name: str, number: float) -> Any:
         """The Python value of option ``name`` read back from C."""
-        names = self.rchoices.get(name)
-        if names is not None and number in names:
-            return names[int(number)]
-        if name in self.flags:
+        names = self.rchoices.get(name) if hasattr(self, "rchoices") else None
+        kind = self.kinds.get(name)
+        if kind == ENUM:
+            if names is None:  # while the table is being read
+                names = {v: k for k, v in self.choices.get(name, {}).items()}
+            if number in names:
+                return names[int(number)]
+        if kind == FLAG:
             return bool(number)
-        if float(number).is_integer() and name in _INTEGER_OPTIONS:
+        if kind in (INTEGER, ENUM) and float(number).is_integer():
             return int(number)
         return number
 
 
-# options whose value is a count or an index
-_INTEGER_OPTIONS = frozenset({"max_iter", "point_i", "point_j", "robust_max_trials", "seed"})
-
-FMAT = ParamSpace(
-    "epi_fmat_param",
-    "EPI_FMAT_",
-    {
-        "method": ("enum epi_fmat_method", "EPI_FMAT_METHOD_"),
-        "init": ("enum epi_fmat_init", "EPI_FMAT_INIT_"),
-        "ml_solver": ("enum epi_fmat_solver", "EPI_FMAT_SOLVER_"),
-        "centering": ("enum epi_fmat_centering", "EPI_FMAT_CENTER_"),
-        "robust": ("enum epi_fmat_robust", "EPI_FMAT_ROBUST_"),
-    },
-    flags=("homography_check", "robust_adaptive", "robust_degeneracy_check"),
-)
+FMAT = ParamSpace("fmat")
 
 METHODS: Dict[str, int] = FMAT.choices["method"]
 METHOD_NAMES: Dict[int, str] = FMAT.rchoices["method"]

@@ -43,16 +43,7 @@ __all__ = [
     "FOCAL_METHODS",
 ]
 
-RECON = ParamSpace(
-    "epi_recon_param",
-    "EPI_RECON_",
-    {
-        "focal_method": ("enum epi_focal_method", "EPI_FOCAL_"),
-        "fmat_method": ("enum epi_fmat_method", "EPI_FMAT_METHOD_"),
-        "scale": ("enum epi_recon_scale", "EPI_SCALE_"),
-    },
-    flags=("homography_test",),
-)
+RECON = ParamSpace("recon")
 #: focal-length methods: lower-case C names of enum epi_focal_method
 FOCAL_METHODS: Dict[str, int] = RECON.choices["focal_method"]
 _FOCAL_NAMES: Dict[int, str] = RECON.rchoices["focal_method"]

@@ -175,6 +175,12 @@ def test_options_set_get_and_bounds():
     lo, hi = epipolar.FundamentalEstimator.bounds("max_iter")
     assert lo >= 1 and hi > lo
     assert epipolar.FundamentalEstimator.bounds("method") == (0.0, 8.0)
+    # choice names: '-' and '_' alike, any case
+    est.set(method="gold-standard", robust="LO-RANSAC")
+    assert est.get("method") == "gold_standard" and est.get("robust") == "lo_ransac"
+    for name, p in epipolar._options.FMAT.params.items():
+        assert epipolar.FundamentalEstimator.bounds(name) == (p.lo, p.hi), name
+        assert (p.kind in ("integer", "enum", "flag")) == (not isinstance(p.default, float)), name
 
 
 def test_option_errors_keep_the_old_value():

@@ -133,6 +133,26 @@ def test_reconstructor_options_and_reuse(exact):
     assert (lo, hi) == (0.0, 4.0)
 
 
+def test_option_kinds_come_from_the_library(exact):
+    # every flag takes a bool (refine_pose was refused with TypeError while
+    # the binding kept its own list of flags)
+    r = epipolar.reconstruct(exact.x1, exact.x2, principal_point=PP, refine_pose=False)
+    assert np.isfinite(r.points3d).all()
+    rec = epipolar.Reconstructor(PP, refine_pose=False, homography_test=True, fmat_method="gold-standard")
+    assert rec.get("refine_pose") is False and rec.get("homography_test") is True
+    assert rec.get("fmat_method") == "gold_standard"
+    assert isinstance(rec.get("max_iter"), int) and isinstance(rec.get("point_j"), int)
+    assert isinstance(rec.get("baseline"), float)
+    fresh = epipolar.Reconstructor(PP)
+    for name, p in epipolar._recon.RECON.params.items():
+        assert fresh.get(name) == p.default, name
+        assert epipolar.Reconstructor.bounds(name) == (p.lo, p.hi), name
+        assert (p.kind == "flag") == isinstance(p.default, bool), name
+        assert (p.kind == "enum") == isinstance(p.default, str) == bool(p.choices), name
+    with pytest.raises(TypeError):
+        epipolar.Reconstructor(PP, max_iter=True)  # a bool is only a flag's value
+
+
 def test_recon_bad_input(exact):
     with pytest.raises(epipolar.NoPrincipalPointError) as info:
         epipolar.reconstruct(exact.x1, exact.x2)
