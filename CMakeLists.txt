@@ -93,7 +93,7 @@ install(TARGETS epipolar epipolar_static EXPORT epipolarTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES include/epipolar.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES include/epipolar.h include/epipolar_experimental.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT epipolarTargets NAMESPACE epipolar:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/epipolar)
 configure_package_config_file(cmake/epipolarConfig.cmake.in
   ${PROJECT_BINARY_DIR}/epipolarConfig.cmake

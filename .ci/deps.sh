@@ -10,6 +10,7 @@ PKGS=(
   check                                    
   python3 python3-venv python3-dev         
   swig default-jdk-headless                
+  clang-format                             
   clang libclang-rt-14-dev llvm            
   abigail-tools                            
   gcovr                                    

@@ -162,8 +162,9 @@ EPI_API const char *epi_status_message(epi_status s);
 EPI_API const char *epi_status_name(epi_status s);
 
 /* ----------------------------------------------------------------------
- * Statuses by function (docs/reliability.md has the table; the tests and
- * fuzz targets check every returned status against it). For every
+ * Statuses by function: the one list of what each function can return
+ * (every @return below lists the same; tests/status_contract.py checks
+ * that, docs/reliability.md explains the tests). For every
  * function: NULL pointers and unknown keys give EPI_E_INVALID_ARG first,
  * then EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW (before any element is read),
  * EPI_E_NONFINITE, EPI_E_ALIASING (an output overlapping an input or
@@ -173,6 +174,9 @@ EPI_API const char *epi_status_name(epi_status s);
  *   epi_fmat_set_param, _get_param, _param_bounds,
  *   epi_recon_set_param, _get_param, _param_bounds,
  *   epi_recon_set_image_size ........ OK, INVALID_ARG
+ *   epi_fmat_param_key, _param_info, _param_choice,
+ *   epi_recon_param_key, _param_info, _param_choice
+ *       ............................. OK, INVALID_ARG
  *   epi_fmat_estimate ............... OK, W_NOT_CONVERGED, W_HOMOGRAPHY,
  *       INVALID_ARG, NO_MEMORY, NONFINITE, OVERFLOW, NUMERICAL, ALIASING,
  *       TOO_FEW_POINTS, DEGENERATE
@@ -421,7 +425,8 @@ EPI_API epi_status epi_fmat_get_info(const epi_fmat *est, epi_fmat_info key, dou
  *  the estimate, sigma^2 = SIGMA^2): 81 doubles, row-major, indexed like
  *  the row-major entries of F. It has rank 7: its null space holds F itself
  *  and the direction normal to det F = 0.
- *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. */
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT, EPI_E_NUMERICAL (the
+ *  covariance is not finite). */
 EPI_API epi_status epi_fmat_covariance(const epi_fmat *est, double cov_out[81]);
 
 /** Inlier mask of the last successful epi_fmat_estimate: mask_out[i] = 1 if
@@ -453,13 +458,15 @@ EPI_API const char *epi_fmat_last_message(const epi_fmat *est);
  *                  the pseudo-inverse of rank 7 (the papers print 8; see
  *                  docs/kcr.md). sqrt(trace) is the D_KCR of eq. (70).
  *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW,
- *          EPI_E_NONFINITE, EPI_E_DEGENERATE, EPI_E_NUMERICAL. */
+ *          EPI_E_NONFINITE, EPI_E_ALIASING (cov_out overlaps an input),
+ *          EPI_E_DEGENERATE, EPI_E_NUMERICAL. */
 EPI_API epi_status epi_kcr_bound(const double *x1, const double *x2, size_t n, const double F[9],
                                  double sigma, double cov_out[81]);
 
 /** Sampson error of each correspondence for F (eq. 80 in px^2).
  *  @param err_out  n doubles. @return EPI_OK, EPI_E_INVALID_ARG,
- *  EPI_E_NONFINITE, EPI_E_OVERFLOW, EPI_E_ALIASING. */
+ *  EPI_E_NONFINITE, EPI_E_OVERFLOW, EPI_E_ALIASING, EPI_E_DEGENERATE (F = 0,
+ *  or a point without epipolar lines), EPI_E_NUMERICAL. */
 EPI_API epi_status epi_sampson_errors(const double F[9], const double *x1, const double *x2, size_t n,
                                       double *err_out);
 

@@ -38,3 +38,17 @@ set_tests_properties(consumer PROPERTIES TIMEOUT 300)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt)
   add_subdirectory(reliability)
 endif()
+
+# each function's @return in the header lists the statuses of its entry in
+# the header's block "Statuses by function"
+find_package(Python3 QUIET COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME status_contract
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/status_contract.py ${PROJECT_SOURCE_DIR}/include/epipolar.h)
+endif()
+if(Python3_Interpreter_FOUND)
+  # the "default X" of the header's parameter comments agree with the library (docs/parameters.md)
+  add_test(NAME param_header_defaults
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/param_header_defaults.py
+            ${PROJECT_SOURCE_DIR}/include/epipolar.h ${PROJECT_SOURCE_DIR}/docs/parameters.md)
+endif()

@@ -94,7 +94,7 @@ else()
   endif()
 endif()
 
-set(_epi_junit_classes FundamentalEstimatorTest BadInputTest ReconstructionTest CleanerTest)
+set(_epi_junit_classes FundamentalEstimatorTest BadInputTest ReconstructionTest CleanerTest ParameterTest)
 set(_epi_junit_data_classes MertonCollegeTest)
 
 if(NOT _epi_junit)
@@ -130,3 +130,11 @@ foreach(_cls IN LISTS _epi_junit_classes _epi_junit_data_classes)
     LABELS java SKIP_RETURN_CODE 77 TIMEOUT 600
     FAIL_REGULAR_EXPRESSION "WARNING in native method|FATAL ERROR in native method")
 endforeach()
+
+# The binding does not depend on the header's layout: clang-format a copy of
+# epipolar.h, build the library and the binding against it, run the tests
+# above (skipped without clang-format).
+add_test(NAME java_formatted_header
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/formatted_header.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/formatted ${CMAKE_COMMAND} ${_epi_junit} Google ${PROJECT_BINARY_DIR}/bindings/swig)
+set_tests_properties(java_formatted_header PROPERTIES LABELS java SKIP_RETURN_CODE 77 TIMEOUT 1200)

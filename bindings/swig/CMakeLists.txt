@@ -11,8 +11,10 @@ endif()
 find_package(SWIG 4.0 QUIET)
 find_package(Java 11 QUIET COMPONENTS Development Runtime)
 find_package(JNI QUIET) # only its headers are used: JNI_FOUND also wants libjvm/libjawt
-if(NOT SWIG_FOUND OR NOT Java_Development_FOUND OR NOT JAVA_INCLUDE_PATH OR NOT JAVA_INCLUDE_PATH2)
-  message(STATUS "Java binding: skipped (needs SWIG >= 4.0 and a JDK >= 11 with jni.h)")
+find_package(Python3 QUIET COMPONENTS Interpreter) # runs gen_swig.py
+if(NOT SWIG_FOUND OR NOT Java_Development_FOUND OR NOT JAVA_INCLUDE_PATH OR NOT JAVA_INCLUDE_PATH2
+   OR NOT Python3_Interpreter_FOUND)
+  message(STATUS "Java binding: skipped (needs SWIG >= 4.0, a JDK >= 11 with jni.h and python3)")
   return()
 endif()
 message(STATUS "Java binding: SWIG ${SWIG_VERSION}, Java ${Java_VERSION_STRING}")
@@ -33,15 +35,17 @@ set(_epi_java_enums ${CMAKE_CURRENT_BINARY_DIR}/java-enums/org/epipolar) # the g
 file(MAKE_DIRECTORY ${_epi_java_swig} ${_epi_java_enums})
 
 # ---------------------------------------------------------------- generated .i
-# The name lists, the %extend blocks and the Java enums, from the header.
-# It runs whenever SWIG will (same inputs) and empties SWIG's output
-# directory first, so no class of an older interface survives in the jar.
+# The name lists, the %extend blocks and the Java enums, from the header as
+# the C compiler's preprocessor reads it (gen_swig.py: no layout of the
+# header matters). It runs whenever SWIG will (same inputs) and empties
+# SWIG's output directory first, so no class of an older interface survives
+# in the jar.
 set(_epi_gen_i ${CMAKE_CURRENT_BINARY_DIR}/epipolar_gen.i)
 add_custom_command(OUTPUT ${_epi_gen_i}
-  COMMAND ${CMAKE_COMMAND} -DHEADER=${_epi_header} -DOUTPUT=${_epi_gen_i}
-          -DJAVA_DIR=${_epi_java_enums} -DJAVA_PACKAGE=${EPI_JAVA_PACKAGE} -DCLEAN_DIR=${_epi_java_swig}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/gen_swig.cmake
-  DEPENDS ${_epi_header} ${CMAKE_CURRENT_SOURCE_DIR}/gen_swig.cmake
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen_swig.py
+          --cc ${CMAKE_C_COMPILER} --include ${PROJECT_SOURCE_DIR}/include --output ${_epi_gen_i}
+          --java-dir ${_epi_java_enums} --java-package ${EPI_JAVA_PACKAGE} --clean-dir ${_epi_java_swig}
+  DEPENDS ${_epi_header} ${CMAKE_CURRENT_SOURCE_DIR}/gen_swig.py ${PROJECT_SOURCE_DIR}/bindings/python/gen_cdef.py
           ${CMAKE_CURRENT_SOURCE_DIR}/epipolar.i ${CMAKE_CURRENT_SOURCE_DIR}/epipolar_java.i
   COMMENT "Generating the SWIG name lists and Java enums from epipolar.h"
   VERBATIM)

@@ -16,7 +16,7 @@
  *   the array typemaps: (pointer, count) pairs arrive as one array whose count
  *                                comes from its length; a raw count never reaches the language.
  *
- * epipolar_gen.i is generated from the header by gen_swig.cmake (build
+ * epipolar_gen.i is generated from the header by gen_swig.py (build
  * directory): the name lists, and one %extend block per handle whose methods
  * are declared WITHOUT bodies, so SWIG binds method <verb> of struct epi_<h>
  * to our own function epi_<h>_<verb>(self, ...). No C shim exists.

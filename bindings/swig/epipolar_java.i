@@ -100,7 +100,7 @@ epi_swig_java_throw(jenv, (int)(STATUS), (MESSAGE))
 
 /* ---------------------------------------------------------------- names */
 /* Enums: the Java enums (FmatMethod.LS, FmatInit.LS, ...) are written by
- * gen_swig.cmake, because SWIG keeps C scoping for C enum items even after a
+ * gen_swig.py, because SWIG keeps C scoping for C enum items even after a
  * %rename and would drop the second LS (swig/swig#2971). SWIG passes the
  * value as an int and the typemaps convert. */
 %include "enumtypeunsafe.swg"

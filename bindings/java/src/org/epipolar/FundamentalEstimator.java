@@ -62,6 +62,35 @@ public final class FundamentalEstimator implements AutoCloseable {
     return new double[] {lo[0], hi[0]};
   }
 
+  /** @return the parameters of the estimator as the library reports them, in header order. */
+  public static java.util.List<Parameter> parameters() {
+    return Parameter.FMAT;
+  }
+
+  /**
+   * Set a parameter by its library name ("max_iter", "method"; '-' and '_' alike): a choice name for an
+   * ENUM ("gold-standard"), a Boolean for a FLAG, a number otherwise.
+   *
+   * @param name the parameter's name
+   * @param value a String, Boolean or Number
+   * @return this
+   * @throws IllegalArgumentException for an unknown name or a value of the wrong type
+   * @throws EpipolarException (EPI_E_INVALID_ARG) for a value the library rejects
+   */
+  public FundamentalEstimator set(String name, Object value) {
+    Parameter p = Parameter.find(Parameter.FMAT, name);
+    return set(FmatParam.of(p.key()), p.encode(value));
+  }
+
+  /**
+   * @param name the parameter's name
+   * @return its value: a choice name (ENUM), Boolean (FLAG), Long (INTEGER) or Double
+   */
+  public Object get(String name) {
+    Parameter p = Parameter.find(Parameter.FMAT, name);
+    return p.decode(get(FmatParam.of(p.key())));
+  }
+
   /** The estimation method (default EFNS). */
   public FundamentalEstimator setMethod(FmatMethod m) {
     return set(FmatParam.METHOD, Objects.requireNonNull(m, "method").value());

@@ -58,6 +58,35 @@ public final class Reconstruction implements AutoCloseable {
     return new double[] {lo[0], hi[0]};
   }
 
+  /** @return the parameters of the reconstruction as the library reports them, in header order. */
+  public static java.util.List<Parameter> parameters() {
+    return Parameter.RECON;
+  }
+
+  /**
+   * Set a parameter by its library name ("max_iter", "method"; '-' and '_' alike): a choice name for an
+   * ENUM ("gold-standard"), a Boolean for a FLAG, a number otherwise.
+   *
+   * @param name the parameter's name
+   * @param value a String, Boolean or Number
+   * @return this
+   * @throws IllegalArgumentException for an unknown name or a value of the wrong type
+   * @throws EpipolarException (EPI_E_INVALID_ARG) for a value the library rejects
+   */
+  public Reconstruction set(String name, Object value) {
+    Parameter p = Parameter.find(Parameter.RECON, name);
+    return set(ReconParam.of(p.key()), p.encode(value));
+  }
+
+  /**
+   * @param name the parameter's name
+   * @return its value: a choice name (ENUM), Boolean (FLAG), Long (INTEGER) or Double
+   */
+  public Object get(String name) {
+    Parameter p = Parameter.find(Parameter.RECON, name);
+    return p.decode(get(ReconParam.of(p.key())));
+  }
+
   /** The principal points (px) of image 1 and image 2, each {x, y}. */
   public Reconstruction setPrincipalPoints(double[] pp1, double[] pp2) {
     handle().setPrincipalPoints(point(pp1, "pp1"), point(pp2, "pp2"));
