@@ -13,7 +13,8 @@ PKGS=(
   clang-format                             
   clang libclang-rt-14-dev llvm            
   abigail-tools                            
-  gcovr                                    
+  gcovr
+  librsvg2-bin                             
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -212,6 +212,34 @@ EPI_API const char *epi_status_name(epi_status s);
  *       NONFINITE, OVERFLOW, NUMERICAL, ALIASING
  *   epi_fundamental_from_pose ....... OK, INVALID_ARG, NONFINITE, NUMERICAL,
  *       ALIASING
+ *   epi_five_point ................... OK, INVALID_ARG, NONFINITE,
+ *       NUMERICAL, ALIASING, DEGENERATE
+ *   epi_emat_set_param, _get_param, _param_bounds, _param_key,
+ *   _param_info, _param_choice, epi_hmat_set_param, _get_param,
+ *   _param_bounds, _param_key, _param_info, _param_choice .. OK,
+ *       INVALID_ARG
+ *   epi_emat_estimate ................ OK, W_NOT_CONVERGED, W_UNREFINED,
+ *       INVALID_ARG, NO_MEMORY, NONFINITE, OVERFLOW, NUMERICAL, ALIASING,
+ *       TOO_FEW_POINTS, DEGENERATE, INVALID_CAMERA
+ *   epi_emat_pose, _inliers, _covariance, _get_info,
+ *   epi_hmat_get_info, _covariance, _inliers .. OK, INVALID_ARG, NO_RESULT
+ *   epi_emat_kcr_bound ............... OK, INVALID_ARG, NONFINITE,
+ *       OVERFLOW, ALIASING, TOO_FEW_POINTS, DEGENERATE, INVALID_CAMERA
+ *   epi_hmat_estimate ................ OK, W_NOT_CONVERGED, INVALID_ARG,
+ *       NO_MEMORY, NONFINITE, OVERFLOW, NUMERICAL, ALIASING,
+ *       TOO_FEW_POINTS, DEGENERATE
+ *   epi_hmat_kcr_bound ............... OK, INVALID_ARG, NONFINITE,
+ *       OVERFLOW, NUMERICAL, ALIASING, TOO_FEW_POINTS, DEGENERATE
+ *   epi_hmat_decompose ............... OK, INVALID_ARG, NONFINITE,
+ *       OVERFLOW, NUMERICAL, ALIASING, DEGENERATE, INVALID_CAMERA
+ *   epi_hmat_rotation ................ OK, INVALID_ARG, NONFINITE,
+ *       NUMERICAL, ALIASING, DEGENERATE, INVALID_CAMERA
+ *   epi_hmat_fit_rotation ............ OK, W_NOT_CONVERGED, INVALID_ARG,
+ *       NONFINITE, OVERFLOW, NUMERICAL, ALIASING, TOO_FEW_POINTS,
+ *       DEGENERATE, INVALID_CAMERA
+ *   epi_hmat_rotation_focal .......... OK, W_NOT_CONVERGED, INVALID_ARG,
+ *       NONFINITE, OVERFLOW, NUMERICAL, ALIASING, TOO_FEW_POINTS,
+ *       DEGENERATE
  * ---------------------------------------------------------------------- */
 
 /* ======================================================================
@@ -482,6 +510,154 @@ EPI_API epi_status epi_sampson_errors(const double F[9], const double *x1, const
  *          EPI_E_DEGENERATE (the 7 equations are dependent: coincident or
  *          collinear points, ...), EPI_E_NUMERICAL. */
 EPI_API epi_status epi_seven_point(const double *x1, const double *x2, double F_out[27], int *count_out);
+
+/** The 5-point minimal solver (Stewenius, Engels & Nister 2006; Nister
+ *  2004): the essential matrices E with y2^T E y1 = 0 for five
+ *  correspondences of normalised coordinates y = K^-1 x (interleaved
+ *  x, y; the third coordinate is 1).
+ *  @param y1, y2     10 doubles each (5 points).
+ *  @param E_out      90 doubles: *count_out matrices of 9, row-major, each
+ *                    of unit Frobenius norm with its entry of largest
+ *                    magnitude positive; entries past them are untouched.
+ *  @param count_out  number of real solutions, 0 to 10 (0 is possible with
+ *                    noisy points).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL), EPI_E_NONFINITE, EPI_E_ALIASING,
+ *          EPI_E_DEGENERATE (the five equations are dependent: repeated or
+ *          collinear points, ...), EPI_E_NUMERICAL.
+ *  @since 1.1 */
+EPI_API epi_status epi_five_point(const double y1[10], const double y2[10], double E_out[90], int *count_out);
+
+/* ======================================================================
+ * Essential matrix with known cameras (epi_emat, @since 1.1)
+ *
+ * E satisfies y2^T E y1 = 0 for normalised coordinates y = K^-1 x (x in
+ * pixels, homogeneous); F = K2^-T E K1^-1. K is row-major 3x3 (OpenCV's
+ * cameraMatrix) with last row (0, 0, 1), positive focal lengths, skew
+ * allowed. The pose maps camera 1 to camera 2: X2 = R X1 + t, |t| = 1.
+ * Robust estimation draws samples of 5 (epi_five_point), scores them by
+ * the Sampson distance in pixels, selects the pose by cheirality, and
+ * refits the 5-DOF pose that minimises the sum of squared Sampson
+ * distances on the inliers (docs/calibrated.md).
+ * ====================================================================== */
+
+typedef struct epi_emat epi_emat;
+
+/** Robust estimation (values of EPI_EMAT_ROBUST); the same values as the
+ *  epi_fmat choices of the same name. @since 1.1 */
+typedef enum epi_emat_robust {
+    EPI_EMAT_ROBUST_NONE = 0,     /* every correspondence is an inlier */
+    EPI_EMAT_ROBUST_RANSAC = 1,   /* the sample with the most inliers d <= threshold wins */
+    EPI_EMAT_ROBUST_MSAC = 2,     /* ... the least sum of min(d^2, threshold^2) */
+    EPI_EMAT_ROBUST_LO_RANSAC = 4 /* MSAC, each new best refitted on its inliers and rescored (default) */
+} epi_emat_robust;
+
+/** Parameters of epi_emat (keys 500..599). @since 1.1 */
+typedef enum epi_emat_param {
+    EPI_EMAT_ROBUST = 500,            /* enum epi_emat_robust, default LO_RANSAC */
+    EPI_EMAT_ROBUST_THRESHOLD = 501,  /* inlier threshold on the Sampson distance, px, default 1; [1e-6, 1e6] */
+    EPI_EMAT_ROBUST_CONFIDENCE = 502, /* probability of drawing one outlier-free sample, default 0.999; [0, 1] */
+    EPI_EMAT_ROBUST_MAX_TRIALS = 503, /* samples of 5 at most, default 10000; [1, 1e9] */
+    EPI_EMAT_SEED = 504,              /* seed of the handle's generator, reset at every estimate (same seed,
+                                         same result on any thread), default 0 */
+    EPI_EMAT_MAX_ITER = 505,          /* iteration limit of the refit, default 100 */
+    EPI_EMAT_TOL = 506,               /* convergence of the refit: relative decrease of the cost, default 1e-10 */
+    EPI_EMAT_DROP_BEHIND = 507        /* 1 = inliers behind a camera are dropped from the inlier set (default) */
+} epi_emat_param;
+
+/** Results of the last estimate (epi_emat_get_info). @since 1.1 */
+typedef enum epi_emat_info {
+    EPI_EMAT_INFO_RESIDUAL = 600,         /* sum of squared Sampson distances over the inliers, px^2 */
+    EPI_EMAT_INFO_SIGMA = 601,            /* noise estimate sqrt(residual / (inliers - 5)), px */
+    EPI_EMAT_INFO_ITERATIONS = 602,       /* iterations of the last refit */
+    EPI_EMAT_INFO_N = 603,                /* number of correspondences */
+    EPI_EMAT_INFO_INLIERS = 604,          /* inliers of the returned E */
+    EPI_EMAT_INFO_TRIALS = 605,           /* samples of 5 drawn (0 when ROBUST is NONE) */
+    EPI_EMAT_INFO_ROBUST_THRESHOLD = 606, /* inlier threshold used, px */
+    EPI_EMAT_INFO_REFINED = 607,          /* 1 if E is the refit, 0 if the search's hypothesis (EPI_W_UNREFINED) */
+    EPI_EMAT_INFO_IN_FRONT = 608          /* inliers in front of both cameras for the returned pose */
+} epi_emat_info;
+
+/** Create an estimator with default parameters.
+ *  @return the handle, or NULL when out of memory. @since 1.1 */
+EPI_API epi_emat *epi_emat_create(void);
+/** Free the handle; NULL is a no-op. @since 1.1 */
+EPI_API void epi_emat_free(epi_emat *est);
+/** Set parameter @p p. @return EPI_OK, or EPI_E_INVALID_ARG (NULL handle,
+ *  unknown key, NaN, value out of bounds, not an integer or a choice where
+ *  one is needed); the old value is kept on failure. @since 1.1 */
+EPI_API epi_status epi_emat_set_param(epi_emat *est, epi_emat_param p, double value);
+/** Read parameter @p p. @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
+EPI_API epi_status epi_emat_get_param(const epi_emat *est, epi_emat_param p, double *value_out);
+/** Inclusive bounds of parameter @p p. @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
+EPI_API epi_status epi_emat_param_bounds(epi_emat_param p, double *lo_out, double *hi_out);
+/** Number of parameters. @since 1.1 */
+EPI_API size_t epi_emat_param_count(void);
+/** Key of the parameter at @p index (0 .. count - 1, header order).
+ *  @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
+EPI_API epi_status epi_emat_param_key(size_t index, int *key_out);
+/** Name ("robust_threshold", ...), kind (0 real, 1 integer, 2 enum,
+ *  3 flag), default, bounds and one-line doc of @p p; every output may be
+ *  NULL; the strings are static. @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
+EPI_API epi_status epi_emat_param_info(epi_emat_param p, const char **name_out, int *kind_out,
+                                       double *default_out, double *lo_out, double *hi_out,
+                                       const char **doc_out);
+/** Choice @p index of the enum parameter @p p: name, value, doc (each may
+ *  be NULL). @return EPI_OK or EPI_E_INVALID_ARG (not an enum, index past
+ *  the end). @since 1.1 */
+EPI_API epi_status epi_emat_param_choice(epi_emat_param p, size_t index, const char **name_out,
+                                         double *value_out, const char **doc_out);
+
+/** Estimate E from n pixel correspondences and the two camera matrices.
+ *  @param x1, x2  2n doubles each, pixels, interleaved.
+ *  @param K1, K2  camera matrices, row-major 3x3 (each pair of a batch may
+ *                 have its own).
+ *  @param E_out   9 doubles, row-major, unit Frobenius norm, the entry of
+ *                 largest magnitude positive; y2^T E y1 = 0.
+ *  @return EPI_OK; EPI_W_UNREFINED (the refit could not be trusted: the
+ *          best hypothesis of the robust search, with its pose and
+ *          inliers), EPI_W_NOT_CONVERGED (E written);
+ *          EPI_E_INVALID_ARG (NULL), EPI_E_TOO_FEW_POINTS (n < 5, or fewer
+ *          than 5 inliers), EPI_E_OVERFLOW, EPI_E_NONFINITE,
+ *          EPI_E_INVALID_CAMERA, EPI_E_ALIASING (E_out overlaps an input),
+ *          EPI_E_DEGENERATE (no sample gives an E), EPI_E_NUMERICAL,
+ *          EPI_E_NO_MEMORY. Results depend only on the data, the
+ *          parameters and EPI_EMAT_SEED. @since 1.1 */
+EPI_API epi_status epi_emat_estimate(epi_emat *est, const double *x1, const double *x2, size_t n,
+                                     const double K1[9], const double K2[9], double E_out[9]);
+/** Pose of the last estimate: R (9, row-major, proper rotation) and t
+ *  (3, unit) with X2 = R X1 + t and the most inliers in front of both
+ *  cameras; E = [t]x R up to scale and sign.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. @since 1.1 */
+EPI_API epi_status epi_emat_pose(const epi_emat *est, double R_out[9], double t_out[3]);
+/** Inlier mask of the last estimate (1 inlier, 0 not; all 1 when ROBUST is
+ *  NONE). @return EPI_OK, EPI_E_INVALID_ARG (NULL, n differs), EPI_E_NO_RESULT.
+ *  @since 1.1 */
+EPI_API epi_status epi_emat_inliers(const epi_emat *est, unsigned char *mask_out, size_t n);
+/** Covariance of the pose, 6 x 6 row-major over (w, t): w the rotation
+ *  vector of the error, R_true = exp([w]x) R (radians), and t the
+ *  3-vector of the unit translation (rank 5: t varies on the sphere);
+ *  sigma^2 H^-1 of the refit, sigma = EPI_EMAT_INFO_SIGMA.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT (no result, or the
+ *  result is not a refit, or has no redundancy: 5 inliers). @since 1.1 */
+EPI_API epi_status epi_emat_covariance(const epi_emat *est, double cov_out[36]);
+/** A result of the last estimate. @return EPI_OK, EPI_E_INVALID_ARG,
+ *  EPI_E_NO_RESULT. @since 1.1 */
+EPI_API epi_status epi_emat_get_info(const epi_emat *est, epi_emat_info key, double *value_out);
+/** Message of the last call on the handle ("" after success); borrowed
+ *  until the next call; never NULL (for NULL: a static text). @since 1.1 */
+EPI_API const char *epi_emat_last_message(const epi_emat *est);
+/** KCR lower bound (Kanatani's Cramer-Rao bound for the calibrated model)
+ *  on the covariance of the pose (w, t) of epi_emat_covariance, for
+ *  isotropic Gaussian pixel noise of standard deviation @p sigma (px):
+ *  sigma^2 (sum grad d_i grad d_i^T)^-1 at the true pose and the true
+ *  (noise-free) points x1, x2.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, sigma not positive),
+ *          EPI_E_TOO_FEW_POINTS (n < 5), EPI_E_OVERFLOW, EPI_E_NONFINITE,
+ *          EPI_E_INVALID_CAMERA, EPI_E_ALIASING, EPI_E_DEGENERATE (the
+ *          points do not determine the pose). @since 1.1 */
+EPI_API epi_status epi_emat_kcr_bound(const double *x1, const double *x2, size_t n, const double K1[9],
+                                      const double K2[9], const double R[9], const double t[3], double sigma,
+                                      double cov_out[36]);
 
 /* ======================================================================
  * Two-view reconstruction: epi_recon   (see docs/reconstruction.md)
@@ -764,6 +940,178 @@ EPI_API epi_status epi_triangulate_points(const double R[9], const double t[3], 
  *  EPI_E_NONFINITE, EPI_E_ALIASING, EPI_E_NUMERICAL. */
 EPI_API epi_status epi_fundamental_from_pose(const double R[9], const double t[3], const double f[2],
                                              const double pp1[2], const double pp2[2], double F_out[9]);
+
+/* ======================================================================
+ * Homography: epi_hmat (@since 1.1)
+ *
+ * H maps image 1 to image 2 in pixels, x2 ~ H x1 (homogeneous (x, y, 1)),
+ * row-major 9 doubles, unit Frobenius norm, the entry of largest magnitude
+ * positive (as for F). Kanatani, Sugaya & Kanazawa's constraint x2 x (H x1)
+ * = 0 has two independent rows per point; docs/homography.md gives the
+ * methods, the parametrisation of the covariance and the KCR bound.
+ * A handle holds sticky parameters (epi_hmat_set_param) and the results of
+ * its last epi_hmat_estimate. Statuses follow the rules above; n >= 4.
+ * ====================================================================== */
+
+typedef struct epi_hmat epi_hmat;
+
+/** Methods (values of EPI_HMAT_METHOD) @since 1.1. */
+enum epi_hmat_method {
+    EPI_HMAT_METHOD_DLT = 0,          /* normalised DLT: algebraic least squares (centroids, RMS scale) */
+    EPI_HMAT_METHOD_OPTIMAL = 1,      /* FNS on the Sampson error: ML to first order (default) */
+    EPI_HMAT_METHOD_GOLD_STANDARD = 2 /* minimum reprojection error: FNS on corrected points, iterated */
+};
+
+/** Robust estimation (values of EPI_HMAT_ROBUST) @since 1.1: 4-point samples,
+ *  then the configured method on the inliers (docs/homography.md). */
+enum epi_hmat_robust {
+    EPI_HMAT_ROBUST_NONE = 0,     /* every correspondence is an inlier (default) */
+    EPI_HMAT_ROBUST_RANSAC = 1,   /* the sample with the most inliers d <= threshold wins */
+    EPI_HMAT_ROBUST_MSAC = 2,     /* ... the least sum of min(d^2, threshold^2) */
+    EPI_HMAT_ROBUST_LO_RANSAC = 4 /* MSAC, each new best sample refined on its inliers */
+};
+
+/** Parameters (src/hmat/hmat_params.def has names, defaults and bounds) @since 1.1. */
+typedef enum epi_hmat_param {
+    EPI_HMAT_METHOD = 700,            /* enum epi_hmat_method, default OPTIMAL */
+    EPI_HMAT_MAX_ITER = 701,          /* iteration limit of every loop, default 100 */
+    EPI_HMAT_TOL = 702,               /* convergence: update of unit-norm H below this, default 1e-10 */
+    EPI_HMAT_F0 = 703,                /* internal scale f0, px; 0 = RMS distance from the centroids */
+    EPI_HMAT_ROBUST = 720,            /* enum epi_hmat_robust, default NONE */
+    EPI_HMAT_ROBUST_THRESHOLD = 721,  /* inlier threshold on the Sampson distance, px, default 3.5 */
+    EPI_HMAT_ROBUST_CONFIDENCE = 722, /* probability of one outlier-free sample, default 0.999 */
+    EPI_HMAT_ROBUST_MAX_TRIALS = 723, /* samples of 4 at most, default 100000 */
+    EPI_HMAT_ROBUST_ADAPTIVE = 724,   /* 1 = stop once the confidence is reached (default) */
+    EPI_HMAT_SEED = 725               /* seed of the sampling, reset at every estimate, default 0 */
+} epi_hmat_param;
+
+/** Results of the last successful epi_hmat_estimate @since 1.1. */
+typedef enum epi_hmat_info {
+    EPI_HMAT_INFO_RESIDUAL = 800,           /* Sampson error sum J of the returned H, px^2 */
+    EPI_HMAT_INFO_REPROJECTION_ERROR = 801, /* minimum reprojection error, px^2 (GOLD_STANDARD only) */
+    EPI_HMAT_INFO_SIGMA = 802,              /* noise estimate sqrt(J / (2N - 8)), px (0 when N = 4) */
+    EPI_HMAT_INFO_ITERATIONS = 803,         /* iterations of the main loop */
+    EPI_HMAT_INFO_CONVERGED = 804,          /* 1 or 0 */
+    EPI_HMAT_INFO_METHOD_USED = 805,        /* enum epi_hmat_method */
+    EPI_HMAT_INFO_N = 806,                  /* number of correspondences */
+    EPI_HMAT_INFO_F0 = 807,                 /* f0 used, px */
+    EPI_HMAT_INFO_INLIERS = 811,            /* inliers of H (n when ROBUST is NONE) */
+    EPI_HMAT_INFO_TRIALS = 812,             /* samples of 4 drawn (0 when NONE) */
+    EPI_HMAT_INFO_ROBUST_SCORE = 813,       /* RANSAC inlier count, MSAC / LO-RANSAC sum of min(d^2, t^2) */
+    EPI_HMAT_INFO_ROBUST_THRESHOLD = 814    /* inlier threshold used, px (EPI_E_NO_RESULT when NONE) */
+} epi_hmat_info;
+
+/** A new estimator with default parameters @since 1.1.
+ *  @return the handle, or NULL only when out of memory. */
+EPI_API epi_hmat *epi_hmat_create(void);
+/** Free @p est (NULL allowed) @since 1.1. */
+EPI_API void epi_hmat_free(epi_hmat *est);
+/** Set a parameter @since 1.1.
+ *  @return EPI_OK, or EPI_E_INVALID_ARG (NULL handle, unknown key, NaN, out of
+ *  bounds, non-integer for an integer parameter, not a choice of an enum). */
+EPI_API epi_status epi_hmat_set_param(epi_hmat *est, epi_hmat_param p, double value);
+/** Read a parameter @since 1.1. @return EPI_OK or EPI_E_INVALID_ARG. */
+EPI_API epi_status epi_hmat_get_param(const epi_hmat *est, epi_hmat_param p, double *value_out);
+/** Smallest and largest value of a parameter @since 1.1. @return EPI_OK or EPI_E_INVALID_ARG. */
+EPI_API epi_status epi_hmat_param_bounds(epi_hmat_param p, double *lo_out, double *hi_out);
+/** Number of parameters of epi_hmat @since 1.1. */
+EPI_API size_t epi_hmat_param_count(void);
+/** The @p index-th parameter key in header order @since 1.1.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, index past the end). */
+EPI_API epi_status epi_hmat_param_key(size_t index, int *key_out);
+/** Name (lower_snake_case, static), kind (enum epi_param_kind), default,
+ *  bounds and doc of parameter @p p @since 1.1; every output may be NULL.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (unknown key). */
+EPI_API epi_status epi_hmat_param_info(epi_hmat_param p, const char **name_out, int *kind_out, double *default_out,
+                                       double *lo_out, double *hi_out, const char **doc_out);
+/** The @p index-th named value of the ENUM parameter @p p @since 1.1; every
+ *  output may be NULL. @return EPI_OK, EPI_E_INVALID_ARG. */
+EPI_API epi_status epi_hmat_param_choice(epi_hmat_param p, size_t index, const char **name_out, double *value_out,
+                                         const char **doc_out);
+
+/** Estimate H (x2 ~ H x1, unit norm, sign fixed) from @p n >= 4
+ *  correspondences (x1, x2: 2n interleaved pixel coordinates) @since 1.1.
+ *  @return EPI_OK; EPI_W_NOT_CONVERGED (H written); EPI_E_INVALID_ARG (NULL),
+ *  EPI_E_TOO_FEW_POINTS (n < 4, or fewer than 4 inliers), EPI_E_OVERFLOW,
+ *  EPI_E_NONFINITE, EPI_E_ALIASING (H_out overlaps x1 or x2),
+ *  EPI_E_DEGENERATE (H undetermined: coincident points, three of four
+ *  collinear, ...), EPI_E_NUMERICAL, EPI_E_NO_MEMORY. Results depend only
+ *  on the data, the parameters and EPI_HMAT_SEED. */
+EPI_API epi_status epi_hmat_estimate(epi_hmat *est, const double *x1, const double *x2, size_t n,
+                                     double H_out[9]);
+/** Read a result of the last successful estimate @since 1.1.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. */
+EPI_API epi_status epi_hmat_get_info(const epi_hmat *est, epi_hmat_info key, double *value_out);
+/** First-order covariance of the returned unit-norm H @since 1.1:
+ *  SIGMA^2 (sum A^T W A)^-_8 at the estimate, carried to the pixel H; 81
+ *  doubles, row-major, indexed like the entries of H; rank 8 (H itself
+ *  spans the null space). @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. */
+EPI_API epi_status epi_hmat_covariance(const epi_hmat *est, double cov_out[81]);
+/** Inlier mask of the last estimate (n bytes, 1 = inlier) @since 1.1.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, n differs), EPI_E_NO_RESULT. */
+EPI_API epi_status epi_hmat_inliers(const epi_hmat *est, unsigned char *mask_out, size_t n);
+/** Message of the last call on @p est, "" if it succeeded plainly; never NULL @since 1.1. */
+EPI_API const char *epi_hmat_last_message(const epi_hmat *est);
+
+/** The KCR lower bound on the covariance of any unbiased estimator of the
+ *  unit-norm H, in the parametrisation of epi_hmat_covariance @since 1.1:
+ *  sigma^2 (sum A^T W A)^-_8 at the TRUE points and H. sqrt(trace) is D_KCR.
+ *  @param x1, x2  true correspondences (n >= 4); @param H  true H (any scale);
+ *  @param sigma   noise sd per coordinate, px; @param cov_out  81 doubles.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW,
+ *  EPI_E_NONFINITE, EPI_E_ALIASING, EPI_E_DEGENERATE, EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_kcr_bound(const double *x1, const double *x2, size_t n, const double H[9],
+                                      double sigma, double cov_out[81]);
+
+/** Motion and plane from a homography of a planar scene @since 1.1. With
+ *  camera matrices K1, K2 (row-major 3x3, OpenCV's cameraMatrix), K2^-1 H K1
+ *  = s (R + t n^T) for X2 = R X1 + t, the plane n^T X1 = 1 in camera 1 (n
+ *  = normal / distance, so t here is t / d). Of the four algebraic
+ *  solutions, those are kept that put every given correspondence in front
+ *  of both cameras (cheirality; at most a tenth of them may fail, for
+ *  noise); ranked by the number of points in front, then by the smaller
+ *  angle between n and the first camera's axis. @p count_out receives 1, or
+ *  2 when the data cannot resolve the two-fold ambiguity.
+ *  @param R_out  2 x 9 doubles; t_out 2 x 3 (t / d, camera-1 units of the
+ *  plane distance); n_out 2 x 3 (unit normals, pointing away from camera 1).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, n = 0, H = 0), EPI_E_INVALID_CAMERA,
+ *  EPI_E_NONFINITE, EPI_E_OVERFLOW, EPI_E_ALIASING, EPI_E_DEGENERATE (H
+ *  singular, a rotation: use epi_hmat_rotation, or no solution in front),
+ *  EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_decompose(const double H[9], const double K1[9], const double K2[9],
+                                      const double *x1, const double *x2, size_t n, double R_out[18],
+                                      double t_out[6], double n_out[6], int *count_out);
+
+/** Rotation from a rotation homography H ~ K2 R K1^-1 (pure rotation, or a
+ *  scene at infinity) @since 1.1: the rotation nearest to K2^-1 H K1 (scaled
+ *  so that x2 ~ H x1 holds with positive scale). X2 = R X1.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_INVALID_CAMERA, EPI_E_NONFINITE,
+ *  EPI_E_ALIASING, EPI_E_DEGENERATE (H singular), EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_rotation(const double H[9], const double K1[9], const double K2[9], double R_out[9]);
+
+/** Rotation of a pure rotation with known cameras, X2 = R X1, from the
+ *  correspondences @since 1.1: the model H = K2 R K1^-1 fitted by
+ *  Levenberg-Marquardt on the Sampson error (ML to first order, 3
+ *  parameters instead of the 8 of a general H), started from the rotation
+ *  nearest to K2^-1 H K1 for the optimal H. n >= 4.
+ *  @return EPI_OK, EPI_W_NOT_CONVERGED, EPI_E_INVALID_ARG, EPI_E_TOO_FEW_POINTS,
+ *  EPI_E_OVERFLOW, EPI_E_NONFINITE, EPI_E_ALIASING, EPI_E_INVALID_CAMERA,
+ *  EPI_E_DEGENERATE, EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_fit_rotation(const double *x1, const double *x2, size_t n, const double K1[9],
+                                         const double K2[9], double R_out[9]);
+
+/** Focal length f (px, f1 = f2, square pixels, known principal point @p pp)
+ *  and rotation from the correspondences of a pure rotation @since 1.1: the
+ *  model H = K R K^-1, K = [f 0 pp.x; 0 f pp.y; 0 0 1], fitted by
+ *  Gauss-Newton on the Sampson error from a closed-form start; @p sd_out
+ *  the first-order standard deviation of f (px) with sigma^2 = J / (2n - 4).
+ *  Any of R_out, sd_out may be NULL. n >= 4.
+ *  @return EPI_OK, EPI_W_NOT_CONVERGED, EPI_E_INVALID_ARG, EPI_E_TOO_FEW_POINTS,
+ *  EPI_E_OVERFLOW, EPI_E_NONFINITE, EPI_E_ALIASING, EPI_E_DEGENERATE (f not
+ *  determined: no rotation about an axis other than the optical one),
+ *  EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_rotation_focal(const double *x1, const double *x2, size_t n, const double pp[2],
+                                           double *f_out, double *sd_out, double R_out[9]);
 
 #ifdef __cplusplus
 }

@@ -39,7 +39,7 @@ def main(argv) -> int:
     header, md = open(argv[1]).read(), open(argv[2]).read()
     defaults = table(md)
     problems, checked = [], 0
-    for handle, prefix in (("epi_fmat", "EPI_FMAT_"), ("epi_recon", "EPI_RECON_")):
+    for handle, prefix in ((h, h.upper() + "_") for h in defaults):
         body = re.search(r"typedef enum %s_param\s*\{(.*?)\}" % handle, header, re.S)
         if body is None:
             problems.append("no enum %s_param" % handle)

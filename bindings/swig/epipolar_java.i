@@ -345,20 +345,18 @@ public final class"
 %}
 %enddef
 %epi_int_out(int *count_out)
-%epi_int_out(int *key_out)
 %epi_int_out(int *kind_out)
+%epi_int_out(int *key_out)
 %epi_fixed(double *default_out, 1, 1, 1)
 
-/* A static string output (const char **name_out): String[] of length >= 1;
- * the library's strings are ASCII and static, so nothing is freed. */
+/* A static string output (const char **name_out): String[] of length >= 1. */
 %define %epi_string_out(PARAM)
 %typemap(jni) PARAM "jobjectArray"
 %typemap(jtype) PARAM "String[]"
 %typemap(jstype) PARAM "String[]"
 %typemap(javain) PARAM "$javainput"
-%typemap(in) PARAM (const char *temp) %{
+%typemap(in) PARAM (const char *temp = NULL) %{
   $1 = NULL;
-  temp = NULL;
   if ($input) {
     if ((*jenv)->GetArrayLength(jenv, $input) < 1) {
       epi_swig_java_badlen(jenv, "$1_name", (*jenv)->GetArrayLength(jenv, $input), "at least ", 1);
@@ -368,8 +366,8 @@ public final class"
   }
 %}
 %typemap(argout) PARAM %{
-  if ($1 && *$1 && !EPI_SWIG_PENDING) {
-    jstring epi_s = (*jenv)->NewStringUTF(jenv, *$1);
+  if ($1 && temp$argnum && !EPI_SWIG_PENDING) {
+    jstring epi_s = (*jenv)->NewStringUTF(jenv, temp$argnum);
     if (epi_s) {
       (*jenv)->SetObjectArrayElement(jenv, $input, 0, epi_s);
       (*jenv)->DeleteLocalRef(jenv, epi_s);

@@ -35,9 +35,30 @@ static epi_status epi_cli_recon_choice(int key, size_t index, const char **name,
     return epi_recon_param_choice((epi_recon_param)key, index, name, value, doc);
 }
 
+static epi_status epi_cli_emat_info(int key, const char **name, int *kind, double *def, double *lo, double *hi,
+                                    const char **doc)
+{
+    return epi_emat_param_info((epi_emat_param)key, name, kind, def, lo, hi, doc);
+}
+static epi_status epi_cli_emat_choice(int key, size_t index, const char **name, double *value, const char **doc)
+{
+    return epi_emat_param_choice((epi_emat_param)key, index, name, value, doc);
+}
+static epi_status epi_cli_hmat_info(int key, const char **name, int *kind, double *def, double *lo, double *hi,
+                                    const char **doc)
+{
+    return epi_hmat_param_info((epi_hmat_param)key, name, kind, def, lo, hi, doc);
+}
+static epi_status epi_cli_hmat_choice(int key, size_t index, const char **name, double *value, const char **doc)
+{
+    return epi_hmat_param_choice((epi_hmat_param)key, index, name, value, doc);
+}
+
 static const epi_cli_handle_params epi_cli_handles[] = {
     { "epi_fmat", epi_fmat_param_count, epi_fmat_param_key, epi_cli_fmat_info, epi_cli_fmat_choice },
     { "epi_recon", epi_recon_param_count, epi_recon_param_key, epi_cli_recon_info, epi_cli_recon_choice },
+    { "epi_emat", epi_emat_param_count, epi_emat_param_key, epi_cli_emat_info, epi_cli_emat_choice },
+    { "epi_hmat", epi_hmat_param_count, epi_hmat_param_key, epi_cli_hmat_info, epi_cli_hmat_choice },
 };
 
 static const char *epi_cli_kind_name(int kind)
