@@ -156,9 +156,15 @@ enum epi_status_code {
  *  ("unknown status" for values that are not defined). */
 EPI_API const char *epi_status_message(epi_status s);
 
+/** @return the C name of status @p s ("EPI_E_DEGENERATE"), static and
+ *  never NULL: "EPI_W_UNKNOWN" / "EPI_E_UNKNOWN" for undefined positive /
+ *  negative values (@since 1.1). */
+EPI_API const char *epi_status_name(epi_status s);
+
 /* ----------------------------------------------------------------------
- * Statuses by function (docs/reliability.md has the table; the tests and
- * fuzz targets check every returned status against it). For every
+ * Statuses by function: the one list of what each function can return
+ * (every @return below lists the same; tests/status_contract.py checks
+ * that, docs/reliability.md explains the tests). For every
  * function: NULL pointers and unknown keys give EPI_E_INVALID_ARG first,
  * then EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW (before any element is read),
  * EPI_E_NONFINITE, EPI_E_ALIASING (an output overlapping an input or
@@ -168,6 +174,9 @@ EPI_API const char *epi_status_message(epi_status s);
  *   epi_fmat_set_param, _get_param, _param_bounds,
  *   epi_recon_set_param, _get_param, _param_bounds,
  *   epi_recon_set_image_size ........ OK, INVALID_ARG
+ *   epi_fmat_param_key, _param_info, _param_choice,
+ *   epi_recon_param_key, _param_info, _param_choice
+ *       ............................. OK, INVALID_ARG
  *   epi_fmat_estimate ............... OK, W_NOT_CONVERGED, W_HOMOGRAPHY,
  *       INVALID_ARG, NO_MEMORY, NONFINITE, OVERFLOW, NUMERICAL, ALIASING,
  *       TOO_FEW_POINTS, DEGENERATE
@@ -206,6 +215,34 @@ EPI_API const char *epi_status_message(epi_status s);
  *       NONFINITE, OVERFLOW, NUMERICAL, ALIASING
  *   epi_fundamental_from_pose ....... OK, INVALID_ARG, NONFINITE, NUMERICAL,
  *       ALIASING
+ *   epi_five_point ................... OK, INVALID_ARG, NONFINITE,
+ *       NUMERICAL, ALIASING, DEGENERATE
+ *   epi_emat_set_param, _get_param, _param_bounds, _param_key,
+ *   _param_info, _param_choice, epi_hmat_set_param, _get_param,
+ *   _param_bounds, _param_key, _param_info, _param_choice .. OK,
+ *       INVALID_ARG
+ *   epi_emat_estimate ................ OK, W_NOT_CONVERGED, W_UNREFINED,
+ *       INVALID_ARG, NO_MEMORY, NONFINITE, OVERFLOW, NUMERICAL, ALIASING,
+ *       TOO_FEW_POINTS, DEGENERATE, INVALID_CAMERA
+ *   epi_emat_pose, _inliers, _covariance, _get_info,
+ *   epi_hmat_get_info, _covariance, _inliers .. OK, INVALID_ARG, NO_RESULT
+ *   epi_emat_kcr_bound ............... OK, INVALID_ARG, NONFINITE,
+ *       OVERFLOW, ALIASING, TOO_FEW_POINTS, DEGENERATE, INVALID_CAMERA
+ *   epi_hmat_estimate ................ OK, W_NOT_CONVERGED, INVALID_ARG,
+ *       NO_MEMORY, NONFINITE, OVERFLOW, NUMERICAL, ALIASING,
+ *       TOO_FEW_POINTS, DEGENERATE
+ *   epi_hmat_kcr_bound ............... OK, INVALID_ARG, NONFINITE,
+ *       OVERFLOW, NUMERICAL, ALIASING, TOO_FEW_POINTS, DEGENERATE
+ *   epi_hmat_decompose ............... OK, INVALID_ARG, NONFINITE,
+ *       OVERFLOW, NUMERICAL, ALIASING, DEGENERATE, INVALID_CAMERA
+ *   epi_hmat_rotation ................ OK, INVALID_ARG, NONFINITE,
+ *       NUMERICAL, ALIASING, DEGENERATE, INVALID_CAMERA
+ *   epi_hmat_fit_rotation ............ OK, W_NOT_CONVERGED, INVALID_ARG,
+ *       NONFINITE, OVERFLOW, NUMERICAL, ALIASING, TOO_FEW_POINTS,
+ *       DEGENERATE, INVALID_CAMERA
+ *   epi_hmat_rotation_focal .......... OK, W_NOT_CONVERGED, INVALID_ARG,
+ *       NONFINITE, OVERFLOW, NUMERICAL, ALIASING, TOO_FEW_POINTS,
+ *       DEGENERATE
  * ---------------------------------------------------------------------- */
 
 /* ======================================================================
@@ -419,7 +456,8 @@ EPI_API epi_status epi_fmat_get_info(const epi_fmat *est, epi_fmat_info key, dou
  *  the estimate, sigma^2 = SIGMA^2): 81 doubles, row-major, indexed like
  *  the row-major entries of F. It has rank 7: its null space holds F itself
  *  and the direction normal to det F = 0.
- *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. */
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT, EPI_E_NUMERICAL (the
+ *  covariance is not finite). */
 EPI_API epi_status epi_fmat_covariance(const epi_fmat *est, double cov_out[81]);
 
 /** Inlier mask of the last successful epi_fmat_estimate: mask_out[i] = 1 if
@@ -495,13 +533,15 @@ EPI_API epi_status epi_fmat_estimate_batch(epi_fmat *est, const double *x1, cons
  *                  the pseudo-inverse of rank 7 (the papers print 8; see
  *                  docs/kcr.md). sqrt(trace) is the D_KCR of eq. (70).
  *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW,
- *          EPI_E_NONFINITE, EPI_E_DEGENERATE, EPI_E_NUMERICAL. */
+ *          EPI_E_NONFINITE, EPI_E_ALIASING (cov_out overlaps an input),
+ *          EPI_E_DEGENERATE, EPI_E_NUMERICAL. */
 EPI_API epi_status epi_kcr_bound(const double *x1, const double *x2, size_t n, const double F[9],
                                  double sigma, double cov_out[81]);
 
 /** Sampson error of each correspondence for F (eq. 80 in px^2).
  *  @param err_out  n doubles. @return EPI_OK, EPI_E_INVALID_ARG,
- *  EPI_E_NONFINITE, EPI_E_OVERFLOW, EPI_E_ALIASING. */
+ *  EPI_E_NONFINITE, EPI_E_OVERFLOW, EPI_E_ALIASING, EPI_E_DEGENERATE (F = 0,
+ *  or a point without epipolar lines), EPI_E_NUMERICAL. */
 EPI_API epi_status epi_sampson_errors(const double F[9], const double *x1, const double *x2, size_t n,
                                       double *err_out);
 

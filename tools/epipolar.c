@@ -64,6 +64,7 @@ static const char epi_cli_usage[] =
     "       epipolar reconstruct [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
     "       epipolar colmap-verify [--threads N] [--overwrite] DATABASE.db\n"
     "       epipolar demo [OPTIONS]\n"
+    "       epipolar params [--markdown]\n"
     "       epipolar --help | --version | COMMAND --help\n";
 
 static const char epi_cli_help_main[] =
@@ -77,6 +78,7 @@ static const char epi_cli_help_main[] =
     "  demo          the papers' two-planar-grids scene with noise: every method\n"
     "                side by side against the KCR bound, then the reconstruction;\n"
     "                writes epipolar-demo.{txt,svg,ply} to the current directory\n"
+    "  params        every parameter: name, kind, default, bounds, choices, meaning\n"
     "\n"
     "Input (fundamental, reconstruct):\n"
     "  FILE          one correspondence \"x1 y1 x2 y2\" per line (pixels), separated\n"
@@ -495,6 +497,8 @@ int main(int argc, char **argv)
     }
     if (strcmp(argv[1], "colmap-verify") == 0)
         return epi_cli_colmap_verify(argc - 2, argv + 2);
+    if (strcmp(argv[1], "params") == 0)
+        return epi_cli_params(argc, argv);
     if (strcmp(argv[1], "fundamental") == 0) {
         cmd = C_F;
         help = epi_cli_help_fundamental;
@@ -505,7 +509,7 @@ int main(int argc, char **argv)
         cmd = C_D;
         help = epi_cli_help_demo;
     } else {
-        static const char *const commands[] = { "fundamental", "reconstruct", "demo" };
+        static const char *const commands[] = { "fundamental", "reconstruct", "demo", "params", "colmap-verify" };
         const char *near = epi_cli_closest(argv[1], commands, sizeof commands / sizeof commands[0]);
         if (near != NULL)
             epi_cli_error("unknown command '%s'; did you mean '%s'?", argv[1], near);

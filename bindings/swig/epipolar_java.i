@@ -21,8 +21,9 @@
  *                   double *x1_out, double *x2_out (2n),
  *                   double *err_out (n), double *X_out (3n), unsigned char *in_front_out (n)
  *   fixed: const double F[9], double F_out[9], cov_out[81], ... (the C size)
- *   single outputs: double *value_out, *lo_out, *hi_out, *f_out, *sd_out, *E_out (double[],
- *                   length >= 1), int *count_out (int[], length >= 1)
+ *   single outputs: double *value_out, *lo_out, *hi_out, *default_out, *f_out, *sd_out, *E_out (double[],
+ *                   length >= 1), int *count_out, *key_out, *kind_out (int[], length >= 1),
+ *                   const char **name_out, **doc_out (String[], length >= 1)
  *   const double *cov_F: 81 doubles or null.
  * The header names its parameters by these rules; a pointer no rule covers
  * would become a SWIGTYPE_p_ class, which the build rejects.
@@ -99,7 +100,7 @@ epi_swig_java_throw(jenv, (int)(STATUS), (MESSAGE))
 
 /* ---------------------------------------------------------------- names */
 /* Enums: the Java enums (FmatMethod.LS, FmatInit.LS, ...) are written by
- * gen_swig.cmake, because SWIG keeps C scoping for C enum items even after a
+ * gen_swig.py, because SWIG keeps C scoping for C enum items even after a
  * %rename and would drop the second LS (swig/swig#2971). SWIG passes the
  * value as an int and the typemaps convert. */
 %include "enumtypeunsafe.swg"

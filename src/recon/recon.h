@@ -152,7 +152,8 @@ typedef struct epi__recon_config {
 /** Where the pipeline writes: the handle's result arrays (X 3n, c1 and c2
  *  2n, err n, front n bytes), F, R, t, and info[EPI__RECON_NINFO] indexed
  *  by key - EPI_RECON_INFO_F1. */
-#define EPI__RECON_NINFO 14
+#define EPI__RECON_INFO_LAST EPI_RECON_INFO_FMAT_RESIDUAL /* the last key of enum epi_recon_info */
+#define EPI__RECON_NINFO (EPI__RECON_INFO_LAST - EPI_RECON_INFO_F1 + 1)
 typedef struct epi__recon_out {
     double *X, *c1, *c2, *err;
     unsigned char *front;

@@ -121,7 +121,7 @@ int epi_cli_cameras_apply(const epi_cli_opts *o, epi_recon *rec, double pp1_out[
         return 0;
     st = epi_recon_set_cameras(rec, o->K, K2);
     if (st < 0) {
-        epi_cli_error("--K1/--K2: %s [%s]", epi_recon_last_message(rec), epi_cli_status_name(st));
+        epi_cli_error("--K1/--K2: %s [%s]", epi_recon_last_message(rec), epi_status_name(st));
         return EPI_EXIT_USAGE;
     }
     pp1_out[0] = o->K[2];
