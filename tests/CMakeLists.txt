@@ -7,6 +7,7 @@ set(EPI_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "VGG data 
 
 add_library(epi_test_support STATIC
   support/synth.c
+  support/planar.c
   ${PROJECT_SOURCE_DIR}/tools/io/vgg.c)
 target_include_directories(epi_test_support PUBLIC support ${PROJECT_SOURCE_DIR}/tools/io)
 target_compile_options(epi_test_support PRIVATE ${EPI_WARNINGS})
@@ -38,3 +39,6 @@ set_tests_properties(consumer PROPERTIES TIMEOUT 300)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt)
   add_subdirectory(reliability)
 endif()
+
+# bit-identity fingerprint of the results (tests/bitid/bitid.c)
+add_subdirectory(bitid)

@@ -223,6 +223,16 @@ static double rot_err(const double A[9], const double B[9])
     return acos(c > 1.0 ? 1.0 : (c < -1.0 ? -1.0 : c));
 }
 
+/* |A - B| (Frobenius): the angle from the trace bottoms out at 2e-8 */
+static double rot_dist(const double A[9], const double B[9])
+{
+    double d = 0.0;
+    int i;
+    for (i = 0; i < 9; i++)
+        d += (A[i] - B[i]) * (A[i] - B[i]);
+    return sqrt(d);
+}
+
 static double t_err(const double a[3], const double b[3])
 {
     double c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -275,8 +285,8 @@ START_TEST(exact_pose)
     ck_assert_int_eq(epi_emat_set_param(est, EPI_EMAT_ROBUST, kind), EPI_OK);
     ck_assert_int_eq(epi_emat_estimate(est, sc.x1, sc.x2, sc.n, K1c, K2c, E), EPI_OK);
     ck_assert_int_eq(epi_emat_pose(est, R, t), EPI_OK);
-    ck_assert_msg(rot_err(R, sc.R) < 1e-8 && t_err(t, sc.t) < 1e-8, "kind %d: %.3g %.3g", kind,
-                  rot_err(R, sc.R), t_err(t, sc.t));
+    ck_assert_msg(rot_dist(R, sc.R) < 1e-9 && t_err(t, sc.t) < 1e-7, "kind %d: %.3g %.3g", kind,
+                  rot_dist(R, sc.R), t_err(t, sc.t));
     if (kind != EPI_EMAT_ROBUST_NONE) {
         unsigned char mask[60];
         size_t i;

@@ -9,7 +9,8 @@ PoseLib's PINHOLE camera has no skew, so both libraries get the points in
 normalised coordinates y = K^-1 x with a unit camera; PoseLib's threshold
 is then the pixel threshold over the mean focal length. epipolar gets the
 pixels and K (its own convention) with the pixel threshold. Success,
-errors and the bound are as in calibrated.c.
+errors and the bound are as in calibrated.c; times are thread CPU times
+(both libraries run on the calling thread).
 """
 from __future__ import annotations
 
@@ -62,18 +63,18 @@ def main(d):
             br, bt = row[30], row[31]
             x1 = np.ascontiguousarray(row[32:32 + 2 * n].reshape(n, 2))
             x2 = np.ascontiguousarray(row[32 + 2 * n:].reshape(n, 2))
-            t0 = time.perf_counter()
+            t0 = time.thread_time()
             try:
                 r = est.estimate(x1, x2, K1, K2)
                 Rr, tr = r.R, r.t
             except epipolar.EpipolarError:
                 Rr, tr = None, None
-            ours = time.perf_counter() - t0
+            ours = time.thread_time() - t0
             f = 0.25 * (K1[0, 0] + K1[1, 1] + K2[0, 0] + K2[1, 1])
             y1, y2 = normalise(K1, x1), normalise(K2, x2)
-            t0 = time.perf_counter()
+            t0 = time.thread_time()
             pose, _ = poselib.estimate_relative_pose(y1, y2, unit, unit, {"max_epipolar_error": thr / f}, {})
-            theirs = time.perf_counter() - t0
+            theirs = time.thread_time() - t0
             for name, RR, tt, sec in (("epipolar.find_essential", Rr, tr, ours),
                                       ("poselib.estimate_relative_pose", pose.R, pose.t, theirs)):
                 if RR is None:

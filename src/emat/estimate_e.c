@@ -170,7 +170,7 @@ epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size
     s.rng = &est->rng;
     s.idx = w.idx;
     s.mask = w.m2 + n;
-    epi__emat_rng_seed(&est->rng, (uint64_t)EPI__EMAT_P(est, EPI_EMAT_SEED));
+    epi__rng_seed(&est->rng, (uint64_t)EPI__EMAT_P(est, EPI_EMAT_SEED));
 
     if (kind == EPI_EMAT_ROBUST_NONE) {
         st = epi__emat_initial(&s, Eh);

@@ -1,5 +1,5 @@
 /*
- * The robust search for E: samples of five correspondences (sampling.c),
+ * The robust search for E: samples of five correspondences (core/rng.c),
  * every real solution of the 5-point solver scored over all points by its
  * Sampson distance in pixels (RANSAC: outliers beyond the threshold;
  * MSAC and LO-RANSAC: the truncated quadratic sum min(d^2, t^2), Torr &
@@ -86,7 +86,7 @@ epi_status epi__emat_search_run(const epi__emat_search *s, double E_out[9], long
         size_t smp[5];
         double y1[10], y2[10], E[90];
         int count = 0, k, j, improved = 0;
-        epi__emat_draw(s->rng, s->n, 5, smp);
+        epi__rng_distinct(s->rng, s->n, 5, smp);
         trials++;
         for (k = 0; k < 5; k++)
             for (j = 0; j < 2; j++) {
@@ -108,7 +108,7 @@ epi_status epi__emat_search_run(const epi__emat_search *s, double E_out[9], long
             if (s->kind == EPI_EMAT_ROBUST_LO_RANSAC)
                 epi__emat_local_opt(s, Ebest, &best);
             m = epi__emat_inliers_of(s->x1, s->x2, s->n, s->Ki1, s->Ki2, Ebest, s->t2, s->mask, NULL);
-            needed = epi__emat_trials_needed(s->confidence, (double)m / (double)s->n, 5);
+            needed = epi__trials_needed(s->confidence, (double)m / (double)s->n, 5);
         }
     }
     *trials_out = trials;

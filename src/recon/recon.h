@@ -84,7 +84,7 @@ int epi__is_rotation(const double R[9], double tol);
 epi_status epi__refine_pose(const epi__data *d, const double f[2], const double pp1[2], const double pp2[2],
                             int max_iter, double R[9], double t[3], double *E_out);
 
-/* --- homography diagnosis (homography.c) -------------------------------- */
+/* --- homography diagnosis (homography_diagnosis.c) ---------------------- */
 
 typedef struct epi__homog_result {
     double J_H;    /* Sampson residual of the best homography, px^2 */
@@ -99,7 +99,7 @@ typedef struct epi__homog_result {
  *  F residual J_F (n >= 8 points): a homography explains the data when
  *  J_H / (2n - 8) <= 2 J_F / (n - 7), and it is a rotation unless J_rot -
  *  J_H exceeds the 99.9% point of s2 chi^2(8 - p_rot), s2 = J_H / (2n - 8),
- *  p_rot = 3 + nfocal (homography.c explains why). Both noise estimates
+ *  p_rot = 3 + nfocal (homography_diagnosis.c explains why). Both noise estimates
  *  are floored at @p sigma2_floor (px^2), for noise-free data. When the
  *  points leave the homography itself undetermined (coincident, collinear)
  *  res->explains stays 0.
@@ -107,5 +107,43 @@ typedef struct epi__homog_result {
 epi_status epi__homography_test(const double *x1, const double *x2, size_t n, const double pp1[2],
                                 const double pp2[2], int nfocal, const double fknown[2], double J_F,
                                 double sigma2_floor, epi__homog_result *res);
+
+/* --- the pipeline of epi_recon_run (pipeline.c) ------------------------- */
+
+/** The parameters of one reconstruction (from the handle's). */
+typedef struct epi__recon_config {
+    int focal_method;        /* enum epi_focal_method */
+    double f_known[2];       /* EPI_RECON_F1, F2, px */
+    int fmat_method;         /* enum epi_fmat_method of the F step */
+    int max_iter;            /* F step, triangulation and pose refinement */
+    double tol;              /* F step */
+    int scale_mode;          /* enum epi_recon_scale */
+    double baseline, distance;
+    size_t point_i, point_j; /* EPI_SCALE_DISTANCE, checked < n by the caller */
+    double focal_sd_warn;
+    int homography_test;
+    int refine_pose;
+    epi__degen dg;
+    double pp1[2], pp2[2];
+    int has_world;           /* the world frame of eq. (4.60): X_world = Rc X + tc */
+    double Rc[9], tc[3];
+} epi__recon_config;
+
+/** Where the pipeline writes: the handle's result arrays (X 3n, c1 and c2
+ *  2n, err n, front n bytes), F, R, t, and info[EPI__RECON_NINFO] indexed
+ *  by key - EPI_RECON_INFO_F1. */
+#define EPI__RECON_NINFO 14
+typedef struct epi__recon_out {
+    double *X, *c1, *c2, *err;
+    unsigned char *front;
+    double *F, *R, *t, *info;
+} epi__recon_out;
+
+/** 001 Fig. 4.1 on n >= 8 checked points: F by @p fm (a private epi_fmat),
+ *  the diagnosis of section 4.6, focal lengths, motion, triangulation,
+ *  3-D points, scale and world frame. scratch: 10n doubles. @return the
+ *  status of epi_recon_run (out is complete when >= 0). */
+epi_status epi__recon_pipeline(epi__msg *msg, epi_fmat *fm, const epi__recon_config *cfg, const double *x1,
+                               const double *x2, size_t n, double *scratch, const epi__recon_out *out);
 
 #endif /* EPI_RECON_H */
