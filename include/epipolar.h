@@ -203,6 +203,18 @@ EPI_API const char *epi_status_message(epi_status s);
  *       NONFINITE, OVERFLOW, NUMERICAL, ALIASING
  *   epi_fundamental_from_pose ....... OK, INVALID_ARG, NONFINITE, NUMERICAL,
  *       ALIASING
+ *   epi_five_point .................. OK, INVALID_ARG, NONFINITE, NUMERICAL,
+ *       ALIASING, DEGENERATE
+ *   epi_emat_set_param, _get_param,
+ *   _param_bounds, _param_key,
+ *   _param_info, _param_choice ...... OK, INVALID_ARG
+ *   epi_emat_estimate ............... OK, W_UNREFINED, W_NOT_CONVERGED,
+ *       INVALID_ARG, NO_MEMORY, NONFINITE, OVERFLOW, NUMERICAL, ALIASING,
+ *       TOO_FEW_POINTS, DEGENERATE, INVALID_CAMERA
+ *   epi_emat_pose, _inliers, _covariance,
+ *   _get_info ....................... OK, INVALID_ARG, NO_RESULT
+ *   epi_emat_kcr_bound .............. OK, INVALID_ARG, NONFINITE, OVERFLOW,
+ *       ALIASING, TOO_FEW_POINTS, DEGENERATE, INVALID_CAMERA
  * ---------------------------------------------------------------------- */
 
 /* ======================================================================

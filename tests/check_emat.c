@@ -338,6 +338,34 @@ START_TEST(noisy_robust)
 }
 END_TEST
 
+/* many-to-one matches (one pair repeated 150 times, as SIFT gives when
+ * points repeat): a pose near the truth, a finite sigma, no failure */
+START_TEST(repeated_points)
+{
+    static scene_e sc;
+    static double a[2000], b[2000];
+    double E[9], R[9], t[3], sig;
+    size_t i, n = 0;
+    make_scene(&sc, 250, 0.2, 0.5, 31);
+    for (i = 0; i < 250; i++) {
+        a[2 * n] = sc.x1[2 * i]; a[2 * n + 1] = sc.x1[2 * i + 1];
+        b[2 * n] = sc.x2[2 * i]; b[2 * n + 1] = sc.x2[2 * i + 1];
+        n++;
+    }
+    for (i = 0; i < 150; i++) { /* a mismatch, repeated */
+        a[2 * n] = 100.0; a[2 * n + 1] = 200.0;
+        b[2 * n] = 500.0; b[2 * n + 1] = 50.0;
+        n++;
+    }
+    ck_assert_int_eq(epi_emat_set_param(est, EPI_EMAT_ROBUST_THRESHOLD, 1.5), EPI_OK);
+    ck_assert_int_eq(epi_emat_estimate(est, a, b, n, K1c, K2c, E), EPI_OK);
+    ck_assert_int_eq(epi_emat_pose(est, R, t), EPI_OK);
+    ck_assert_msg(rot_err(R, sc.R) < 0.01 && t_err(t, sc.t) < 0.05, "%.3g %.3g", rot_err(R, sc.R), t_err(t, sc.t));
+    ck_assert_int_eq(epi_emat_get_info(est, EPI_EMAT_INFO_SIGMA, &sig), EPI_OK);
+    ck_assert_msg(sig > 0.3 && sig < 0.8, "sigma %.3g", sig);
+}
+END_TEST
+
 /* the same seed gives the same E; the threshold is reported */
 START_TEST(deterministic)
 {
@@ -457,6 +485,7 @@ static Suite *emat_suite(void)
         tcase_add_loop_test(e, exact_pose, 0, 8);
         tcase_add_loop_test(e, noisy_robust, 0, 4);
         tcase_add_test(e, deterministic);
+        tcase_add_test(e, repeated_points);
         tcase_add_test(e, bad_input);
         tcase_add_test(e, params);
         suite_add_tcase(s, e);
