@@ -642,7 +642,7 @@ EPI_API size_t epi_emat_param_count(void);
 /** Key of the parameter at @p index (0 .. count - 1, header order).
  *  @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
 EPI_API epi_status epi_emat_param_key(size_t index, int *key_out);
-/** Name ("robust_threshold", ...), kind (0 real, 1 integer, 2 enum,
+/** Name ("robust_threshold", ...), kind (enum epi_param_kind: 0 real, 1 integer, 2 enum,
  *  3 flag), default, bounds and one-line doc of @p p; every output may be
  *  NULL; the strings are static. @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
 EPI_API epi_status epi_emat_param_info(epi_emat_param p, const char **name_out, int *kind_out,

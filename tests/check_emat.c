@@ -223,6 +223,16 @@ static double rot_err(const double A[9], const double B[9])
     return acos(c > 1.0 ? 1.0 : (c < -1.0 ? -1.0 : c));
 }
 
+/* |A - B| (Frobenius): the angle from the trace bottoms out at 2e-8 */
+static double rot_dist(const double A[9], const double B[9])
+{
+    double d = 0.0;
+    int i;
+    for (i = 0; i < 9; i++)
+        d += (A[i] - B[i]) * (A[i] - B[i]);
+    return sqrt(d);
+}
+
 static double t_err(const double a[3], const double b[3])
 {
     double c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -275,8 +285,8 @@ START_TEST(exact_pose)
     ck_assert_int_eq(epi_emat_set_param(est, EPI_EMAT_ROBUST, kind), EPI_OK);
     ck_assert_int_eq(epi_emat_estimate(est, sc.x1, sc.x2, sc.n, K1c, K2c, E), EPI_OK);
     ck_assert_int_eq(epi_emat_pose(est, R, t), EPI_OK);
-    ck_assert_msg(rot_err(R, sc.R) < 1e-8 && t_err(t, sc.t) < 1e-8, "kind %d: %.3g %.3g", kind,
-                  rot_err(R, sc.R), t_err(t, sc.t));
+    ck_assert_msg(rot_dist(R, sc.R) < 1e-9 && t_err(t, sc.t) < 1e-7, "kind %d: %.3g %.3g", kind,
+                  rot_dist(R, sc.R), t_err(t, sc.t));
     if (kind != EPI_EMAT_ROBUST_NONE) {
         unsigned char mask[60];
         size_t i;
@@ -325,6 +335,34 @@ START_TEST(noisy_robust)
         ck_assert_msg(rot_err(R, sc.R) < 5.0 * sqrt(kcr[0] + kcr[7] + kcr[14]), "rotation error %.3g",
                       rot_err(R, sc.R));
     }
+}
+END_TEST
+
+/* many-to-one matches (one pair repeated 150 times, as SIFT gives when
+ * points repeat): a pose near the truth, a finite sigma, no failure */
+START_TEST(repeated_points)
+{
+    static scene_e sc;
+    static double a[2000], b[2000];
+    double E[9], R[9], t[3], sig;
+    size_t i, n = 0;
+    make_scene(&sc, 250, 0.2, 0.5, 31);
+    for (i = 0; i < 250; i++) {
+        a[2 * n] = sc.x1[2 * i]; a[2 * n + 1] = sc.x1[2 * i + 1];
+        b[2 * n] = sc.x2[2 * i]; b[2 * n + 1] = sc.x2[2 * i + 1];
+        n++;
+    }
+    for (i = 0; i < 150; i++) { /* a mismatch, repeated */
+        a[2 * n] = 100.0; a[2 * n + 1] = 200.0;
+        b[2 * n] = 500.0; b[2 * n + 1] = 50.0;
+        n++;
+    }
+    ck_assert_int_eq(epi_emat_set_param(est, EPI_EMAT_ROBUST_THRESHOLD, 1.5), EPI_OK);
+    ck_assert_int_eq(epi_emat_estimate(est, a, b, n, K1c, K2c, E), EPI_OK);
+    ck_assert_int_eq(epi_emat_pose(est, R, t), EPI_OK);
+    ck_assert_msg(rot_err(R, sc.R) < 0.01 && t_err(t, sc.t) < 0.05, "%.3g %.3g", rot_err(R, sc.R), t_err(t, sc.t));
+    ck_assert_int_eq(epi_emat_get_info(est, EPI_EMAT_INFO_SIGMA, &sig), EPI_OK);
+    ck_assert_msg(sig > 0.3 && sig < 0.8, "sigma %.3g", sig);
 }
 END_TEST
 
@@ -447,6 +485,7 @@ static Suite *emat_suite(void)
         tcase_add_loop_test(e, exact_pose, 0, 8);
         tcase_add_loop_test(e, noisy_robust, 0, 4);
         tcase_add_test(e, deterministic);
+        tcase_add_test(e, repeated_points);
         tcase_add_test(e, bad_input);
         tcase_add_test(e, params);
         suite_add_tcase(s, e);

@@ -53,10 +53,13 @@ static double gauss(uint64_t *s)
     return sqrt(-2.0 * log(1.0 - u)) * cos(6.283185307179586 * v);
 }
 
+/* CPU time of this thread: a shared, loaded machine stretches wall-clock
+ * time by the other jobs' share; every method runs on this thread (OpenCV
+ * set sequential) */
 static double now_s(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -315,7 +318,7 @@ int main(int argc, char **argv)
     printf("# bench/calibrated: %d trials per configuration, threshold %.2f sigma px for every method%s\n\n",
            trials, factor, use_cv ? "" : " (OpenCV not compared)");
     printf("Success: rotation and translation errors within 5 x the KCR bound. Errors: median, degrees. "
-           "Time: median per call, ms.\n\n");
+           "Time: median thread CPU time per call, ms.\n\n");
     printf("| N | mismatches | sigma px | method | success %% | rot err deg | t err deg | ms | rot / ours | t / ours |\n");
     printf("|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n");
     for (a = 0; a < nn; a++)

@@ -18,19 +18,6 @@
 epi_status epi__five_point(const double *y1, const double *y2, double E_out[90], int *count_out);
 
 /* ---------------------------------------------------------------------
- * Sampling (sampling.c): a seeded generator in the caller's state, k
- * distinct indices, the trials a confidence needs. Behind this interface
- * so that the module can share one implementation with src/fmat.
- * --------------------------------------------------------------------- */
-
-void epi__emat_rng_seed(uint64_t *state, uint64_t seed);
-/** k distinct indices in [0, n), k <= n, k <= 16. */
-void epi__emat_draw(uint64_t *state, size_t n, int k, size_t *idx);
-/** Samples of m needed to draw one outlier-free sample with probability
- *  @p confidence at inlier fraction w (HUGE_VAL when w = 0). */
-double epi__emat_trials_needed(double confidence, double w, int m);
-
-/* ---------------------------------------------------------------------
  * Cameras, errors and poses (pose.c)
  * --------------------------------------------------------------------- */
 
