@@ -8,7 +8,8 @@
  *    H)|^2) of the unit-norm H (P the projection orthogonal to H, H^ signed
  *    like H) against D_KCR = sqrt(trace) of epi_hmat_kcr_bound, for our
  *    DLT, optimal (FNS) and Gold Standard fits and LO-RANSAC + optimal, and
- *    OpenCV's findHomography (0, LMEDS, RANSAC, USAC_MAGSAC, threshold 3 px)
+ *    OpenCV's findHomography (0, LMEDS, RANSAC, USAC_MAGSAC; thresholds: ours
+ *    3.5 sigma on the Sampson distance, OpenCV's 5 sigma)
  *    on the same data in the same run; mean time per call.
  * 2. Pose from a planar scene with known K: rotation error (deg) and the
  *    error of t / d (|t^ - t| over |t|, and its angle) of our optimal H +
@@ -120,7 +121,39 @@ static void noisy(epi_synth_rng *r, const double *a, const double *b, size_t n, 
     }
 }
 
-static epi_status ours(int col, const double *x1, const double *x2, size_t n, double *H)
+/* --dump: one file per cell, "n trials sigma", K1, R, t (one line each),
+ * then per trial 2n lines "x1[i] x2[i]" of the noisy coordinates */
+static FILE *dump_open(const char *dir, const char *name, const epi_planar_scene *s, int trials, double sigma)
+{
+    char path[1024];
+    FILE *f;
+    int k;
+    if (dir == NULL)
+        return NULL;
+    snprintf(path, sizeof path, "%s/%s.txt", dir, name);
+    f = fopen(path, "w");
+    if (f == NULL)
+        return NULL;
+    fprintf(f, "%lu %d %.17g\n", (unsigned long)s->n, trials, sigma);
+    for (k = 0; k < 9; k++)
+        fprintf(f, "%.17g%c", s->K1[k], k == 8 ? '\n' : ' ');
+    for (k = 0; k < 9; k++)
+        fprintf(f, "%.17g%c", s->R[k], k == 8 ? '\n' : ' ');
+    for (k = 0; k < 3; k++)
+        fprintf(f, "%.17g%c", s->t[k], k == 2 ? '\n' : ' ');
+    return f;
+}
+
+static void dump_points(FILE *f, const double *x1, const double *x2, size_t n)
+{
+    size_t i;
+    if (f == NULL)
+        return;
+    for (i = 0; i < 2 * n; i++)
+        fprintf(f, "%.17g %.17g\n", x1[i], x2[i]);
+}
+
+static epi_status ours(int col, const double *x1, const double *x2, size_t n, double sigma, double *H)
 {
     epi_hmat *e = epi_hmat_create();
     epi_status st;
@@ -129,21 +162,26 @@ static epi_status ours(int col, const double *x1, const double *x2, size_t n, do
     epi_hmat_set_param(e, EPI_HMAT_METHOD, col == 0 ? EPI_HMAT_METHOD_DLT
                                            : col == 2 ? EPI_HMAT_METHOD_GOLD_STANDARD
                                                       : EPI_HMAT_METHOD_OPTIMAL);
-    if (col == 3)
+    if (col == 3) { /* the threshold at 3.5 sigma: chi^2(2) keeps 99.8% of the inliers */
         epi_hmat_set_param(e, EPI_HMAT_ROBUST, EPI_HMAT_ROBUST_LO_RANSAC);
+        epi_hmat_set_param(e, EPI_HMAT_ROBUST_THRESHOLD, 3.5 * sigma);
+    }
     st = epi_hmat_estimate(e, x1, x2, n, H);
     epi_hmat_free(e);
     return st;
 }
 
-static int run_col(int col, const double *x1, const double *x2, size_t n, double *H)
+/* OpenCV's robust methods get a wider threshold, 5 sigma on its one-image
+ * reprojection error (generous: fewer inliers lost) */
+static int run_col(int col, const double *x1, const double *x2, size_t n, double sigma, double *H)
 {
     if (col < NOURS)
-        return ours(col, x1, x2, n, H) >= 0 ? 0 : -1;
+        return ours(col, x1, x2, n, sigma, H) >= 0 ? 0 : -1;
 #ifdef EPI_BENCH_OPENCV
-    return epi_bench_cv_find_homography(col - NOURS, x1, x2, n, 3.0, H);
+    return epi_bench_cv_find_homography(col - NOURS, x1, x2, n, 5.0 * sigma, H);
 #else
     (void)H;
+    (void)sigma;
     return -1;
 #endif
 }
@@ -177,27 +215,17 @@ static void accuracy(int trials, size_t n, unsigned long seed, const char *dump)
             for (c = 0; c < 9; c++)
                 dkcr += V[10 * c];
             dkcr = sqrt(dkcr);
-            if (dump != NULL) {
-                char path[1024];
-                snprintf(path, sizeof path, "%s/acc_t%02d_s%.1f.txt", dump, (int)tilts[it], sigmas[is]);
-                f = fopen(path, "w");
-                if (f != NULL) {
-                    fprintf(f, "%lu %d %.17g\n", (unsigned long)s.n, trials, dkcr);
-                    for (c = 0; c < 9; c++)
-                        fprintf(f, "%.17g ", s.H[c]);
-                    fprintf(f, "\n");
-                }
+            {
+                char name[64];
+                snprintf(name, sizeof name, "acc_t%02d_s%.1f", (int)tilts[it], sigmas[is]);
+                f = dump_open(dump, name, &s, trials, sigmas[is]);
             }
             for (t = 0; t < trials; t++) {
                 noisy(&r, s.x1, s.x2, s.n, sigmas[is], x1, x2);
-                if (f != NULL) {
-                    size_t i;
-                    for (i = 0; i < 2 * s.n; i++)
-                        fprintf(f, "%.17g %.17g\n", x1[i], x2[i]);
-                }
+                dump_points(f, x1, x2, s.n);
                 for (c = 0; c < NCOL; c++) {
                     double H[9], t0 = now_us();
-                    if (run_col(c, x1, x2, s.n, H) == 0) {
+                    if (run_col(c, x1, x2, s.n, sigmas[is], H) == 0) {
                         us[c] += now_us() - t0;
                         sum[c] += herr2(H, s.H);
                         ok[c]++;
@@ -215,9 +243,12 @@ static void accuracy(int trials, size_t n, unsigned long seed, const char *dump)
             for (c = 0; c < NCOL; c++)
                 printf(" %9.1f", ok[c] ? us[c] / ok[c] : 0.0);
             printf("\n");
-            if (f != NULL) {
+            if (f != NULL) { /* the truth and our figures, for poselib_h.py */
+                for (c = 0; c < 9; c++)
+                    fprintf(f, "H %.17g\n", s.H[c]);
+                fprintf(f, "D_KCR %.17g\n", dkcr);
                 for (c = 0; c < NCOL; c++)
-                    fprintf(f, "%s %.17g %.17g\n", col_name[c], ok[c] ? sqrt(sum[c] / ok[c]) : -1.0,
+                    fprintf(f, "%s %.17g %.17g\n", col_name[c], ok[c] == trials ? sqrt(sum[c] / ok[c]) / dkcr : -1.0,
                             ok[c] ? us[c] / ok[c] : -1.0);
                 fclose(f);
             }
@@ -239,7 +270,7 @@ static int best_by_truth(int m, const double *R, const double *t, const epi_plan
     return best;
 }
 
-static void pose(int trials, size_t n, unsigned long seed)
+static void pose(int trials, size_t n, unsigned long seed, const char *dump)
 {
     static const double tilts[3] = { 0, 30, 60 };
     static double x1[1024], x2[1024];
@@ -254,12 +285,17 @@ static void pose(int trials, size_t n, unsigned long seed)
         double e[3][3] = { { 0 } };
         int amb = 0, ok = 0, cvok = 0;
         epi_synth_seed(&r, seed + 7 + (unsigned long)it);
+        FILE *f;
+        char name[64];
         epi_planar_make(&s, &r, n, tilts[it], motion_rot, motion_t, 600.0);
+        snprintf(name, sizeof name, "pose_t%02d", (int)tilts[it]);
+        f = dump_open(dump, name, &s, trials, 1.0);
         for (t = 0; t < trials; t++) {
             double H[9], R[18], tt[6], nn[6];
             int count, k;
             noisy(&r, s.x1, s.x2, s.n, 1.0, x1, x2);
-            if (ours(1, x1, x2, s.n, H) < 0 ||
+            dump_points(f, x1, x2, s.n);
+            if (ours(1, x1, x2, s.n, 1.0, H) < 0 ||
                 epi_hmat_decompose(H, s.K1, s.K2, x1, x2, s.n, R, tt, nn, &count) < 0)
                 continue;
             ok++;
@@ -289,10 +325,14 @@ static void pose(int trials, size_t n, unsigned long seed)
         printf("%5.0f | %8.4f %9.5f %9.4f | %8.4f %9.5f %9.4f | %8.4f %9.5f %9.4f | %d of %d\n", tilts[it],
                e[0][0] / ok, e[0][1] / ok, e[0][2] / ok, e[1][0] / ok, e[1][1] / ok, e[1][2] / ok,
                cvok ? e[2][0] / cvok : NAN, cvok ? e[2][1] / cvok : NAN, cvok ? e[2][2] / cvok : NAN, amb, ok);
+        if (f != NULL) {
+            fprintf(f, "ours %.17g %.17g %.17g\n", e[0][0] / ok, e[0][1] / ok, e[0][2] / ok);
+            fclose(f);
+        }
     }
 }
 
-static void rotation(int trials, size_t n, unsigned long seed)
+static void rotation(int trials, size_t n, unsigned long seed, const char *dump)
 {
     static const double sigmas[3] = { 0.5, 1.0, 2.0 }, zero[3] = { 0, 0, 0 };
     static double x1[1024], x2[1024];
@@ -307,11 +347,16 @@ static void rotation(int trials, size_t n, unsigned long seed)
         double eo = 0, eh = 0, ec = 0, ef = 0, esd = 0;
         int ok = 0, okh = 0, cvok = 0, fok = 0, in1 = 0, in2 = 0;
         epi_synth_seed(&r, seed + 31 + (unsigned long)is);
+        FILE *fd;
+        char name[64];
         epi_planar_make(&s, &r, n, 0.0, motion_rot, zero, 600.0);
+        snprintf(name, sizeof name, "rot_s%.1f", sigmas[is]);
+        fd = dump_open(dump, name, &s, trials, sigmas[is]);
         for (t = 0; t < trials; t++) {
             double H[9], R[9], f, sd, pp[2] = { 300.0, 300.0 };
             noisy(&r, s.x1, s.x2, s.n, sigmas[is], x1, x2);
-            if (ours(1, x1, x2, s.n, H) >= 0 && epi_hmat_rotation(H, s.K1, s.K2, R) >= 0) {
+            dump_points(fd, x1, x2, s.n);
+            if (ours(1, x1, x2, s.n, 1.0, H) >= 0 && epi_hmat_rotation(H, s.K1, s.K2, R) >= 0) {
                 eh += rot_err_deg(R, s.R);
                 okh++;
             }
@@ -343,6 +388,10 @@ static void rotation(int trials, size_t n, unsigned long seed)
         }
         printf("%5.1f %12.5f %12.5f %12.5f %12.3f %10.3f %9.1f%% %9.1f%%\n", sigmas[is], eo / ok, eh / okh,
                cvok ? ec / cvok : NAN, ef / fok, esd / fok, 100.0 * in1 / fok, 100.0 * in2 / fok);
+        if (fd != NULL) {
+            fprintf(fd, "ours %.17g\n", eo / ok);
+            fclose(fd);
+        }
     }
 }
 
@@ -376,7 +425,7 @@ int main(int argc, char **argv)
     printf("OpenCV not built in: its columns stay empty\n");
 #endif
     accuracy(trials, n, seed, dump);
-    pose(trials, n, seed);
-    rotation(trials, n, seed);
+    pose(trials, n, seed, dump);
+    rotation(trials, n, seed, dump);
     return 0;
 }

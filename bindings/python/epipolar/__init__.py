@@ -21,6 +21,8 @@ from ._errors import *  # noqa: F401,F403
 from ._errors import __all__ as _errors_all
 from ._fmat import *  # noqa: F401,F403
 from ._fmat import __all__ as _fmat_all
+from ._hmat import *  # noqa: F401,F403
+from ._hmat import __all__ as _hmat_all
 from ._recon import *  # noqa: F401,F403
 from ._recon import __all__ as _recon_all
 
@@ -29,5 +31,5 @@ __version__ = "%d.%d.%d" % (lib.EPI_VERSION_MAJOR, lib.EPI_VERSION_MINOR, lib.EP
 #: version of the libepipolar shared library actually loaded
 library_version = ffi.string(lib.epi_version_string()).decode("ascii")
 
-__all__ = ["ffi", "lib", "library_version"] + list(_errors_all) + list(_fmat_all) + list(_recon_all)
+__all__ = ["ffi", "lib", "library_version"] + list(_errors_all) + list(_fmat_all) + list(_recon_all) + list(_hmat_all)
 
