@@ -60,10 +60,12 @@ typedef struct epi_cli_opts {
     double outliers;      /* fraction of the correspondences made mismatches */
     /* outputs */
     int json;
+    int per_point;        /* JSON: per-correspondence arrays too (--per-point) */
     const char *ply;
     const char *svg;
     const char *image1, *image2;
     int svg_lines;        /* epipolar lines drawn per image: -1 = automatic, 0 = all */
+    int embed_images;     /* --embed-images: the photographs inside the SVG */
     int quiet;
 } epi_cli_opts;
 
@@ -156,6 +158,7 @@ typedef struct epi_svg_data {
     const double *F;        /* 9 */
     double size1[2], size2[2];
     const char *image1, *image2; /* NULL: draw the frames only */
+    int embed_images;       /* 1: the images inside the SVG (base64 data URIs), 0: linked by path */
     int max_lines;          /* lines drawn per image; 0 = all */
     const unsigned char *inlier; /* n flags, or NULL (all inliers): outliers are drawn hollow, without lines */
     const char *title;
@@ -256,7 +259,7 @@ void epi_cli_robust_params(const epi_fmat *e, epi_cli_robust *rb);
 int epi_cli_robust_results(const epi_fmat *e, size_t n, epi_cli_robust *rb);
 void epi_cli_robust_free(epi_cli_robust *rb);
 /** "robust": {...} and "inlier_mask": [...] (nothing when robust is off). */
-void epi_cli_robust_json(epi_json *j, const epi_cli_robust *rb);
+void epi_cli_robust_json(epi_json *j, const epi_cli_robust *rb, int per_point);
 /** The text lines "Robust ..." (nothing when robust is off). */
 void epi_cli_robust_print(FILE *f, const epi_cli_robust *rb, const char *uses);
 /** After a failure with status st: what to do about it with robust estimation on. */
@@ -271,6 +274,9 @@ void epi_cli_error(const char *fmt, ...)
     __attribute__((format(printf, 1, 2)))
 #endif
     ;
+/** The candidate closest to @p word (a typo of it), or NULL when none is
+ *  close; '-' and '_' count as the same letter (suggest.c). */
+const char *epi_cli_closest(const char *word, const char *const *candidates, size_t n);
 void epi_cli_warn(const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 1, 2)))

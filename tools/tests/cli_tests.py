@@ -56,7 +56,11 @@ def run(args, stdin=None, cwd=None, stdout_path=None):
 
 
 def run_json(args, expect_rc=0, **kw):
-    rc, out, err = run(args + ["--json"], **kw)
+    """--json output; fundamental and reconstruct with --per-point too unless
+    the test passes per_point=False."""
+    per_point = kw.pop("per_point", True)
+    extra = ["--per-point"] if per_point and args and args[0] in ("fundamental", "reconstruct") else []
+    rc, out, err = run(args + ["--json"] + extra, **kw)
     check(rc == expect_rc, "%s: exit %d, expected %d\nstderr: %s" % (" ".join(args), rc, expect_rc, err))
     try:
         return json.loads(out), err
@@ -283,12 +287,15 @@ def test_input_errors():
             reported = re.findall(r"^%s:(\d+): " % re.escape(path), err, re.M)
             check(sorted(int(x) for x in reported) == sorted(expected),
                   "case %d: reported lines %s, expected %s" % (i, reported, sorted(expected)))
-    # many bad lines (more than the reader keeps messages for): every one is listed
+    # many bad lines (more than the reader keeps messages for): the first 20
+    # are listed, the rest counted by kind
     lines = ["1 2 3"] * 25 + good[:3] + ["w x y z", "1,2,,4"] + good[3:]
     path = tmpfile("many.txt", "\n".join(lines) + "\n")
     rc, out, err = run(["fundamental", path])
     listed = [int(x) for x in re.findall(r"^%s:(\d+): " % re.escape(path), err, re.M)]
-    check(rc == 3 and listed == list(range(1, 26)) + [29, 30] and "27 malformed lines" in err,
+    check(rc == 3 and listed == list(range(1, 21)) and "27 malformed lines" in err
+          and "... and 7 more malformed lines:" in err and "5 with: expected 4 numbers" in err
+          and "1 with: no number on the line" in err and "1 with: field 3 is empty" in err,
           "27 bad lines: exit %d, listed %s\n%s" % (rc, listed, err))
     # empty, header only, comments only, missing file, a directory: input errors
     for name, content in (("empty.txt", ""), ("header.txt", "x1,y1,x2,y2\n"), ("comments.txt", "# nothing\n\n")):
@@ -1088,6 +1095,148 @@ def test_robust_demo():
     for args in (["demo", "--outliers", "0.7"], ["demo", "--outliers", "-0.1"], ["fundamental", "--outliers", "0.1"]):
         rc, out, err = run(args, cwd=d)
         check(rc == 2 and ("--outliers" in err or "does not apply" in err), "%s: exit %d\n%s" % (args, rc, err))
+
+
+def test_input_limits():
+    """A huge malformed file prints a bounded report; a directory or an
+    unreadable file gets a message that says what it is."""
+    n = 200000
+    path = tmpfile("five.txt", "".join("%d.5 %d.25 %d.5 %d.75 1\n" % (i, i, i + 1, i + 2) for i in range(n)))
+    rc, out, err = run(["fundamental", path])
+    lines = err.splitlines()
+    check(rc == 3, "five columns: exit %d" % rc)
+    check(len(lines) < 40, "five columns: %d lines of errors for %d bad lines" % (len(lines), n))
+    check("... and 199,980 more malformed lines:" in err, "no summary of the rest:\n" + "\n".join(lines[-5:]))
+    check("199,980 with: expected 4 numbers (x1 y1 x2 y2), found 5 fields" in err, "rest not counted by kind")
+    mixed = tmpfile("mixed.txt", "".join("%d 1 2 x%d\n" % (i, i) for i in range(50)))
+    rc, out, err = run(["fundamental", mixed])
+    check(rc == 3 and '30 with: field 4 "..." is not a number' in err, "kinds ignore the field text:\n" + err)
+    d = os.path.join(WORK, "adir")
+    os.makedirs(d, exist_ok=True)
+    rc, out, err = run(["fundamental", d])
+    check(rc == 3 and "is a directory" in err and "--vgg" in err, "directory: exit %d, %s" % (rc, err))
+    if os.geteuid() != 0:  # root reads any file
+        locked = tmpfile("locked.txt", "1 2 3 4\n")
+        os.chmod(locked, 0)
+        rc, out, err = run(["fundamental", locked])
+        check(rc == 3 and "Permission denied" in err, "unreadable: exit %d, %s" % (rc, err))
+    return 0
+
+
+def test_did_you_mean():
+    """Mistyped commands and options get the closest valid spelling."""
+    cases = [
+        (["fundemental", "x.txt"], "unknown command 'fundemental'; did you mean 'fundamental'?"),
+        (["reconstuct", "x.txt"], "did you mean 'reconstruct'?"),
+        (["fundamental", "--metod", "efns", "x.txt"], "did you mean '--method'?"),
+        (["fundamental", "--max_iter", "3", "x.txt"], "did you mean '--max-iter'?"),
+        (["reconstruct", "--focla", "800", "x.txt"], "did you mean '--focal'?"),
+        (["demo", "--sigam", "1"], "did you mean '--sigma'?"),
+    ]
+    for args, want in cases:
+        rc, out, err = run(args)
+        check(rc == 2 and want in err, "%s: exit %d, %r" % (" ".join(args), rc, err))
+    # nothing close: no suggestion, but the pointer to --help
+    rc, out, err = run(["fundamental", "--zzzzzz", "x.txt"])
+    check(rc == 2 and "did you mean" not in err and "--help" in err, "far typo: %r" % err)
+    rc, out, err = run(["qq"])
+    check(rc == 2 and "did you mean" not in err and "expected fundamental" in err, "far command: %r" % err)
+    return 0
+
+
+def test_per_point():
+    """--json has the per-correspondence arrays only with --per-point."""
+    path = tmpfile("pp.txt", "\n".join(good_lines(40)) + "\n")
+    arrays = ("sampson_errors", "points", "point_errors", "in_front", "inlier_mask")
+    for cmd in (["fundamental"], ["reconstruct", "--image-size", "600x600"]):
+        for robust in ([], ["--robust", "lo-ransac"]):
+            short, _ = run_json(cmd + robust + [path], per_point=False)
+            full, _ = run_json(cmd + robust + [path])
+            check(not any(k in short for k in arrays), "%s: per-point arrays without --per-point: %s"
+                  % (cmd + robust, [k for k in arrays if k in short]))
+            want = (["sampson_errors"] if cmd[0] == "fundamental" else ["points", "point_errors", "in_front"])
+            want += ["inlier_mask"] if robust else []
+            check(all(k in full for k in want), "%s --per-point lacks %s" % (cmd + robust, want))
+            check({k: v for k, v in short.items() if k != "seconds"} ==
+                  {k: v for k, v in full.items() if k not in arrays and k != "seconds"},
+                  "%s: the other fields differ with --per-point" % (cmd + robust))
+    return 0
+
+
+def read_png_rgba(path):
+    """(width, height, bytes per pixel, rows) of an 8-bit RGB or RGBA PNG (rsvg-convert's output)."""
+    with open(path, "rb") as fh:
+        data = fh.read()
+    check(data[:8] == b"\x89PNG\r\n\x1a\n", "%s is not a PNG" % path)
+    pos, idat, w, bpp = 8, b"", 0, 4
+    while pos < len(data):
+        ln, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + ln]
+        if kind == b"IHDR":
+            w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
+            check(depth == 8 and ctype in (2, 6) and body[12] == 0, "PNG not 8-bit RGB(A), non-interlaced")
+            bpp = 3 if ctype == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + ln
+    raw, stride, rows = zlib.decompress(idat), bpp * w, []
+    prev = bytearray(stride)
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(line)
+        prev = line
+    return w, h, bpp, rows
+
+
+def test_embed_images():
+    """--embed-images: the SVG still shows the photographs after it is moved
+    (rendered with rsvg-convert); without it, the moved SVG has lost them."""
+    if DATA is None or not os.path.isdir(os.path.join(DATA, "merton_college_1", "images")):
+        return SKIP
+    if shutil.which("rsvg-convert") is None:
+        print("rsvg-convert not found (Debian package librsvg2-bin)")
+        return SKIP
+    vgg = os.path.join(DATA, "merton_college_1")
+    made, moved = os.path.join(WORK, "made"), os.path.join(WORK, "moved")
+    os.makedirs(made)
+    os.makedirs(moved)
+    colours = {}
+    for name, extra in (("linked", []), ("embedded", ["--embed-images"])):
+        svg = os.path.join(made, name + ".svg")
+        rc, out, err = run(["fundamental", "--vgg", vgg, "--views", "0,1", "--svg", svg, "--svg-lines", "5",
+                            "--quiet"] + extra)
+        check(rc == 0, "%s: exit %d %s" % (name, rc, err))
+        text = open(svg).read()
+        check(("base64," in text) == (name == "embedded"), "%s: base64 data %s" % (name, "base64," in text))
+        shutil.move(svg, os.path.join(moved, name + ".svg"))
+        png_path = os.path.join(moved, name + ".png")
+        p = subprocess.run(["rsvg-convert", "-w", "600", "-o", png_path, os.path.join(moved, name + ".svg")],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=120)
+        check(p.returncode == 0, "rsvg-convert %s: %s" % (name, p.stderr.decode()))
+        w, h, bpp, rows = read_png_rgba(png_path)
+        # share of the first panel in the background's white: photo none, lost photo most
+        grey = total = 0
+        for y in range(h // 5, 4 * h // 5, 2):
+            for x in range(w // 20, 9 * w // 20, 2):
+                grey += bytes(rows[y][bpp * x:bpp * x + 3]) == b"\xff\xff\xff"
+                total += 1
+        colours[name] = grey / total
+    check(colours["embedded"] < 0.01 and colours["linked"] > 0.5,
+          "share of white in the first panel after the move: %s" % colours)
+    return 0
 
 
 TESTS = {name[5:]: fn for name, fn in globals().items() if name.startswith("test_")}
