@@ -55,6 +55,7 @@ static const epi_param_spec epi_recon_param_spec[] = {
     { EPI_RECON_DEGENERACY_Z, 0, "EPI_RECON_DEGENERACY_Z" },
     { EPI_RECON_DEGENERACY_TOL, 0, "EPI_RECON_DEGENERACY_TOL" },
     { EPI_RECON_REFINE_POSE, 1, "EPI_RECON_REFINE_POSE" },
+    { EPI_RECON_HOMOGRAPHY_ANSWER, 1, "EPI_RECON_HOMOGRAPHY_ANSWER" },
 };
 
 #define EPI_NFMAT_PARAMS (sizeof epi_fmat_param_spec / sizeof epi_fmat_param_spec[0])

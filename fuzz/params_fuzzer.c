@@ -26,7 +26,7 @@ static const epi_status estimate_statuses[] = {
 };
 
 /* keys that are not parameters of either handle */
-static const int bad_keys[] = { 0, -1, 99, 110, 119, 127, 149, 200, 299, 316, 399, 1000, 1999,
+static const int bad_keys[] = { 0, -1, 99, 110, 119, 127, 149, 200, 299, 317, 399, 1000, 1999,
                                 -2147483647 - 1, 2147483647 };
 
 /* values worth trying against any bound */

@@ -43,7 +43,8 @@ static const epi_status run_st[] = {
     EPI_OK, EPI_W_NOT_CONVERGED, EPI_W_HOMOGRAPHY, EPI_W_FOCAL_UNCERTAIN, EPI_W_POINTS_BEHIND,
     EPI_E_INVALID_ARG, EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW, EPI_E_NONFINITE, EPI_E_NO_MEMORY, EPI_E_NUMERICAL,
     EPI_E_DEGENERATE, EPI_E_NO_PRINCIPAL_POINT, EPI_E_FOCAL_IMAGINARY, EPI_E_FIXATING, EPI_E_SYMMETRIC,
-    EPI_E_PURE_ROTATION, EPI_E_PLANAR_SCENE, EPI_E_PURE_TRANSLATION, EPI_E_ADVANCING_CAMERA
+    EPI_E_PURE_ROTATION, EPI_E_PLANAR_SCENE, EPI_E_PURE_TRANSLATION, EPI_E_ADVANCING_CAMERA,
+    EPI_W_PLANAR_SCENE, EPI_W_PURE_ROTATION
 };
 
 #define IN(st, set) epi_fz_status_in((st), (set), EPI_FZ_COUNT(set))
@@ -308,7 +309,7 @@ typedef struct run_out {
 static void run_handle(const setting *s, size_t ns, int pp_kind, const double *pp, size_t n, run_out *o)
 {
     epi_recon *r = epi_recon_create();
-    double v;
+    double v, model = -1;
     size_t k;
     int key;
     EPI_FZ_ASSERT(r != NULL, "epi_recon_create returned NULL");
@@ -375,7 +376,11 @@ static void run_handle(const setting *s, size_t ns, int pp_kind, const double *p
         EPI_FZ_ASSERT(o->info[EPI_RECON_INFO_N - EPI_RECON_INFO_F1] == (double)n, "N");
         EPI_FZ_ASSERT(o->info[EPI_RECON_INFO_REPROJECTION_ERROR - EPI_RECON_INFO_F1] >= 0, "E");
         EPI_FZ_ASSERT(epi_recon_fundamental(r, o->F) == EPI_OK, "F");
-        epi_fz_check_F(o->F);
+        EPI_FZ_ASSERT(epi_recon_get_info(r, EPI_RECON_INFO_MODEL, &model) == EPI_OK, "model");
+        if (model == EPI_RECON_MODEL_ROTATION) /* no epipolar geometry: F = 0, t = 0 */
+            EPI_FZ_ASSERT(o->F[0] == 0 && o->F[4] == 0 && o->F[8] == 0, "F of a rotation");
+        else
+            epi_fz_check_F(o->F);
         EPI_FZ_ASSERT(epi_recon_pose(r, o->R, o->t) == EPI_OK, "pose");
         check_rotation(o->R);
         EPI_FZ_ASSERT(fabs(norm3(o->t) - scale) <= 1e-9 * scale, "|t| = %.17g, INFO_SCALE = %.17g", norm3(o->t), scale);

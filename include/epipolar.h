@@ -184,7 +184,7 @@ EPI_API const char *epi_status_message(epi_status s);
  *   epi_recon_set_world_frame ....... OK, INVALID_ARG, NONFINITE
  *   epi_recon_get_principal_points .. OK, INVALID_ARG, NO_PRINCIPAL_POINT
  *   epi_recon_run ................... OK, W_NOT_CONVERGED, W_HOMOGRAPHY,
- *       W_FOCAL_UNCERTAIN, W_POINTS_BEHIND, INVALID_ARG, NO_MEMORY,
+ *       W_FOCAL_UNCERTAIN, W_POINTS_BEHIND, W_PLANAR_SCENE, W_PURE_ROTATION, INVALID_ARG, NO_MEMORY,
  *       NONFINITE, OVERFLOW, NUMERICAL, TOO_FEW_POINTS, DEGENERATE,
  *       NO_PRINCIPAL_POINT, FOCAL_IMAGINARY, FIXATING, SYMMETRIC,
  *       PURE_ROTATION, PLANAR_SCENE, PURE_TRANSLATION, ADVANCING_CAMERA
@@ -531,9 +531,13 @@ typedef enum epi_recon_param {
                                        pure translation, advancing camera), default 3 */
     EPI_RECON_DEGENERACY_TOL = 314, /* ... or within this absolute tolerance (unit-norm F in the
                                        principal-point frame), default 1e-9 */
-    EPI_RECON_REFINE_POSE = 315     /* 1 = with fixed focal lengths (all methods but FREE), refine the
+    EPI_RECON_REFINE_POSE = 315,    /* 1 = with fixed focal lengths (all methods but FREE), refine the
                                        closed-form pose of (4.40)-(4.42) to the minimum of the
                                        reprojection error (4.52) (default); 0 = the chapter's pose */
+    EPI_RECON_HOMOGRAPHY_ANSWER = 316 /* 1 = when the planar or rotation test fires, reconstruct through the
+                                         homography (EPI_W_PLANAR_SCENE, EPI_W_PURE_ROTATION; docs/homography.md)
+                                         (default, @since 1.1); 0 = fail with EPI_E_PLANAR_SCENE or
+                                         EPI_E_PURE_ROTATION */
     /* 350..399 reserved; 1000..1999 for experiments */
 } epi_recon_param;
 
@@ -554,8 +558,23 @@ typedef enum epi_recon_info {
     EPI_RECON_INFO_SIGMA = 410,               /* noise estimate of the F step, px */
     EPI_RECON_INFO_WARNINGS = 411,            /* bit (w - 1) set for every warning w raised */
     EPI_RECON_INFO_HOMOGRAPHY_RESIDUAL = 412, /* residual of the fitted homography, px^2 (0 if not fitted) */
-    EPI_RECON_INFO_FMAT_RESIDUAL = 413        /* Sampson residual J of the F step, px^2 */
+    EPI_RECON_INFO_FMAT_RESIDUAL = 413,       /* Sampson residual J of the F step, px^2 */
+    EPI_RECON_INFO_MODEL = 414,               /* enum epi_recon_model: the model the answer came from (@since 1.1) */
+    EPI_RECON_INFO_PLANE_NX = 415,            /* MODEL_HOMOGRAPHY: unit normal of the plane n . X1 = d in
+                                                 camera 1, pointing away from it; 0 otherwise (@since 1.1) */
+    EPI_RECON_INFO_PLANE_NY = 416,
+    EPI_RECON_INFO_PLANE_NZ = 417
 } epi_recon_info;
+
+/** Values of EPI_RECON_INFO_MODEL (@since 1.1). */
+enum epi_recon_model {
+    EPI_RECON_MODEL_FUNDAMENTAL = 0, /* F, focal lengths estimated */
+    EPI_RECON_MODEL_ESSENTIAL = 1,   /* F with known focal lengths, i.e. E */
+    EPI_RECON_MODEL_HOMOGRAPHY = 2,  /* a planar scene: H and its decomposition (known focal lengths) */
+    EPI_RECON_MODEL_ROTATION = 3     /* a pure rotation: R (and f1 = f2 when unknown) from the rotation
+                                        homography; t = 0, F = 0 (no epipolar geometry), the
+                                        points are the unit rays of image 1 */
+};
 
 /** Create a reconstruction handle with default parameters and no principal
  *  points. @return the handle, or NULL only when out of memory. */

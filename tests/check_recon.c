@@ -654,11 +654,45 @@ static const failure_case failure_cases[] = {
     { SC_ADVANCING, { 0, EPI_E_ADVANCING_CAMERA, EPI_E_ADVANCING_CAMERA, 0, 0 } },
     { SC_TRANSLATION,
       { EPI_E_PURE_TRANSLATION, EPI_E_PURE_TRANSLATION, EPI_E_PURE_TRANSLATION, EPI_E_PURE_TRANSLATION, 0 } },
+    /* answered through the homography (a warning), except where the focal
+     * lengths cannot come from it: f1 != f2 (FREE), or any unknown f of a plane */
     { SC_ROTATION,
-      { EPI_E_PURE_ROTATION, EPI_E_PURE_ROTATION, EPI_E_PURE_ROTATION, EPI_E_PURE_ROTATION, EPI_E_PURE_ROTATION } },
+      { EPI_W_PURE_ROTATION, EPI_E_PURE_ROTATION, EPI_W_PURE_ROTATION, EPI_W_PURE_ROTATION, EPI_W_PURE_ROTATION } },
     { SC_PLANAR,
-      { EPI_E_PLANAR_SCENE, EPI_E_PLANAR_SCENE, EPI_E_PLANAR_SCENE, EPI_E_PLANAR_SCENE, EPI_E_PLANAR_SCENE } },
+      { EPI_E_PLANAR_SCENE, EPI_E_PLANAR_SCENE, EPI_E_PLANAR_SCENE, EPI_E_PLANAR_SCENE, EPI_W_PLANAR_SCENE } },
 };
+
+/* the answer of a planar or rotation scene through the homography: the
+ * model, the pose within tol of the truth, the plane normal; with
+ * homography_answer = 0 the old refusal */
+static void check_homography_answer(const scene *s, int method, const double *y1, const double *y2, epi_status st,
+                                    double tol)
+{
+    double R[9], t[3], nv[3], F[9];
+    epi_recon *r = recon_for(s, method);
+    int rotation = st == EPI_W_PURE_ROTATION;
+    ck_assert_int_eq(epi_recon_run(r, y1, y2, s->n), st);
+    ck_assert_int_eq(epi_recon_pose(r, R, t), EPI_OK);
+    ck_assert_double_le(rot_err(R, s->R), tol);
+    ck_assert_double_eq(info(r, EPI_RECON_INFO_MODEL), rotation ? EPI_RECON_MODEL_ROTATION : EPI_RECON_MODEL_HOMOGRAPHY);
+    ck_assert_int_ne((int)info(r, EPI_RECON_INFO_WARNINGS) & (1 << (st - 1)), 0);
+    ck_assert_int_eq(epi_recon_fundamental(r, F), EPI_OK);
+    if (rotation) {
+        ck_assert(t[0] == 0 && t[1] == 0 && t[2] == 0);
+        if (method != EPI_FOCAL_KNOWN)
+            ck_assert_double_le(fabs(info(r, EPI_RECON_INFO_F1) / 800 - 1), 100 * tol);
+    } else {
+        nv[0] = info(r, EPI_RECON_INFO_PLANE_NX);
+        nv[1] = info(r, EPI_RECON_INFO_PLANE_NY);
+        nv[2] = info(r, EPI_RECON_INFO_PLANE_NZ);
+        ck_assert_double_le(dir_err(t, s->t), 10 * tol);
+        ck_assert_double_le(fabs(sqrt(nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]) - 1), 1e-9);
+        ck_assert_double_eq(info(r, EPI_RECON_INFO_N_IN_FRONT), s->n);
+    }
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_HOMOGRAPHY_ANSWER, 0), EPI_OK);
+    ck_assert_int_eq(epi_recon_run(r, y1, y2, s->n), rotation ? EPI_E_PURE_ROTATION : EPI_E_PLANAR_SCENE);
+    epi_recon_free(r);
+}
 #define NFAIL (sizeof failure_cases / sizeof failure_cases[0])
 
 /* a failed run presents nothing: every getter says EPI_E_NO_RESULT and
@@ -696,7 +730,9 @@ START_TEST(failure_modes_noise_free)
     scene_make(&sc, fc->kind, 800.0, 800.0);
     r = recon_for(&sc, method);
     st = epi_recon_run(r, sc.x1, sc.x2, sc.n);
-    if (expect == 0) {
+    if (expect > 0) {
+        check_homography_answer(&sc, method, sc.x1, sc.x2, expect, 1e-8);
+    } else if (expect == 0) {
         double R[9], t[3];
         ck_assert_msg(st == EPI_OK, "scene %d method %d: %d %s", fc->kind, method, st, epi_recon_last_message(r));
         ck_assert_double_le(fabs(info(r, EPI_RECON_INFO_F1) / 800 - 1), 1e-6);
@@ -723,11 +759,11 @@ START_TEST(failure_modes_with_noise)
         { SC_SYMMETRIC, EPI_FOCAL_FIXED, EPI_E_SYMMETRIC },
         { SC_ADVANCING, EPI_FOCAL_FREE, EPI_E_ADVANCING_CAMERA },
         { SC_TRANSLATION, EPI_FOCAL_FIXED, EPI_E_PURE_TRANSLATION },
-        { SC_ROTATION, EPI_FOCAL_AUTO, EPI_E_PURE_ROTATION },
-        { SC_FAR, EPI_FOCAL_AUTO, EPI_E_PURE_ROTATION },
-        { SC_FAR, EPI_FOCAL_KNOWN, EPI_E_PURE_ROTATION },
+        { SC_ROTATION, EPI_FOCAL_AUTO, EPI_W_PURE_ROTATION },
+        { SC_FAR, EPI_FOCAL_AUTO, EPI_W_PURE_ROTATION },
+        { SC_FAR, EPI_FOCAL_KNOWN, EPI_W_PURE_ROTATION },
         { SC_PLANAR, EPI_FOCAL_AUTO, EPI_E_PLANAR_SCENE },
-        { SC_PLANAR, EPI_FOCAL_KNOWN, EPI_E_PLANAR_SCENE },
+        { SC_PLANAR, EPI_FOCAL_KNOWN, EPI_W_PLANAR_SCENE },
     };
     int seed, c = _i, st;
     for (seed = 1; seed <= 3; seed++) {
@@ -738,7 +774,10 @@ START_TEST(failure_modes_with_noise)
         st = epi_recon_run(r, n1, n2, sc.n);
         ck_assert_msg(st == cases[c][2], "scene %d method %d seed %d: got %d (%s)", cases[c][0], cases[c][1], seed, st,
                       epi_recon_last_message(r));
-        assert_no_result(r, sc.n);
+        if (st > 0) /* the pose through the homography, at 0.5 px: within 0.01 rad */
+            check_homography_answer(&sc, cases[c][1], n1, n2, st, 1e-2);
+        else
+            assert_no_result(r, sc.n);
         epi_recon_free(r);
     }
 }
@@ -822,7 +861,7 @@ START_TEST(param_limits)
     epi_recon *r = epi_recon_create();
     int k;
     double v, lo, hi;
-    for (k = EPI_RECON_FOCAL_METHOD; k <= EPI_RECON_REFINE_POSE; k++) {
+    for (k = EPI_RECON_FOCAL_METHOD; k <= EPI_RECON_HOMOGRAPHY_ANSWER; k++) {
         ck_assert_int_eq(epi_recon_param_bounds((epi_recon_param)k, &lo, &hi), EPI_OK);
         ck_assert_int_eq(epi_recon_get_param(r, (epi_recon_param)k, &v), EPI_OK);
         ck_assert_msg(v >= lo && v <= hi, "param %d default %g outside [%g, %g]", k, v, lo, hi);
@@ -834,15 +873,15 @@ START_TEST(param_limits)
     }
     ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_METHOD, 1.5), EPI_E_INVALID_ARG);
     ck_assert_int_eq(epi_recon_set_param(r, (epi_recon_param)299, 0), EPI_E_INVALID_ARG);
-    ck_assert_int_eq(epi_recon_set_param(r, (epi_recon_param)316, 0), EPI_E_INVALID_ARG);
-    ck_assert_int_eq(epi_recon_get_param(r, (epi_recon_param)316, &v), EPI_E_INVALID_ARG);
-    ck_assert_int_eq(epi_recon_param_bounds((epi_recon_param)316, &lo, &hi), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_recon_set_param(r, (epi_recon_param)317, 0), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_recon_get_param(r, (epi_recon_param)317, &v), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_recon_param_bounds((epi_recon_param)317, &lo, &hi), EPI_E_INVALID_ARG);
     ck_assert_int_eq(epi_recon_param_bounds(EPI_RECON_F1, NULL, &hi), EPI_E_INVALID_ARG);
     ck_assert_int_eq(epi_recon_set_param(NULL, EPI_RECON_F1, 1), EPI_E_INVALID_ARG);
     ck_assert_int_eq(epi_recon_get_param(NULL, EPI_RECON_F1, &v), EPI_E_INVALID_ARG);
     ck_assert_int_eq(epi_recon_get_param(r, EPI_RECON_F1, NULL), EPI_E_INVALID_ARG);
     ck_assert_int_eq(epi_recon_get_info(r, (epi_recon_info)399, &v), EPI_E_INVALID_ARG);
-    ck_assert_int_eq(epi_recon_get_info(r, (epi_recon_info)414, &v), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_recon_get_info(r, (epi_recon_info)418, &v), EPI_E_INVALID_ARG);
     ck_assert_ptr_nonnull(epi_recon_last_message(NULL));
     epi_recon_free(NULL);
     epi_recon_free(r);
@@ -1029,7 +1068,7 @@ static int known_status(epi_status st)
                               EPI_E_OVERFLOW, EPI_E_NUMERICAL, EPI_E_ALIASING, EPI_E_TOO_FEW_POINTS,
                               EPI_E_DEGENERATE, EPI_E_FOCAL_IMAGINARY, EPI_E_FIXATING, EPI_E_SYMMETRIC,
                               EPI_E_PURE_ROTATION, EPI_E_PLANAR_SCENE, EPI_E_PURE_TRANSLATION,
-                              EPI_E_ADVANCING_CAMERA };
+                              EPI_E_ADVANCING_CAMERA, EPI_W_PLANAR_SCENE, EPI_W_PURE_ROTATION };
     size_t k;
     for (k = 0; k < sizeof ok / sizeof ok[0]; k++)
         if (st == ok[k])

@@ -109,4 +109,9 @@ size_t epi__hmat_classify(const epi__data *d, const double h[9], double threshol
  *  positive focal lengths; K^-1 into Kinv. */
 epi_status epi__hmat_camera_inverse(epi__msg *msg, const double K[9], double Kinv[9]);
 
+/** f (f1 = f2) and R of a pure rotation for checked points and principal
+ *  points pp1, pp2 (rotation_focal.c); every output is written. */
+epi_status epi__hmat_rotation_focal(const double *x1, const double *x2, size_t n, const double pp1[2],
+                                    const double pp2[2], double *f_out, double *sd_out, double R_out[9]);
+
 #endif /* EPI_HMAT_H */

@@ -341,9 +341,8 @@ epi_status epi_hmat_fit_rotation(const double *x1, const double *x2, size_t n, c
 epi_status epi_hmat_rotation_focal(const double *x1, const double *x2, size_t n, const double pp[2], double *f_out,
                                    double *sd_out, double R_out[9])
 {
-    epi__rf c;
-    double hs[9], R0[9], p[4], J, N[16], gr[4], Ninv[16], e[4], f, sd, sigma2;
-    int conv, k, l;
+    double f, sd, R[9];
+    epi_status st;
     if (pp == NULL)
         return EPI_E_INVALID_ARG;
     EPI_TRY(epi__rf_check(x1, x2, n, f_out, sizeof(double), sd_out, sizeof(double)));
@@ -352,12 +351,31 @@ epi_status epi_hmat_rotation_focal(const double *x1, const double *x2, size_t n,
     if (R_out != NULL && (epi__rf_check(x1, x2, n, R_out, 9 * sizeof(double), f_out, sizeof(double)) < 0 ||
                           (sd_out != NULL && epi__overlaps(R_out, 9 * sizeof(double), sd_out, sizeof(double)))))
         return EPI_E_ALIASING;
+    st = epi__hmat_rotation_focal(x1, x2, n, pp, pp, &f, &sd, R);
+    if (st < 0)
+        return st;
+    *f_out = f;
+    if (sd_out != NULL)
+        *sd_out = sd;
+    if (R_out != NULL)
+        memcpy(R_out, R, sizeof R);
+    return st;
+}
+
+epi_status epi__hmat_rotation_focal(const double *x1, const double *x2, size_t n, const double pp1[2],
+                                    const double pp2[2], double *f_out, double *sd_out, double R_out[9])
+{
+    epi__rf c;
+    double hs[9], R0[9], p[4], J, N[16], gr[4], Ninv[16], e[4], f, sd, sigma2;
+    int conv, k, l;
     c.x1 = x1;
     c.x2 = x2;
     c.n = n;
     c.np = 4;
-    c.c1[0] = c.c2[0] = pp[0];
-    c.c1[1] = c.c2[1] = pp[1];
+    c.c1[0] = pp1[0];
+    c.c1[1] = pp1[1];
+    c.c2[0] = pp2[0];
+    c.c2[1] = pp2[1];
     EPI_TRY(epi__rf_homography(&c, hs));
     if (!epi__rf_start(&c, hs, R0, p))
         return EPI_E_DEGENERATE;
@@ -380,9 +398,7 @@ epi_status epi_hmat_rotation_focal(const double *x1, const double *x2, size_t n,
     if (sqrt(Ninv[15]) * sqrt(sigma2 > 0 ? sigma2 : 1.0) > 1e6)
         return EPI_E_DEGENERATE;
     *f_out = f;
-    if (sd_out != NULL)
-        *sd_out = sd;
-    if (R_out != NULL)
-        memcpy(R_out, R0, sizeof R0);
+    *sd_out = sd;
+    memcpy(R_out, R0, sizeof R0);
     return conv ? EPI_OK : EPI_W_NOT_CONVERGED;
 }

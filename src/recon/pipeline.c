@@ -87,7 +87,7 @@ static epi_status epi__rp_image_scale(epi__rp *p)
 }
 
 /* ---- planar scene, pure rotation (section 4.6) */
-static epi_status epi__rp_homography(epi__rp *p)
+static epi_status epi__rp_homography(epi__rp *p, double *scratch)
 {
     const epi__recon_config *cfg = p->cfg;
     const int method = cfg->focal_method;
@@ -103,6 +103,13 @@ static epi_status epi__rp_homography(epi__rp *p)
     if (st != EPI_OK || !p->hr.explains)
         return EPI_OK;
     p->out->info[EPI_RECON_INFO_HOMOGRAPHY_RESIDUAL - EPI_RECON_INFO_F1] = p->hr.J_H;
+    if (cfg->homography_answer) {
+        const double fstep[4] = { p->J_F, p->sigma, (double)p->st_f, p->hr.J_H };
+        st = epi__recon_homography_answer(p->msg, cfg, p->x1, p->x2, p->n, p->hr.rotation, fstep, p->F, scratch,
+                                          p->out);
+        if (st >= 0) /* otherwise (unknown focal lengths of a plane, ...) the refusal below says why */
+            return st;
+    }
     if (p->hr.rotation)
         return epi__fail(p->msg, EPI_E_PURE_ROTATION,
                          "pure rotation or a scene too far away: a rotation homography K2 R K1^-1 explains "
@@ -287,6 +294,8 @@ static void epi__rp_results(const epi__rp *p)
     info[EPI_RECON_INFO_SIGMA] = p->sigma;
     info[EPI_RECON_INFO_HOMOGRAPHY_RESIDUAL] = p->hr.J_H;
     info[EPI_RECON_INFO_FMAT_RESIDUAL] = p->J_F;
+    info[EPI_RECON_INFO_MODEL] = c->method == EPI_FOCAL_KNOWN ? EPI_RECON_MODEL_ESSENTIAL : EPI_RECON_MODEL_FUNDAMENTAL;
+    info[EPI_RECON_INFO_PLANE_NX] = info[EPI_RECON_INFO_PLANE_NY] = info[EPI_RECON_INFO_PLANE_NZ] = 0.0;
 }
 
 #define EPI__RP_WARN(w) (1 << ((w) - 1))
@@ -338,6 +347,7 @@ epi_status epi__recon_pipeline(epi__msg *msg, epi_fmat *fm, const epi__recon_con
                                const double *x2, size_t n, double *scratch, const epi__recon_out *out)
 {
     epi__rp p;
+    epi_status st;
     memset(&p, 0, sizeof p);
     p.msg = msg;
     p.fm = fm;
@@ -348,7 +358,9 @@ epi_status epi__recon_pipeline(epi__msg *msg, epi_fmat *fm, const epi__recon_con
     p.out = out;
     EPI_TRY(epi__rp_fmat(&p));
     EPI_TRY(epi__rp_image_scale(&p));
-    EPI_TRY(epi__rp_homography(&p));
+    st = epi__rp_homography(&p, scratch);
+    if (st != EPI_OK) /* a failure, or the answer through the homography */
+        return st;
     if (p.st_f == EPI_E_DEGENERATE) /* reported after the diagnosis, which may say why */
         return epi__fail(msg, p.st_f, "F step: %s", epi_fmat_last_message(fm));
     p.has_cov = epi_fmat_covariance(fm, p.VF) == EPI_OK;

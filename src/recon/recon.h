@@ -123,6 +123,7 @@ typedef struct epi__recon_config {
     double focal_sd_warn;
     int homography_test;
     int refine_pose;
+    int homography_answer;   /* EPI_RECON_HOMOGRAPHY_ANSWER */
     epi__degen dg;
     double pp1[2], pp2[2];
     int has_world;           /* the world frame of eq. (4.60): X_world = Rc X + tc */
@@ -132,7 +133,7 @@ typedef struct epi__recon_config {
 /** Where the pipeline writes: the handle's result arrays (X 3n, c1 and c2
  *  2n, err n, front n bytes), F, R, t, and info[EPI__RECON_NINFO] indexed
  *  by key - EPI_RECON_INFO_F1. */
-#define EPI__RECON_NINFO 14
+#define EPI__RECON_NINFO 18
 typedef struct epi__recon_out {
     double *X, *c1, *c2, *err;
     unsigned char *front;
@@ -145,5 +146,16 @@ typedef struct epi__recon_out {
  *  status of epi_recon_run (out is complete when >= 0). */
 epi_status epi__recon_pipeline(epi__msg *msg, epi_fmat *fm, const epi__recon_config *cfg, const double *x1,
                                const double *x2, size_t n, double *scratch, const epi__recon_out *out);
+
+/** The answer of a planar scene (known focal lengths) or a pure rotation
+ *  through the homography (homography_answer.c): pose, points, corrected
+ *  points, errors, F and the info keys it determines, written to out; the
+ *  pipeline's F-step figures (J_F, sigma, st_f) and the homography test's
+ *  J_H are passed for the info keys, its F for a rotation. scratch: 4n doubles.
+ *  @return EPI_W_PLANAR_SCENE or EPI_W_PURE_ROTATION (out complete), or
+ *  < 0 (EPI_E_PLANAR_SCENE when the focal lengths are unknown). */
+epi_status epi__recon_homography_answer(epi__msg *msg, const epi__recon_config *cfg, const double *x1,
+                                        const double *x2, size_t n, int rotation, const double fstep[4],
+                                        const double F_step[9], double *scratch, const epi__recon_out *out);
 
 #endif /* EPI_RECON_H */

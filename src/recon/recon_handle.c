@@ -199,6 +199,7 @@ static void epi__recon_config_of(const epi_recon *rec, epi__recon_config *c)
     c->point_j = (size_t)EPI__RP(rec, EPI_RECON_POINT_J);
     c->focal_sd_warn = EPI__RP(rec, EPI_RECON_FOCAL_SD_WARN);
     c->homography_test = (int)EPI__RP(rec, EPI_RECON_HOMOGRAPHY_TEST);
+    c->homography_answer = (int)EPI__RP(rec, EPI_RECON_HOMOGRAPHY_ANSWER);
     c->refine_pose = (int)EPI__RP(rec, EPI_RECON_REFINE_POSE);
     c->dg.z = EPI__RP(rec, EPI_RECON_DEGENERACY_Z);
     c->dg.tol = EPI__RP(rec, EPI_RECON_DEGENERACY_TOL);

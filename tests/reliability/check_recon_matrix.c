@@ -299,7 +299,11 @@ START_TEST(pure_rotation)
     epi_synth_project(&sc, rot, t0);
     epi_synth_seed(&r, 34);
     epi_synth_noisy(&sc, &r, 0.3, x1, x2);
+    /* refused when asked to; by default answered through the rotation homography */
+    ck_assert_int_eq(epi_recon_set_param(rec, EPI_RECON_HOMOGRAPHY_ANSWER, 0), EPI_OK);
     expect_run_fail(EPI_E_PURE_ROTATION, x1, x2, sc.n);
+    ck_assert_int_eq(epi_recon_set_param(rec, EPI_RECON_HOMOGRAPHY_ANSWER, 1), EPI_OK);
+    ck_assert_int_eq(epi_recon_run(rec, x1, x2, sc.n), EPI_W_PURE_ROTATION);
 }
 END_TEST
 
@@ -515,7 +519,7 @@ END_TEST
 
 START_TEST(unknown_keys)
 {
-    static const int bad[] = { 0, -1, 299, 350, 399, 414, 500, 1000, INT32_MIN, INT32_MAX };
+    static const int bad[] = { 0, -1, 299, 350, 399, 418, 500, 1000, INT32_MIN, INT32_MAX };
     double v = REL_SENTINEL, lo = REL_SENTINEL, hi = REL_SENTINEL;
     size_t k;
     ck_assert_int_ge(epi_recon_run(rec, x1, x2, sc.n), 0);
@@ -565,7 +569,8 @@ START_TEST(param_bounds_cell)
     static const epi_status run_statuses[] = {
         EPI_OK, EPI_W_NOT_CONVERGED, EPI_W_FOCAL_UNCERTAIN, EPI_W_POINTS_BEHIND, EPI_W_HOMOGRAPHY,
         EPI_E_INVALID_ARG, EPI_E_NUMERICAL, EPI_E_DEGENERATE, EPI_E_FOCAL_IMAGINARY, EPI_E_FIXATING,
-        EPI_E_SYMMETRIC, EPI_E_PURE_ROTATION, EPI_E_PLANAR_SCENE, EPI_E_PURE_TRANSLATION, EPI_E_ADVANCING_CAMERA
+        EPI_E_SYMMETRIC, EPI_E_PURE_ROTATION, EPI_E_PLANAR_SCENE, EPI_E_PURE_TRANSLATION, EPI_E_ADVANCING_CAMERA,
+        EPI_W_PLANAR_SCENE, EPI_W_PURE_ROTATION
     };
     ck_assert_int_eq(epi_recon_param_bounds((epi_recon_param)ps->key, &lo, &hi), EPI_OK);
     switch (form) {

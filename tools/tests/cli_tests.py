@@ -635,8 +635,8 @@ def test_reconstruct():
     check(j7["status"]["name"] == "EPI_E_PLANAR_SCENE" and j7["status"]["advice"] and "what to do" in err,
           "planar scene: %s\n%s" % (j7["status"], err))
     rot = Scene(n=60, sigma=0.3, seed=6, pure_rotation=True).write(os.path.join(WORK, "rotation.txt"))
-    j8, err = run_json(["reconstruct", "--principal-point", "320,240", rot], expect_rc=1)
-    check(j8["status"]["name"] == "EPI_E_PURE_ROTATION" and j8["status"]["advice"],
+    j8, err = run_json(["reconstruct", "--principal-point", "320,240", rot])  # answered through the homography
+    check(j8["status"]["name"] == "EPI_W_PURE_ROTATION",
           "pure rotation: %s\n%s" % (j8["status"], err))
     # fundamental on the planar scene: a warning (exit 0), in plain words
     js9, err = run_json(["fundamental", planar])

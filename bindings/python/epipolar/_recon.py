@@ -51,7 +51,7 @@ RECON = ParamSpace(
         "fmat_method": ("enum epi_fmat_method", "EPI_FMAT_METHOD_"),
         "scale": ("enum epi_recon_scale", "EPI_SCALE_"),
     },
-    flags=("homography_test",),
+    flags=("homography_test", "homography_answer"),
 )
 #: focal-length methods: lower-case C names of enum epi_focal_method
 FOCAL_METHODS: Dict[str, int] = RECON.choices["focal_method"]
@@ -65,7 +65,12 @@ def _info_converter(name: str) -> Optional[Callable[[float], Any]]:
         return int
     if name == "focal_method_used":
         return lambda v: _FOCAL_NAMES.get(int(v), int(v))
+    if name == "model":  # "fundamental", "essential", "homography", "rotation"
+        return lambda v: _MODEL_NAMES.get(int(v), int(v))
     return None
+
+
+_MODEL_NAMES: Dict[int, str] = {v: k for k, v in enum_names("enum epi_recon_model", "EPI_RECON_MODEL_").items()}
 
 
 _INFO_PLAN = tuple((name, key, _info_converter(name)) for name, key in sorted(RECON_INFO.items(), key=lambda kv: kv[1]))
@@ -126,6 +131,15 @@ class Reconstruction:
     F: np.ndarray
     R: np.ndarray
     t: np.ndarray
+
+    @property
+    def plane_normal(self) -> Optional[np.ndarray]:
+        """Unit normal (3,) of the plane n . X1 = d in camera 1 when
+        ``model == "homography"`` (a planar scene answered through its
+        homography), else None."""
+        if self.info.get("model") != "homography":
+            return None
+        return np.array([self.info["plane_nx"], self.info["plane_ny"], self.info["plane_nz"]])
     points3d: np.ndarray
     x1_corrected: np.ndarray
     x2_corrected: np.ndarray

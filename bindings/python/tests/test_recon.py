@@ -172,7 +172,16 @@ def test_failure_modes_raise_their_reconstruction_errors():
     assert info.value.status == epipolar.lib.EPI_E_PLANAR_SCENE
     rot = make_scene(n=60, seed=45, baseline=0.0)  # no translation: pure rotation
     with pytest.raises(epipolar.PureRotationError, match="rotation"):
-        epipolar.reconstruct(rot.x1, rot.x2, principal_point=PP)
+        epipolar.reconstruct(rot.x1, rot.x2, principal_point=PP, homography_answer=False)
+    # by default answered through the rotation homography, with a warning
+    with pytest.warns(epipolar.PureRotationWarning):
+        r = epipolar.reconstruct(rot.x1, rot.x2, principal_point=PP)
+    assert r.model == "rotation" and np.allclose(r.t, 0) and abs(r.f1 - 800.0) < 1e-3
+    assert r.plane_normal is None
+    # a plane with known focal lengths: the pose and the plane from the homography
+    with pytest.warns(epipolar.PlanarSceneWarning):
+        r = epipolar.reconstruct(planar.x1, planar.x2, principal_point=PP, focal_lengths=(800.0, 800.0))
+    assert r.model == "homography" and abs(np.linalg.norm(r.plane_normal) - 1) < 1e-9
     # optical axes meeting (fixating): the free method cannot separate f1 and f2,
     # the fixed focal length method can
     fix = fixating_scene(4.0, seed=46)
