@@ -94,7 +94,7 @@ else()
   endif()
 endif()
 
-set(_epi_junit_classes FundamentalEstimatorTest BadInputTest ReconstructionTest CleanerTest)
+set(_epi_junit_classes FundamentalEstimatorTest BadInputTest ReconstructionTest CleanerTest HomographyTest)
 set(_epi_junit_data_classes MertonCollegeTest)
 
 if(NOT _epi_junit)
