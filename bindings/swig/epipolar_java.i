@@ -344,3 +344,31 @@ public final class"
 %}
 %enddef
 %epi_int_out(int *count_out)
+%epi_int_out(int *key_out)
+%epi_int_out(int *kind_out)
+%epi_fixed(double *default_out, 1, 1, 1)
+
+/* A static string output (const char **name_out of the param_info and
+ * param_choice queries): String[] of length >= 1, element 0 set. */
+%define %epi_string_out(PARAM)
+%epi_java_types(PARAM, jobjectArray, String[])
+%typemap(in) PARAM (const char *temp = NULL) %{
+  $1 = NULL;
+  if ($input) {
+    if ((*jenv)->GetArrayLength(jenv, $input) < 1) {
+      epi_swig_java_badlen(jenv, "$1_name", (*jenv)->GetArrayLength(jenv, $input), "at least ", 1);
+      return $null;
+    }
+    $1 = ($1_ltype)&temp;
+  }
+%}
+%typemap(argout) PARAM %{
+  if ($1 && *$1 && !EPI_SWIG_PENDING) {
+    jstring epi_s = (*jenv)->NewStringUTF(jenv, *$1);
+    if (epi_s)
+      (*jenv)->SetObjectArrayElement(jenv, $input, 0, epi_s);
+  }
+%}
+%enddef
+%epi_string_out(const char **name_out)
+%epi_string_out(const char **doc_out)
