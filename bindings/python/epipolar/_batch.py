@@ -50,6 +50,10 @@ class BatchFundamentalResult(FundamentalResult):
                     "with seed=%d" % self.seed, "covariance")
         raise AssertionError("unreachable")
 
+    def __repr__(self) -> str:
+        return "BatchFundamentalResult(method=%r, residual=%.6g, inliers=%d, n=%d, status=%d, seed=%d)" % (
+            self.method, self.residual, self.inliers, self.n, self.status, self.seed)
+
 
 def _as_pair(item: Any) -> Tuple[np.ndarray, np.ndarray]:
     try:

@@ -91,6 +91,7 @@ def test_batch_result_has_no_covariance(pairs):
     with pytest.raises(epipolar.NoResultError):
         r.covariance
     assert r.info["residual"] == r.residual
+    assert "BatchFundamentalResult" in repr(r) and "seed=0" in repr(r)
 
 
 def test_gil_released_during_the_call():
