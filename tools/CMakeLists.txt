@@ -2,7 +2,7 @@
 add_executable(epipolar_cli
   epipolar.c
   cli/names.c cli/json.c cli/geom.c cli/input.c cli/files.c cli/scene.c
-  cli/fundamental.c cli/reconstruct.c cli/demo.c cli/suggest.c
+  cli/fundamental.c cli/reconstruct.c cli/demo.c cli/suggest.c cli/progress.c
   io/corr_text.c io/vgg.c)
 target_include_directories(epipolar_cli PRIVATE cli io)
 # colmap-verify reads and writes COLMAP databases with libsqlite3

@@ -454,7 +454,7 @@ static int epi_cli_print(const char *text)
 int main(int argc, char **argv)
 {
     epi_cli_opts o;
-    int cmd, i, only_positional = 0;
+    int cmd, i, only_positional = 0, rc;
     const char *help;
     epi_cli_defaults(&o);
     if (argc < 2) {
@@ -515,7 +515,6 @@ int main(int argc, char **argv)
             const char *eq = strchr(a + 2, '='), *val = NULL;
             size_t len = eq ? (size_t)(eq - a - 2) : strlen(a + 2), k;
             const epi_cli_optdef *d = NULL;
-            int rc;
             if (len >= sizeof name) {
                 epi_cli_error("unknown option '%s'", a);
                 return EPI_EXIT_USAGE;
@@ -591,8 +590,11 @@ int main(int argc, char **argv)
         }
     }
     if (cmd == C_F)
-        return epi_cli_fundamental(&o);
-    if (cmd == C_R)
-        return epi_cli_reconstruct(&o);
-    return epi_cli_demo(&o);
+        rc = epi_cli_fundamental(&o);
+    else if (cmd == C_R)
+        rc = epi_cli_reconstruct(&o);
+    else
+        rc = epi_cli_demo(&o);
+    epi_cli_progress_stop();
+    return rc;
 }

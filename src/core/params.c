@@ -80,7 +80,7 @@ epi_status epi__param_set(const epi__param_table *t, double *values, int key, do
     int k = epi__param_index(t, key);
     const epi__param_def *d;
     double lo, hi;
-    EPI_FAIL_IF(k < 0, msg, EPI_E_INVALID_ARG, "unknown %s parameter key %d", t->handle, key);
+    EPI_FAIL_IF(k < 0, msg, EPI_E_INVALID_ARG, "unknown parameter: the key is not one of this estimator's parameters");
     d = &t->defs[k];
     epi__param_range(t, d, &lo, &hi);
     if (d->kind == EPI_PARAM_ENUM) {

@@ -35,7 +35,7 @@ const char *epi_status_message(epi_status s)
     case EPI_E_ALIASING: return "an output array overlaps an input array";
     case EPI_E_TOO_FEW_POINTS: return "too few correspondences: at least 8 are needed for F (5 for E, 4 for a homography)";
     case EPI_E_DEGENERATE: return "the correspondences do not determine the fundamental matrix (degenerate configuration)";
-    case EPI_E_NO_PRINCIPAL_POINT: return "the principal points are not set; give them (epi_recon_set_principal_points) or the image size (epi_recon_set_image_size)";
+    case EPI_E_NO_PRINCIPAL_POINT: return "the principal points are not set; give the principal points or the image size";
     case EPI_E_FOCAL_IMAGINARY: return "the focal length cannot be computed: the square root of eq. (4.30)/(4.39) has a non-positive argument (noise, or a wrong principal point); try another focal method or give the focal lengths";
     case EPI_E_FIXATING: return "fixating configuration (the optical axes meet): f1 and f2 cannot be separated; use the fixed (equal) focal length method or give the focal lengths";
     case EPI_E_SYMMETRIC: return "focal length cannot be computed for a fixating, symmetric configuration (isosceles or parallel optical axes), even if f1 = f2; give the focal lengths";

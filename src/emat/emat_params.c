@@ -100,7 +100,7 @@ epi_status epi__emat_param_set(double *values, int key, double value, epi__msg *
     double lo, hi;
     size_t i;
     int found = 0;
-    EPI_FAIL_IF(row < 0, msg, EPI_E_INVALID_ARG, "unknown epi_emat parameter %d", key);
+    EPI_FAIL_IF(row < 0, msg, EPI_E_INVALID_ARG, "unknown parameter: the key is not one of the essential-matrix estimator's parameters");
     EPI_FAIL_IF(isnan(value), msg, EPI_E_INVALID_ARG, "%s: NaN is not a value", epi__emat_rows[row].name);
     epi__emat_bounds_of(row, &lo, &hi);
     EPI_FAIL_IF(!(value >= lo && value <= hi), msg, EPI_E_INVALID_ARG, "%s = %g is outside [%g, %g]",

@@ -97,7 +97,7 @@ static epi_status epi__fmat_run(const epi__fitter *f, const epi__data *d, const 
     case EPI_FMAT_METHOD_ML_SVD:
     case EPI_FMAT_METHOD_ML_OPTIMAL:
         EPI_FAIL_IF(init == EPI_FMAT_INIT_ML_OPTIMAL, f->msg, EPI_E_INVALID_ARG,
-                    "EPI_FMAT_INIT_ML_OPTIMAL is not an initial value for the ML methods");
+                    "init = ml_optimal is not an initial value for the ML methods");
         EPI_TRY(epi__fmat_start(f, d, init, &o, u_ls, u, &r->converged));
         EPI_TRY(epi__fmat_ml(f->msg, d, u, &o, &it));
         r->converged &= it.converged;
@@ -132,7 +132,7 @@ static epi_status epi__fmat_run(const epi__fitter *f, const epi__data *d, const 
         r->converged &= it.converged;
         break;
     default:
-        return epi__fail(f->msg, EPI_E_INVALID_ARG, "unknown method %d", method);
+        return epi__fail(f->msg, EPI_E_INVALID_ARG, "unknown method: not one of the choices of the method parameter");
     }
     r->iterations = it.iterations;
     /* every method returns rank 2: SVD correction is the last step of LS,

@@ -24,9 +24,9 @@ epi_status epi__fmat_ls_checked(epi__msg *msg, const epi__data *d, double u[9], 
         if (eval[i] <= 1e-12 * eval[8])
             nullity++;
     EPI_FAIL_IF(nullity >= 2, msg, EPI_E_DEGENERATE,
-                "the correspondences leave a %d-dimensional family of solutions "
+                "the correspondences leave a family of solutions with %d degrees of freedom "
                 "(points identical, collinear, or related by a homography: planar scene or pure rotation)",
-                nullity);
+                nullity - 1);
     memcpy(u, evec, 9 * sizeof(double)); /* smallest eigenvalue */
     if (ls_eval_out != NULL)
         memcpy(ls_eval_out, eval, sizeof eval);

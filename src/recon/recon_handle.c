@@ -243,15 +243,14 @@ epi_status epi_recon_run(epi_recon *rec, const double *x1, const double *x2, siz
     rec->has_result = 0;
     EPI_TRY(epi__check_points(&rec->msg, x1, x2, n));
     EPI_FAIL_IF(!rec->has_pp, &rec->msg, EPI_E_NO_PRINCIPAL_POINT,
-                "the principal points are not set; give them (epi_recon_set_principal_points) or the image size "
-                "(epi_recon_set_image_size)");
+                "the principal points are not set; give the principal points or the image size");
     method = (int)EPI__RP(rec, EPI_RECON_FOCAL_METHOD);
     EPI_FAIL_IF(method == EPI_FOCAL_KNOWN && !(EPI__RP(rec, EPI_RECON_F1) > 0.0 && EPI__RP(rec, EPI_RECON_F2) > 0.0),
-                &rec->msg, EPI_E_INVALID_ARG, "EPI_FOCAL_KNOWN needs EPI_RECON_F1 and EPI_RECON_F2 (px, > 0)");
+                &rec->msg, EPI_E_INVALID_ARG, "focal_method = known needs f1 and f2 (px, > 0)");
     if ((int)EPI__RP(rec, EPI_RECON_SCALE) == EPI_SCALE_DISTANCE) {
         double pi = EPI__RP(rec, EPI_RECON_POINT_I), pj = EPI__RP(rec, EPI_RECON_POINT_J);
         EPI_FAIL_IF(pi >= (double)n || pj >= (double)n || pi == pj, &rec->msg, EPI_E_INVALID_ARG,
-                    "EPI_SCALE_DISTANCE needs two different points below n = %zu, got %g and %g", n, pi, pj);
+                    "scale = distance needs point_i and point_j, two different points below n = %zu, got %g and %g", n, pi, pj);
     }
     /* results (8n doubles, n bytes) and two hypotheses' corrections (10n) */
     EPI_TRY(epi__recon_reserve(rec, n));

@@ -269,6 +269,11 @@ void epi_cli_robust_advice(FILE *f, const epi_cli_robust *rb, epi_status st);
 int epi_cli_write_mask(const char *path, const unsigned char *mask, size_t n);
 
 /** Print "epipolar: " + message to stderr. */
+/* progress.c: the progress line on stderr (a terminal only, not --quiet) */
+void epi_cli_progress_start(int quiet, const char *what);
+void epi_cli_progress_stage(const char *what);
+void epi_cli_progress_stop(void);
+
 void epi_cli_error(const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 1, 2)))

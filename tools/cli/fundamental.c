@@ -369,6 +369,7 @@ int epi_cli_fundamental(const epi_cli_opts *o)
     epi_cli_robust_params(e, &rb);
     robust = rb.method != EPI_FMAT_ROBUST_NONE;
     st = epi_fmat_estimate(e, in.x1, in.x2, in.n, r.F);
+    epi_cli_progress_stop();
     snprintf(detail, sizeof detail, "%s", epi_fmat_last_message(e));
     if (st >= 0 && (rc = epi_cli_robust_results(e, in.n, &rb)) != 0) {
         epi_fmat_free(e);

@@ -146,6 +146,7 @@ double epi_cli_now(void)
 void epi_cli_error(const char *fmt, ...)
 {
     va_list ap;
+    epi_cli_progress_stop();
     fputs("epipolar: error: ", stderr);
     va_start(ap, fmt);
     vfprintf(stderr, fmt, ap);
@@ -156,6 +157,7 @@ void epi_cli_error(const char *fmt, ...)
 void epi_cli_warn(const char *fmt, ...)
 {
     va_list ap;
+    epi_cli_progress_stop();
     fputs("epipolar: warning: ", stderr);
     va_start(ap, fmt);
     vfprintf(stderr, fmt, ap);

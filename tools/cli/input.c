@@ -252,5 +252,13 @@ int epi_cli_load_input(const epi_cli_opts *o, epi_cli_input *in)
         epi_cli_error("no input: give a FILE (\"-\" for standard input) or --vgg DIR --views I,J");
         return EPI_EXIT_USAGE;
     }
-    return epi_cli_load_text(o->file, in);
+    {
+        char what[160];
+        int rc;
+        snprintf(what, sizeof what, "reading %s", strcmp(o->file, "-") == 0 ? "standard input" : o->file);
+        epi_cli_progress_start(o->quiet, what);
+        rc = epi_cli_load_text(o->file, in);
+        epi_cli_progress_stage("estimating");
+        return rc;
+    }
 }

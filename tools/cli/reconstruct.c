@@ -501,6 +501,7 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
             return rc;
         }
     }
+    epi_cli_progress_stop();
     epi_cli_vgg_truth(&in, &g);
     if (o->json)
         epi_cli_recon_json(stdout, &in, &r, &g, pp_source, &rb, o->per_point);

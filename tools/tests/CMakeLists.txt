@@ -35,3 +35,8 @@ if(SQLITE3_FOUND)
             --exe $<TARGET_FILE:epipolar_cli> --workdir ${_cli_work})
   set_tests_properties(cli_colmap_verify PROPERTIES TIMEOUT 300 LABELS cli)
 endif()
+
+# the progress line on a pseudo-terminal (stdin fed slowly: an input that takes > 1 s)
+add_test(NAME cli_progress
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.py --exe $<TARGET_FILE:epipolar_cli>)
+set_tests_properties(cli_progress PROPERTIES TIMEOUT 60 LABELS cli)

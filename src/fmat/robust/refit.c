@@ -228,7 +228,7 @@ static epi_status epi__refit_too_few(const epi__rs *s, const epi__refit *r)
 {
     return epi__fail(s->msg, EPI_E_DEGENERATE,
                      "robust estimation: only %zu of %zu correspondences are inliers (threshold %g px), at least "
-                     "8 are needed; raise EPI_FMAT_ROBUST_THRESHOLD or check the matches",
+                     "8 are needed; raise robust_threshold or check the matches",
                      r->m, s->n, sqrt(r->t2) * s->fr->f0);
 }
 

@@ -86,7 +86,7 @@ epi_status epi__robust_estimate(epi__msg *msg, const epi__allocator *al, const e
     s.t2 = epi__sq(o->threshold / fr->f0);
     s.tH2 = transfer_factor * s.t2;
     EPI_FAIL_IF(!(s.t2 > 0.0) || !isfinite(s.t2), msg, EPI_E_INVALID_ARG,
-                "EPI_FMAT_ROBUST_THRESHOLD = %g px is not usable with f0 = %g px", o->threshold, fr->f0);
+                "robust_threshold = %g px is not usable with f0 = %g px", o->threshold, fr->f0);
     block = epi__rs_scratch(&s, al);
     if (block == NULL)
         return EPI_E_NO_MEMORY;
