@@ -124,6 +124,7 @@ set(_epi_parts EPI_BUILD_TOOLS tools EPI_BUILD_TESTS tests EPI_BUILD_BENCH bench
                EPI_BUILD_BENCH bench/homography
                EPI_BUILD_BENCH bench/calibrated
                EPI_BUILD_FUZZ fuzz
+               EPI_BUILD_TESTS examples
                EPI_BUILD_PYTHON bindings/python EPI_BUILD_JAVA bindings/swig)
 while(_epi_parts)
   list(POP_FRONT _epi_parts _opt _dir)

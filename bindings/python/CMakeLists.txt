@@ -69,3 +69,11 @@ add_test(NAME python_installed
   COMMAND ${_driver} installed --build ${PROJECT_BINARY_DIR} --cmake ${CMAKE_COMMAND})
 set_tests_properties(python_installed PROPERTIES
   FIXTURES_REQUIRED epi_py_venv TIMEOUT 1500 LABELS python)
+
+# the runnable Python examples (examples/python/*.py), one ctest each
+file(GLOB _epi_py_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)
+foreach(_ex ${_epi_py_examples})
+  get_filename_component(_name ${_ex} NAME_WE)
+  add_test(NAME example_python_${_name} COMMAND ${_driver} run-script ${_ex})
+  set_tests_properties(example_python_${_name} PROPERTIES FIXTURES_REQUIRED epi_py_pkg TIMEOUT 300 LABELS examples)
+endforeach()

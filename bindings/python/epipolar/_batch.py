@@ -115,7 +115,7 @@ def _run_batch(est: FundamentalEstimator, arrays: Sequence[Tuple[np.ndarray, np.
             ffi.from_buffer("unsigned char[]", mask, require_writable=True) if total else ffi.NULL,
             ffi.from_buffer("double[]", residual, require_writable=True))
         if st < 0:
-            raise_error(st, lib.epi_fmat_last_message(h), "epi_fmat_estimate_batch")
+            raise_error(st, lib.epi_fmat_last_message(h), "find_fundamental_many")
         out: List[Union[BatchFundamentalResult, EpipolarError]] = []
         method = est._method
         for k in range(npairs):

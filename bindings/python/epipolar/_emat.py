@@ -11,6 +11,7 @@ import threading
 from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ._arrays import c_in, c_out, matrix3, point_pair, scalar
 from ._epipolar import ffi, lib
@@ -74,11 +75,22 @@ class EssentialResult:
         status, message: the C status (0, or a warning) and its message.
     """
 
-    E: np.ndarray
-    R: np.ndarray
-    t: np.ndarray
-    inlier_mask: np.ndarray
-    covariance: Optional[np.ndarray]
+    E: NDArray[np.float64]
+    R: NDArray[np.float64]
+    t: NDArray[np.float64]
+    inlier_mask: NDArray[np.bool_]
+    covariance: Optional[NDArray[np.float64]]
+    residual: float
+    sigma: float
+    iterations: int
+    n: int
+    inliers: int
+    trials: int
+    threshold: float
+    refined: bool
+    in_front: int
+    status: int
+    message: str
 
     def __init__(self, **fields: Any) -> None:
         self.__dict__.update(fields)
@@ -101,7 +113,7 @@ class EssentialEstimator:
     def __init__(self, **options: Any) -> None:
         handle = lib.epi_emat_create()
         if handle == ffi.NULL:
-            raise MemoryError("epi_emat_create: out of memory")
+            raise MemoryError("out of memory: cannot create the essential-matrix estimator")
         self._h = ffi.gc(handle, lib.epi_emat_free)
         self._lock = threading.Lock()
         self.set(**options)

@@ -16,6 +16,7 @@ import threading
 from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
+from numpy.typing import NDArray
 
 from . import _arrays
 from ._epipolar import ffi, lib
@@ -49,26 +50,26 @@ def _read_info(h: Any) -> Dict[str, Any]:
         elif ist == _NO_RESULT:
             info[name] = None  # not computed by this method
         else:
-            raise_error(ist, None, "epi_fmat_get_info")
+            raise_error(ist, None, "reading info")
     return info
 
 
-def _read_mask(h: Any, n: int) -> Optional[np.ndarray]:
+def _read_mask(h: Any, n: int) -> Optional[NDArray[np.bool_]]:
     if not _HAS_INLIERS:
         return None
     # numpy bools are bytes holding 0 or 1: C writes the mask in place
     mask = np.empty(n, dtype=np.bool_)
     st = lib.epi_fmat_inliers(h, ffi.from_buffer("unsigned char[]", mask, require_writable=True), n)
     if st < 0:
-        raise_error(st, None, "epi_fmat_inliers")
+        raise_error(st, None, "reading inlier_mask")
     return mask
 
 
-def _read_covariance(h: Any) -> np.ndarray:
+def _read_covariance(h: Any) -> NDArray[np.float64]:
     cov = np.empty((9, 9))
     st = lib.epi_fmat_covariance(h, ffi.from_buffer("double[]", cov, require_writable=True))
     if st < 0:
-        raise_error(st, None, "epi_fmat_covariance")
+        raise_error(st, None, "reading covariance")
     return cov
 
 
@@ -112,18 +113,8 @@ class FundamentalResult:
     they are independent of later calls.
     """
 
-    F: np.ndarray
-    residual: float
-    sigma: float
-    iterations: int
-    converged: bool
+    F: NDArray[np.float64]
     method: str
-    method_used: str
-    reprojection_error: Optional[float]
-    n: int
-    f0: float
-    rank_ratio: float
-    inliers: int
     status: int
     message: str
 
@@ -140,9 +131,91 @@ class FundamentalResult:
         self._mask = inlier_mask
         self._cov = covariance
 
+    # ------------------------------------------- the info keys, typed attributes
+    @property
+    def residual(self) -> float:
+        """Sampson error sum J of eq. (14) for F, px^2."""
+        return self.info['residual']
+
+    @property
+    def sigma(self) -> float:
+        """Noise estimate sqrt(J / (N - 7)), px per coordinate."""
+        return self.info['sigma']
+
+    @property
+    def iterations(self) -> int:
+        """Iterations of the main loop."""
+        return self.info['iterations']
+
+    @property
+    def converged(self) -> bool:
+        """False when the iteration limit was reached."""
+        return self.info['converged']
+
+    @property
+    def method_used(self) -> str:
+        """The method that produced F (for hybrid the winner)."""
+        return self.info['method_used']
+
+    @property
+    def reprojection_error(self) -> Optional[float]:
+        """Eq. (71) in px^2 when computed (Gold Standard), else None."""
+        return self.info['reprojection_error']
+
+    @property
+    def n(self) -> int:
+        """Number of correspondences."""
+        return self.info['n']
+
+    @property
+    def f0(self) -> float:
+        """Scale f0 actually used, px."""
+        return float(self.info['f0'])
+
+    @property
+    def rank_ratio(self) -> float:
+        """Sigma3 / sigma1 of F."""
+        return self.info['rank_ratio']
+
+    @property
+    def homography_residual(self) -> float:
+        """Residual of the homography test, px^2 (0 when not run)."""
+        return self.info['homography_residual']
+
+    @property
+    def homography_preferred(self) -> bool:
+        """The geometric AIC prefers a homography: F is poorly determined."""
+        return self.info['homography_preferred']
+
+    @property
+    def inliers(self) -> int:
+        """Number of inliers (N without robust estimation)."""
+        return self.info['inliers']
+
+    @property
+    def trials(self) -> int:
+        """Robust estimation: samples drawn (0 without)."""
+        return self.info['trials']
+
+    @property
+    def robust_score(self) -> Optional[float]:
+        """Robust estimation: score of the best hypothesis, else None."""
+        return self.info['robust_score']
+
+    @property
+    def robust_threshold(self) -> Optional[float]:
+        """Robust estimation: the inlier threshold used, px, else None."""
+        return self.info['robust_threshold']
+
+    @property
+    def degenerate_samples(self) -> int:
+        """Robust estimation: samples rejected as degenerate."""
+        return self.info['degenerate_samples']
+
     # ---------------------------------------------------------------- lazy parts
     @property
     def info(self) -> Dict[str, Any]:
+        """Every key of ``enum epi_fmat_info`` (the attributes above among them)."""
         info = self._info
         if info is None:
             info = self._info = _read_info(self._h)
@@ -150,14 +223,16 @@ class FundamentalResult:
         return info
 
     @property
-    def inlier_mask(self) -> Optional[np.ndarray]:
+    def inlier_mask(self) -> Optional[NDArray[np.bool_]]:
+        """(N,) bool: within the robust threshold of F (all True without robust estimation)."""
         if self._mask is None and self._h is not None:
             self._mask = _read_mask(self._h, self._n)
             self._release()
         return self._mask
 
     @property
-    def covariance(self) -> np.ndarray:
+    def covariance(self) -> NDArray[np.float64]:
+        """(9, 9) first-order covariance of the unit-norm F, indexed like ``F.ravel()``."""
         cov = self._cov
         if cov is None:
             cov = self._cov = _read_covariance(self._h)
@@ -248,7 +323,7 @@ class FundamentalEstimator:
     def __init__(self, method: str = "efns", **options: Any) -> None:
         handle = lib.epi_fmat_create()
         if handle == ffi.NULL:
-            raise MemoryError("epi_fmat_create: out of memory")
+            raise MemoryError("out of memory: cannot create the fundamental-matrix estimator")
         self._h = ffi.gc(handle, lib.epi_fmat_free)
         self._lock = threading.Lock()
         self._scratch = ffi.new("double[2]")
@@ -360,7 +435,7 @@ def find_fundamental(x1: Any, x2: Any, method: str = "efns", **options: Any) -> 
     key, number = FMAT.encode("method", method)
     h = lib.epi_fmat_create()
     if h == ffi.NULL:
-        raise MemoryError("epi_fmat_create: out of memory")
+        raise MemoryError("out of memory: cannot create the fundamental-matrix estimator")
     h = ffi.gc(h, lib.epi_fmat_free)
     st = lib.epi_fmat_set_param(h, key, number)
     if st < 0:

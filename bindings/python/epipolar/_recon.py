@@ -24,6 +24,7 @@ import warnings as _warnings
 from typing import Any, Callable, Dict, List, NamedTuple, Optional, Tuple
 
 import numpy as np
+from numpy.typing import NDArray
 
 from . import _arrays
 from ._epipolar import ffi, lib
@@ -123,14 +124,14 @@ class Reconstruction:
     ``EPI_RECON_INFO_``, lower case); :attr:`info` holds them as a dict.
     """
 
-    F: np.ndarray
-    R: np.ndarray
-    t: np.ndarray
-    points3d: np.ndarray
-    x1_corrected: np.ndarray
-    x2_corrected: np.ndarray
-    errors: np.ndarray
-    in_front: np.ndarray
+    F: NDArray[np.float64]
+    R: NDArray[np.float64]
+    t: NDArray[np.float64]
+    points3d: NDArray[np.float64]
+    x1_corrected: NDArray[np.float64]
+    x2_corrected: NDArray[np.float64]
+    errors: NDArray[np.float64]
+    in_front: NDArray[np.bool_]
     f1: float
     f2: float
     f1_sd: float
@@ -144,8 +145,12 @@ class Reconstruction:
     fmat_status: int
     status: int
     message: str
+    focal_method_used: str
+    homography_residual: float
+    fmat_residual: float
+    warnings: List[int]
     info: Dict[str, Any]
-    principal_points: Tuple[np.ndarray, np.ndarray]
+    principal_points: Tuple[NDArray[np.float64], NDArray[np.float64]]
 
     def __init__(self, arrays: Dict[str, np.ndarray], info: Dict[str, Any], status: int, message: str,
                  principal_points: Tuple[np.ndarray, np.ndarray]) -> None:
@@ -159,12 +164,12 @@ class Reconstruction:
         self.principal_points = principal_points
 
     @property
-    def K1(self) -> np.ndarray:
+    def K1(self) -> NDArray[np.float64]:
         pp = self.principal_points[0]
         return np.array([[self.f1, 0.0, pp[0]], [0.0, self.f1, pp[1]], [0.0, 0.0, 1.0]])
 
     @property
-    def K2(self) -> np.ndarray:
+    def K2(self) -> NDArray[np.float64]:
         pp = self.principal_points[1]
         return np.array([[self.f2, 0.0, pp[0]], [0.0, self.f2, pp[1]], [0.0, 0.0, 1.0]])
 
@@ -194,7 +199,9 @@ class Reconstructor:
             (an F method name), ``max_iter``, ``tol``, ``scale`` ("unit",
             "baseline", "distance"), ``baseline``, ``point_i``, ``point_j``,
             ``distance``, ``focal_sd_warn``, ``homography_test`` (bool),
-            ``degeneracy_z``, ``degeneracy_tol``.
+            ``degeneracy_z``, ``degeneracy_tol``, ``refine_pose`` (bool:
+            with fixed focal lengths, refine the closed-form pose to the
+            minimum of the reprojection error (4.52)).
 
     Threads: as for FundamentalEstimator, the GIL is released during C
     calls; one Reconstructor per thread runs in parallel.
@@ -204,7 +211,7 @@ class Reconstructor:
                  *, image_size: Any = None, world_frame: Any = None, **options: Any) -> None:
         handle = lib.epi_recon_create()
         if handle == ffi.NULL:
-            raise MemoryError("epi_recon_create: out of memory")
+            raise MemoryError("out of memory: cannot create the reconstructor")
         self._h = ffi.gc(handle, lib.epi_recon_free)
         self._lock = threading.Lock()
         self._pp: Optional[Tuple[np.ndarray, np.ndarray]] = None
@@ -320,7 +327,7 @@ class Reconstructor:
                 elif ist == _NO_RESULT:
                     info[name] = None
                 else:
-                    raise_error(ist, None, "epi_recon_get_info")
+                    raise_error(ist, None, "reading info")
             out: Dict[str, np.ndarray] = {
                 "F": np.empty((3, 3)),
                 "R": np.empty((3, 3)),
@@ -333,13 +340,13 @@ class Reconstructor:
             in_front = np.empty(n, dtype=np.bool_)  # bytes of 0 or 1, written by C
             c = _arrays.c_out
             for what, s in (
-                ("epi_recon_fundamental", lib.epi_recon_fundamental(h, c(out["F"]))),
-                ("epi_recon_pose", lib.epi_recon_pose(h, c(out["R"]), c(out["t"]))),
-                ("epi_recon_points", lib.epi_recon_points(h, c(out["points3d"]), n)),
-                ("epi_recon_corrected_points",
+                ("reading F", lib.epi_recon_fundamental(h, c(out["F"]))),
+                ("reading R and t", lib.epi_recon_pose(h, c(out["R"]), c(out["t"]))),
+                ("reading points3d", lib.epi_recon_points(h, c(out["points3d"]), n)),
+                ("reading x1_corrected and x2_corrected",
                  lib.epi_recon_corrected_points(h, c(out["x1_corrected"]), c(out["x2_corrected"]), n)),
-                ("epi_recon_errors", lib.epi_recon_errors(h, c(out["errors"]), n)),
-                ("epi_recon_in_front",
+                ("reading errors", lib.epi_recon_errors(h, c(out["errors"]), n)),
+                ("reading in_front",
                  lib.epi_recon_in_front(h, ffi.from_buffer("unsigned char[]", in_front, require_writable=True), n)),
             ):
                 if s < 0:
