@@ -169,7 +169,8 @@ class EssentialEstimator:
         R = np.empty((3, 3))
         t = np.empty(3)
         mask = np.empty(n, dtype=np.bool_)
-        cov: Optional[np.ndarray] = np.empty((6, 6))
+        cov_buf = np.empty((6, 6))
+        cov: Optional[NDArray[np.float64]] = cov_buf
         info: Dict[str, Any] = {}
         d = ffi.new("double *")
         with self._lock:
@@ -180,7 +181,7 @@ class EssentialEstimator:
             message = ffi.string(lib.epi_emat_last_message(h)).decode("utf-8", "replace") if st else ""
             lib.epi_emat_pose(h, c_out(R), c_out(t))
             lib.epi_emat_inliers(h, ffi.from_buffer("unsigned char[]", mask, require_writable=True), n)
-            if lib.epi_emat_covariance(h, c_out(cov)) != 0:
+            if lib.epi_emat_covariance(h, c_out(cov_buf)) != 0:
                 cov = None
             for name, key in _INFO.items():
                 lib.epi_emat_get_info(h, key, d)

@@ -135,82 +135,98 @@ class FundamentalResult:
     @property
     def residual(self) -> float:
         """Sampson error sum J of eq. (14) for F, px^2."""
-        return self.info['residual']
+        value: float = self.info['residual']
+        return value
 
     @property
     def sigma(self) -> float:
         """Noise estimate sqrt(J / (N - 7)), px per coordinate."""
-        return self.info['sigma']
+        value: float = self.info['sigma']
+        return value
 
     @property
     def iterations(self) -> int:
         """Iterations of the main loop."""
-        return self.info['iterations']
+        value: int = self.info['iterations']
+        return value
 
     @property
     def converged(self) -> bool:
         """False when the iteration limit was reached."""
-        return self.info['converged']
+        value: bool = self.info['converged']
+        return value
 
     @property
     def method_used(self) -> str:
         """The method that produced F (for hybrid the winner)."""
-        return self.info['method_used']
+        value: str = self.info['method_used']
+        return value
 
     @property
     def reprojection_error(self) -> Optional[float]:
         """Eq. (71) in px^2 when computed (Gold Standard), else None."""
-        return self.info['reprojection_error']
+        value: Optional[float] = self.info['reprojection_error']
+        return value
 
     @property
     def n(self) -> int:
         """Number of correspondences."""
-        return self.info['n']
+        value: int = self.info['n']
+        return value
 
     @property
     def f0(self) -> float:
         """Scale f0 actually used, px."""
-        return float(self.info['f0'])
+        value: float = self.info['f0']
+        return value
 
     @property
     def rank_ratio(self) -> float:
         """Sigma3 / sigma1 of F."""
-        return self.info['rank_ratio']
+        value: float = self.info['rank_ratio']
+        return value
 
     @property
     def homography_residual(self) -> float:
         """Residual of the homography test, px^2 (0 when not run)."""
-        return self.info['homography_residual']
+        value: float = self.info['homography_residual']
+        return value
 
     @property
     def homography_preferred(self) -> bool:
         """The geometric AIC prefers a homography: F is poorly determined."""
-        return self.info['homography_preferred']
+        value: bool = self.info['homography_preferred']
+        return value
 
     @property
     def inliers(self) -> int:
         """Number of inliers (N without robust estimation)."""
-        return self.info['inliers']
+        value: int = self.info['inliers']
+        return value
 
     @property
     def trials(self) -> int:
         """Robust estimation: samples drawn (0 without)."""
-        return self.info['trials']
+        value: int = self.info['trials']
+        return value
 
     @property
     def robust_score(self) -> Optional[float]:
         """Robust estimation: score of the best hypothesis, else None."""
-        return self.info['robust_score']
+        value: Optional[float] = self.info['robust_score']
+        return value
 
     @property
     def robust_threshold(self) -> Optional[float]:
         """Robust estimation: the inlier threshold used, px, else None."""
-        return self.info['robust_threshold']
+        value: Optional[float] = self.info['robust_threshold']
+        return value
 
     @property
     def degenerate_samples(self) -> int:
         """Robust estimation: samples rejected as degenerate."""
-        return self.info['degenerate_samples']
+        value: int = self.info['degenerate_samples']
+        return value
 
     # ---------------------------------------------------------------- lazy parts
     @property

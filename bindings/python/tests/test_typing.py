@@ -107,3 +107,25 @@ def test_example_passes_mypy_strict() -> None:
     out = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental", EXAMPLE],
                          capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stdout + out.stderr
+
+
+TYPED_MODULES = ["epipolar._epipolar", "epipolar._fmat", "epipolar._recon", "epipolar._emat", "epipolar._batch",
+                 "epipolar._errors"]
+
+
+def test_stubs_match_runtime(tmp_path: Any) -> None:
+    """mypy's stubtest: the stub of the cffi module (_epipolar.pyi) and the
+    inline annotations of the result modules agree with what they are at
+    run time."""
+    pytest.importorskip("mypy")
+    out = subprocess.run([sys.executable, "-m", "mypy.stubtest"] + TYPED_MODULES, capture_output=True, text=True,
+                         timeout=300, cwd=str(tmp_path))  # no Python files there: epipolar resolves as installed
+    assert out.returncode == 0, out.stdout + out.stderr
+
+
+def test_result_modules_pass_mypy_strict(tmp_path: Any) -> None:
+    pytest.importorskip("mypy")
+    args = [a for m in TYPED_MODULES[1:] for a in ("-m", m)]
+    out = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental"] + args,
+                         capture_output=True, text=True, timeout=300, cwd=str(tmp_path))  # no Python files there: epipolar resolves as installed
+    assert out.returncode == 0, out.stdout + out.stderr
