@@ -903,8 +903,10 @@ EPI_API epi_status epi_recon_set_cameras(epi_recon *rec, const double K1[9], con
  *  library keeps no pointer). Results are read with the getters below.
  *  @return EPI_OK; warnings (results written): EPI_W_NOT_CONVERGED,
  *          EPI_W_HOMOGRAPHY (only with EPI_RECON_HOMOGRAPHY_TEST off),
- *          EPI_W_FOCAL_UNCERTAIN, EPI_W_POINTS_BEHIND (the most serious is
- *          returned, EPI_RECON_INFO_WARNINGS has them all);
+ *          EPI_W_FOCAL_UNCERTAIN, EPI_W_POINTS_BEHIND, EPI_W_PLANAR_SCENE and
+ *          EPI_W_PURE_ROTATION (answered through the homography, see
+ *          EPI_RECON_HOMOGRAPHY_ANSWER) (the most serious is returned,
+ *          EPI_RECON_INFO_WARNINGS has them all);
  *          failures (the handle then holds no result): EPI_E_INVALID_ARG
  *          (NULL; EPI_FOCAL_KNOWN without F1, F2; POINT_I/J out of range),
  *          EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW, EPI_E_NONFINITE,

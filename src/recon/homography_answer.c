@@ -107,8 +107,13 @@ static epi_status epi__ha_planar(epi__msg *msg, const epi__recon_config *cfg, co
         out->err[i] = tilde[4 * i] * tilde[4 * i] + tilde[4 * i + 1] * tilde[4 * i + 1] +
                       tilde[4 * i + 2] * tilde[4 * i + 2] + tilde[4 * i + 3] * tilde[4 * i + 3];
     }
-    epi__ha_camera(cfg->f_known[0], cfg->pp1, K1);
-    epi__ha_camera(cfg->f_known[1], cfg->pp2, K2);
+    if (cfg->has_cam) { /* the full cameras of epi_recon_set_cameras */
+        memcpy(K1, cfg->K1, sizeof cfg->K1);
+        memcpy(K2, cfg->K2, sizeof cfg->K2);
+    } else {
+        epi__ha_camera(cfg->f_known[0], cfg->pp1, K1);
+        epi__ha_camera(cfg->f_known[1], cfg->pp2, K2);
+    }
     EPI_FAIL_IF(epi_hmat_decompose(H, K1, K2, out->c1, out->c2, n, Rs, ts, ns, &count) < 0, msg,
                 EPI_E_PLANAR_SCENE, "planar scene: its homography has no decomposition with the points in front");
     tn = sqrt(epi__dot3(ts, ts));
@@ -118,12 +123,11 @@ static epi_status epi__ha_planar(epi__msg *msg, const epi__recon_config *cfg, co
         nrm[k] = ns[k];
     }
     memcpy(out->R, Rs, 9 * sizeof(double));
-    nfront = epi__points_ls(out->R, t, cfg->f_known, cfg->pp1, cfg->pp2, out->c1, out->c2, n, tilde, out->front,
-                            NULL);
+    nfront = epi__points_ls(out->R, t, K1, K2, out->c1, out->c2, n, tilde, out->front, NULL);
     EPI_TRY(epi__ha_scale_world(msg, cfg, n, tilde, out->X, &scale));
     for (k = 0; k < 3; k++)
         out->t[k] = t[k] * scale;
-    epi__fmat_from_pose(out->R, t, cfg->f_known, cfg->pp1, cfg->pp2, out->F);
+    epi__fmat_from_pose(out->R, t, K1, K2, out->F);
     out->info[EPI_RECON_INFO_SCALE - EPI_RECON_INFO_F1] = scale;
     out->info[EPI_RECON_INFO_N_IN_FRONT - EPI_RECON_INFO_F1] = (double)nfront;
     return conv ? EPI_OK : EPI_W_NOT_CONVERGED;
@@ -136,7 +140,14 @@ static epi_status epi__ha_rotation(epi__msg *msg, const epi__recon_config *cfg, 
     double K1[9], K2[9], K1i[9], K2i[9], H[9], T[9];
     epi_status st;
     size_t i;
-    if (cfg->focal_method == EPI_FOCAL_KNOWN) {
+    if (cfg->has_cam) { /* the full cameras of epi_recon_set_cameras */
+        f[0] = cfg->K1[0];
+        f[1] = cfg->K2[0];
+        sd[0] = sd[1] = 0.0;
+        memcpy(K1, cfg->K1, sizeof cfg->K1);
+        memcpy(K2, cfg->K2, sizeof cfg->K2);
+        st = epi_hmat_fit_rotation(x1, x2, n, K1, K2, out->R);
+    } else if (cfg->focal_method == EPI_FOCAL_KNOWN) {
         f[0] = cfg->f_known[0];
         f[1] = cfg->f_known[1];
         sd[0] = sd[1] = 0.0;

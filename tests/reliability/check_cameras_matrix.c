@@ -184,13 +184,19 @@ START_TEST(planar_and_rotation)
     epi_synth_project(&sc, rot, t0);
     epi_synth_seed(&r, 42);
     epi_synth_noisy(&sc, &r, 0.3, x1, x2);
+    /* answered through the homography (the default), refused without it */
+    ck_assert_int_eq(epi_recon_run(rec, x1, x2, sc.n), EPI_W_PURE_ROTATION);
+    ck_assert_int_eq(epi_recon_set_param(rec, EPI_RECON_HOMOGRAPHY_ANSWER, 0), EPI_OK);
     expect_run_fail(EPI_E_PURE_ROTATION, x1, x2, sc.n);
+    ck_assert_int_eq(epi_recon_set_param(rec, EPI_RECON_HOMOGRAPHY_ANSWER, 1), EPI_OK);
     epi_synth_make(&sc, EPI_SYNTH_TWO_PLANES, 1200.0);
     rel_planar(&sc, x1, x2, &n);
     for (i = 0; i < 2 * n; i++) {
         x1[i] += 0.3 * epi_synth_gauss(&r);
         x2[i] += 0.3 * epi_synth_gauss(&r);
     }
+    ck_assert_int_eq(epi_recon_run(rec, x1, x2, n), EPI_W_PLANAR_SCENE);
+    ck_assert_int_eq(epi_recon_set_param(rec, EPI_RECON_HOMOGRAPHY_ANSWER, 0), EPI_OK);
     expect_run_fail(EPI_E_PLANAR_SCENE, x1, x2, n);
 }
 END_TEST

@@ -32,15 +32,7 @@ __all__ = [
     "rotation_focal",
 ]
 
-HMAT = ParamSpace(
-    "epi_hmat_param",
-    "EPI_HMAT_",
-    {
-        "method": ("enum epi_hmat_method", "EPI_HMAT_METHOD_"),
-        "robust": ("enum epi_hmat_robust", "EPI_HMAT_ROBUST_"),
-    },
-    flags=("robust_adaptive",),
-)
+HMAT = ParamSpace("hmat")
 HMAT_INFO: Dict[str, int] = enum_names("epi_hmat_info", "EPI_HMAT_INFO_")
 _INT_INFO = frozenset({"iterations", "n", "inliers", "trials"})
 
@@ -97,7 +89,7 @@ def _read_info(h: Any) -> Dict[str, Any]:
         elif st == lib.EPI_E_NO_RESULT:
             info[name] = None
         else:
-            raise_error(st, None, "epi_hmat_get_info")
+            raise_error(st, None, "reading a homography result")
     return info
 
 
@@ -119,7 +111,7 @@ def find_homography(x1: Any, x2: Any, method: str = "optimal", robust: str = "no
     a, b = _arrays.point_pair(x1, x2)
     h = lib.epi_hmat_create()
     if h == ffi.NULL:
-        raise MemoryError("epi_hmat_create: out of memory")
+        raise MemoryError("cannot create a homography estimator: out of memory")
     h = ffi.gc(h, lib.epi_hmat_free)
     options = dict(options, method=method, robust=robust)
     for name, value in options.items():

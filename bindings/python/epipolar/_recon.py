@@ -130,14 +130,6 @@ class Reconstruction:
     errors: NDArray[np.float64]
     in_front: NDArray[np.bool_]
 
-    @property
-    def plane_normal(self) -> Optional[NDArray[np.float64]]:
-        """Unit normal (3,) of the plane n . X1 = d in camera 1 when
-        ``model == "homography"`` (a planar scene answered through its
-        homography), else None."""
-        if self.info.get("model") != "homography":
-            return None
-        return np.array([self.info["plane_nx"], self.info["plane_ny"], self.info["plane_nz"]])
     f1: float
     f2: float
     f1_sd: float
@@ -155,6 +147,10 @@ class Reconstruction:
     homography_residual: float
     fmat_residual: float
     warnings: List[int]
+    model: str
+    plane_nx: float
+    plane_ny: float
+    plane_nz: float
     info: Dict[str, Any]
     principal_points: Tuple[NDArray[np.float64], NDArray[np.float64]]
 
@@ -171,6 +167,14 @@ class Reconstruction:
         self.principal_points = principal_points
         self._cameras = cameras
 
+    @property
+    def plane_normal(self) -> Optional[NDArray[np.float64]]:
+        """Unit normal (3,) of the plane n . X1 = d in camera 1 when
+        ``model == "homography"`` (a planar scene answered through its
+        homography), else None."""
+        if self.info.get("model") != "homography":
+            return None
+        return np.array([self.info["plane_nx"], self.info["plane_ny"], self.info["plane_nz"]])
     @property
     def K1(self) -> NDArray[np.float64]:
         if self._cameras is not None:
@@ -395,6 +399,7 @@ class Reconstructor:
                     raise_error(s, None, what)
             out["in_front"] = in_front
             cams = self._cameras
+            pp: Optional[Tuple[np.ndarray, np.ndarray]]
             if cams is not None:
                 pp = (cams[0][:2, 2].copy(), cams[1][:2, 2].copy())
             else:
