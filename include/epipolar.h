@@ -321,6 +321,41 @@ EPI_API epi_fmat *epi_fmat_create(void);
 /** Free an estimator. NULL is a no-op. */
 EPI_API void epi_fmat_free(epi_fmat *est);
 
+/** Create an estimator whose memory all comes from the caller's allocator
+ *  (docs/embedded.md): the handle itself, its workspace and every buffer of
+ *  every call on it. There is no global state: each handle keeps its own
+ *  allocator, and handles with different allocators are independent.
+ *  @param alloc_fn  returns @p size bytes aligned like malloc's (for any
+ *                   double or size_t), or NULL when out of memory (the call
+ *                   then fails with EPI_E_NO_MEMORY). Called with @p user.
+ *  @param free_fn   releases a block alloc_fn returned (never NULL blocks).
+ *                   May be a no-op for an arena (then reserve first:
+ *                   growing the workspace releases the smaller block).
+ *  @param user      passed to both, untouched; may be NULL.
+ *  The library never calls realloc. Both functions are called only from
+ *  calls on this handle (or a recon handle that owns it), on that thread.
+ *  @return the handle, or NULL (alloc_fn or free_fn NULL, or out of
+ *  memory). Free with epi_fmat_free, which uses free_fn.
+ *  @since 1.1 */
+EPI_API epi_fmat *epi_fmat_create_with_allocator(void *(*alloc_fn)(void *user, size_t size),
+                                                 void (*free_fn)(void *user, void *ptr), void *user);
+
+/** Pre-size the workspace of @p est for calls with up to @p n
+ *  correspondences, with any method and robust setting: afterwards no call
+ *  with n or fewer points allocates. Calls with more points grow it again
+ *  (one allocation, kept). Leaves the parameters alone and drops the result.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL), EPI_E_OVERFLOW,
+ *  EPI_E_NO_MEMORY. @since 1.1 */
+EPI_API epi_status epi_fmat_reserve(epi_fmat *est, size_t n);
+
+/** Bytes that an epi_fmat handle asks its allocator for, at most, counting
+ *  everything it holds at once (handle, workspace, inlier mask), over any
+ *  sequence of calls with up to @p n correspondences (any method, robust or
+ *  not; n = 0: the handle alone). The allocator's own overhead per block is
+ *  not included (at most 3 blocks are live).
+ *  @return the bound, or 0 when it overflows size_t. @since 1.1 */
+EPI_API size_t epi_fmat_memory_bound(size_t n);
+
 /** Set parameter @p p to @p value.
  *  @return EPI_OK, or EPI_E_INVALID_ARG (NULL handle, unknown key, NaN, value
  *  outside epi_fmat_param_bounds, or a non-integer for an integer parameter);
@@ -506,6 +541,27 @@ EPI_API epi_recon *epi_recon_create(void);
 
 /** Free a handle. NULL is a no-op. */
 EPI_API void epi_recon_free(epi_recon *rec);
+
+/** Create a reconstruction handle whose memory, including that of its F
+ *  step, all comes from the caller's allocator; the arguments are those of
+ *  epi_fmat_create_with_allocator (docs/embedded.md).
+ *  @return the handle, or NULL (alloc_fn or free_fn NULL, or out of
+ *  memory). @since 1.1 */
+EPI_API epi_recon *epi_recon_create_with_allocator(void *(*alloc_fn)(void *user, size_t size),
+                                                   void (*free_fn)(void *user, void *ptr), void *user);
+
+/** Pre-size @p rec (results, workspace, F step) for runs with up to @p n
+ *  correspondences: afterwards no epi_recon_run with n or fewer points
+ *  allocates. Drops the result; keeps parameters and principal points.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL), EPI_E_OVERFLOW,
+ *  EPI_E_NO_MEMORY. @since 1.1 */
+EPI_API epi_status epi_recon_reserve(epi_recon *rec, size_t n);
+
+/** Bytes that an epi_recon handle asks its allocator for, at most, at once,
+ *  over any sequence of runs with up to @p n correspondences (as
+ *  epi_fmat_memory_bound; at most 6 blocks are live).
+ *  @return the bound, or 0 when it overflows size_t. @since 1.1 */
+EPI_API size_t epi_recon_memory_bound(size_t n);
 
 /** Set parameter @p p to @p value.
  *  @return EPI_OK, or EPI_E_INVALID_ARG (NULL handle, unknown key, NaN, value

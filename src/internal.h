@@ -54,6 +54,54 @@ extern const epi__allocator epi__default_allocator;
 void *epi__alloc_array(const epi__allocator *a, size_t count, size_t size);
 void epi__release(const epi__allocator *a, void *ptr);
 
+/** Fill @p out with the caller's allocator of a *_create_with_allocator
+ *  call. @return EPI_E_INVALID_ARG when alloc_fn or free_fn is NULL. */
+epi_status epi__allocator_make(epi__allocator *out, void *(*alloc_fn)(void *user, size_t size),
+                               void (*free_fn)(void *user, void *ptr), void *user);
+
+/* ---------------------------------------------------------------------
+ * Workspace: scratch memory a handle keeps between calls (workspace.c).
+ * A call reserves what it needs first (one allocation from the handle's
+ * allocator, only when the workspace must grow), then takes its buffers
+ * from epi__ws_allocator(): slices of the workspace, returned in reverse
+ * order (LIFO), so that steady-state calls allocate nothing. A request
+ * the workspace cannot hold goes to the handle's allocator.
+ * --------------------------------------------------------------------- */
+
+#define EPI__WS_ALIGN 16
+typedef struct epi__workspace {
+    const epi__allocator *parent; /* the handle's allocator */
+    epi__allocator slices;        /* hands out slices of buf */
+    unsigned char *buf;
+    size_t cap, used;
+} epi__workspace;
+
+/** Bytes a slice of count * size bytes takes (rounded up to EPI__WS_ALIGN);
+ *  SIZE_MAX on overflow. Sum these to size a reserve. */
+size_t epi__ws_bytes(size_t count, size_t size);
+/** An empty workspace over @p parent (which must outlive it). */
+void epi__ws_init(epi__workspace *ws, const epi__allocator *parent);
+/** Grow the workspace to at least @p bytes (no slice may be live).
+ *  @return EPI_OK or EPI_E_NO_MEMORY (the workspace is then empty). */
+epi_status epi__ws_reserve(epi__workspace *ws, size_t bytes);
+/** The allocator that hands out slices of the workspace. */
+const epi__allocator *epi__ws_allocator(const epi__workspace *ws);
+/** Release the workspace to its parent allocator. */
+void epi__ws_free(epi__workspace *ws);
+
+/* ---------------------------------------------------------------------
+ * Handles built on other handles' allocators (recon owns an fmat).
+ * --------------------------------------------------------------------- */
+
+/** epi_fmat_create with allocator @p a (copied into the handle). */
+epi_fmat *epi__fmat_new(const epi__allocator *a);
+/** Pre-size @p est for n correspondences: robust = 0 leaves out what only
+ *  robust estimation needs. @return EPI_OK, EPI_E_OVERFLOW, EPI_E_NO_MEMORY. */
+epi_status epi__fmat_reserve(epi_fmat *est, size_t n, int robust);
+/** Bytes an fmat handle holds at most for calls with up to n points
+ *  (without robust estimation when robust = 0); 0 on overflow. */
+size_t epi__fmat_memory_bound(size_t n, int robust);
+
 #ifdef EPI_TESTING
 /* Test builds only (cmake -DEPI_TESTING=ON; tests link epipolar_static).
  * State is per thread. arm(k, 0) makes the k-th allocation request from

@@ -86,5 +86,10 @@ struct H {};
 
 %epi_status_typemap(epi_status, epi_status_message($1))
 
+/* caller-supplied allocators take C function pointers: C callers only
+ * (a binding's memory is its runtime's; docs/embedded.md) */
+%ignore epi_fmat_create_with_allocator;
+%ignore epi_recon_create_with_allocator;
+
 %include "epipolar_gen.i"
 %include "epipolar.h"

@@ -344,6 +344,11 @@ foreach(d IN LISTS decls)
   if(verb STREQUAL "last_message")
     set(has_last_message_${owner} TRUE)
   endif()
+  if(args MATCHES "\\(\\*")
+    # function-pointer arguments (caller-supplied allocators) are for C
+    # callers only; epipolar.i ignores the C function
+    continue()
+  endif()
   epi_camel("${verb}" FALSE camel)
   string(REGEX REPLACE "^epi_" "" oshort "${owner}")
   if(ret STREQUAL "epi_status")

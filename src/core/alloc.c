@@ -127,3 +127,14 @@ epi_status epi__check_points(epi__msg *msg, const double *x1, const double *x2, 
     EPI_FAIL_IF(!epi__all_finite(x2, 2 * n), msg, EPI_E_NONFINITE, "x2 contains NaN or infinity");
     return EPI_OK;
 }
+
+epi_status epi__allocator_make(epi__allocator *out, void *(*alloc_fn)(void *user, size_t size),
+                               void (*free_fn)(void *user, void *ptr), void *user)
+{
+    if (alloc_fn == NULL || free_fn == NULL)
+        return EPI_E_INVALID_ARG;
+    out->alloc = alloc_fn;
+    out->release = free_fn;
+    out->ctx = user;
+    return EPI_OK;
+}

@@ -6,7 +6,8 @@
 #include "methods.h"
 
 struct epi_fmat {
-    epi__allocator alloc;
+    epi__allocator alloc;  /* the caller's, or malloc/free */
+    epi__workspace ws;     /* per-call scratch, kept between calls (internal.h) */
     epi__msg msg;
     /* parameters, indexed by epi__fmat_param_index */
     double param[17];
@@ -70,17 +71,32 @@ static int epi__fmat_param_index(epi_fmat_param p)
     return (k >= 0 && k < EPI__NPARAM - EPI__NPARAM_CORE) ? EPI__NPARAM_CORE + (int)k : -1;
 }
 
-epi_fmat *epi_fmat_create(void)
+epi_fmat *epi__fmat_new(const epi__allocator *a)
 {
-    epi_fmat *est = (epi_fmat *)epi__alloc_array(&epi__default_allocator, 1, sizeof(epi_fmat));
+    epi_fmat *est = (epi_fmat *)epi__alloc_array(a, 1, sizeof(epi_fmat));
     int k;
     if (est == NULL)
         return NULL;
     memset(est, 0, sizeof *est);
-    est->alloc = epi__default_allocator;
+    est->alloc = *a;
+    epi__ws_init(&est->ws, &est->alloc);
     for (k = 0; k < EPI__NPARAM; k++)
         est->param[k] = epi__fmat_params[k].def;
     return est;
+}
+
+epi_fmat *epi_fmat_create(void)
+{
+    return epi__fmat_new(&epi__default_allocator);
+}
+
+epi_fmat *epi_fmat_create_with_allocator(void *(*alloc_fn)(void *user, size_t size),
+                                         void (*free_fn)(void *user, void *ptr), void *user)
+{
+    epi__allocator a;
+    if (epi__allocator_make(&a, alloc_fn, free_fn, user) < 0)
+        return NULL;
+    return epi__fmat_new(&a);
 }
 
 void epi_fmat_free(epi_fmat *est)
@@ -89,8 +105,66 @@ void epi_fmat_free(epi_fmat *est)
     if (est == NULL)
         return;
     a = est->alloc;
+    epi__ws_free(&est->ws);
     epi__release(&a, est->mask);
     epi__release(&a, est);
+}
+
+/* Workspace bytes of one estimate: the robust search's block, and inside
+ * it (its trial and final fits) the Gold Standard's 4n corrections. */
+static size_t epi__fmat_ws_need(size_t n, int robust, int gold)
+{
+    size_t b = 0;
+    if (robust)
+        b += epi__ws_bytes(EPI__ROBUST_WORK_DOUBLES(n), sizeof(double));
+    if (gold)
+        b += epi__ws_bytes(4 * n, sizeof(double));
+    return b;
+}
+
+size_t epi__fmat_memory_bound(size_t n, int robust)
+{
+    if (n > SIZE_MAX / (8 * sizeof(double)))
+        return 0;
+    /* the handle, the inlier mask (robust only), the workspace */
+    return sizeof(epi_fmat) + (robust ? n : 0) + epi__fmat_ws_need(n, robust, 1);
+}
+
+size_t epi_fmat_memory_bound(size_t n)
+{
+    return epi__fmat_memory_bound(n, 1);
+}
+
+/* Grow the mask (robust only) and the workspace for n points. */
+static epi_status epi__fmat_grow(epi_fmat *est, size_t n, int robust, int gold)
+{
+    if (robust && est->mask_cap < n) { /* the mask is kept by the handle, grown when needed */
+        epi__release(&est->alloc, est->mask);
+        est->mask_cap = 0;
+        est->mask = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
+        EPI_FAIL_IF(est->mask == NULL, &est->msg, EPI_E_NO_MEMORY, "cannot allocate the inlier mask of %zu bytes",
+                    n);
+        est->mask_cap = n;
+    }
+    EPI_FAIL_IF(epi__ws_reserve(&est->ws, epi__fmat_ws_need(n, robust, gold)) < 0, &est->msg, EPI_E_NO_MEMORY,
+                "cannot allocate the workspace for %zu correspondences", n);
+    return EPI_OK;
+}
+
+epi_status epi__fmat_reserve(epi_fmat *est, size_t n, int robust)
+{
+    if (est == NULL)
+        return EPI_E_INVALID_ARG;
+    epi__msg_clear(&est->msg);
+    est->has_result = 0; /* growing the mask loses a robust result's */
+    EPI_FAIL_IF(n > SIZE_MAX / (8 * sizeof(double)), &est->msg, EPI_E_OVERFLOW,
+                "n = %zu correspondences: array sizes overflow", n);
+    return epi__fmat_grow(est, n, robust, 1);
+}
+
+epi_status epi_fmat_reserve(epi_fmat *est, size_t n)
+{
+    return epi__fmat_reserve(est, n, 1);
 }
 
 epi_status epi_fmat_param_bounds(epi_fmat_param p, double *lo_out, double *hi_out)
@@ -292,7 +366,7 @@ static epi_status epi__fmat_fit(epi_fmat *est, const double *x1, const double *x
         EPI_TRY(epi__fmat_ls_checked(&est->msg, &d, u_ls, ls_eval));
 
     if (method == EPI_FMAT_METHOD_GOLD_STANDARD) {
-        tilde = (double *)epi__alloc_array(&est->alloc, 4 * n, sizeof(double));
+        tilde = (double *)epi__alloc_array(epi__ws_allocator(&est->ws), 4 * n, sizeof(double));
         EPI_FAIL_IF(tilde == NULL, &est->msg, EPI_E_NO_MEMORY, "cannot allocate %zu corrections", 4 * n);
     }
     r->reproj = 0.0;
@@ -301,7 +375,7 @@ static epi_status epi__fmat_fit(epi_fmat *est, const double *x1, const double *x
     r->method_used = 0;
     st = epi__fmat_run(est, &d, u_ls, warm, r->u, tilde, &r->iterations, &r->converged, &r->method_used,
                        &r->reproj);
-    epi__release(&est->alloc, tilde);
+    epi__release(epi__ws_allocator(&est->ws), tilde);
     if (st < 0)
         return st;
     if (F_start != NULL) {
@@ -366,20 +440,12 @@ static epi_status epi__fmat_robust(epi_fmat *est, const double *x1, const double
     o.adaptive = EPI__P(est, EPI_FMAT_ROBUST_ADAPTIVE) != 0.0;
     o.degeneracy_check = EPI__P(est, EPI_FMAT_ROBUST_DEGENERACY_CHECK) != 0.0;
     o.seed = (uint64_t)EPI__P(est, EPI_FMAT_SEED);
-    if (est->mask_cap < n) { /* the mask is kept by the handle, grown when needed */
-        epi__release(&est->alloc, est->mask);
-        est->mask_cap = 0;
-        est->mask = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
-        EPI_FAIL_IF(est->mask == NULL, &est->msg, EPI_E_NO_MEMORY, "cannot allocate the inlier mask of %zu bytes",
-                    n);
-        est->mask_cap = n;
-    }
     EPI_TRY(epi__frame_init(&est->msg, &fr, x1, x2, n, EPI__P(est, EPI_FMAT_CENTERING) == EPI_FMAT_CENTER_GIVEN,
                             EPI__P(est, EPI_FMAT_CENTER_X), EPI__P(est, EPI_FMAT_CENTER_Y),
                             EPI__P(est, EPI_FMAT_F0)));
     ctx.est = est;
     ctx.r = r;
-    return epi__robust_estimate(&est->msg, &est->alloc, &o, x1, x2, n, &fr, epi__fmat_fit_cb, &ctx, &est->rng,
+    return epi__robust_estimate(&est->msg, epi__ws_allocator(&est->ws), &o, x1, x2, n, &fr, epi__fmat_fit_cb, &ctx, &est->rng,
                                 est->mask, F, info);
 }
 
@@ -401,6 +467,8 @@ epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, 
     EPI_FAIL_IF(epi__overlaps(F_out, 9 * sizeof(double), x1, 2 * n * sizeof(double)) ||
                     epi__overlaps(F_out, 9 * sizeof(double), x2, 2 * n * sizeof(double)),
                 &est->msg, EPI_E_ALIASING, "F_out overlaps x1 or x2");
+
+    EPI_TRY(epi__fmat_grow(est, n, robust != EPI_FMAT_ROBUST_NONE, method == EPI_FMAT_METHOD_GOLD_STANDARD));
 
     memset(&ri, 0, sizeof ri);
     if (robust == EPI_FMAT_ROBUST_NONE) {

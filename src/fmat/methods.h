@@ -113,6 +113,11 @@ void epi__robust_seed(uint64_t *state, uint64_t seed);
  *  set is stable. The last final fit (F_start == NULL) produced F_out. mask_out (n
  *  bytes) receives 1 for the inliers of F_out. Scratch comes from @p al.
  *  On failure mask_out, F_out and info are untouched. */
+/** Doubles of the one block epi__robust_estimate allocates for n points:
+ *  9n doubles, 2n indices, 4n bytes (n <= SIZE_MAX / 64, checked by the caller). */
+#define EPI__ROBUST_WORK_DOUBLES(n) \
+    (9 * (n) + 2 * (n) * ((sizeof(size_t) + sizeof(double) - 1) / sizeof(double)) + \
+     (4 * (n) + sizeof(double) - 1) / sizeof(double))
 epi_status epi__robust_estimate(epi__msg *msg, const epi__allocator *al, const epi__robust_opts *o,
                                 const double *x1, const double *x2, size_t n, const epi__frame *fr,
                                 epi__robust_fit_fn fit, void *ctx, uint64_t *rng, unsigned char *mask_out,

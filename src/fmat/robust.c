@@ -1193,9 +1193,7 @@ epi_status epi__robust_estimate(epi__msg *msg, const epi__allocator *al, const e
     EPI_FAIL_IF(!(s.t2 > 0.0) || !isfinite(s.t2), msg, EPI_E_INVALID_ARG,
                 "EPI_FMAT_ROBUST_THRESHOLD = %g px is not usable with f0 = %g px", o->threshold, fr->f0);
 
-    /* one block: 9n doubles, 2n indices, 4n bytes (n <= SIZE_MAX / 64 is checked by the caller) */
-    nd = 9 * n + 2 * n * ((sizeof(size_t) + sizeof(double) - 1) / sizeof(double)) +
-         (4 * n + sizeof(double) - 1) / sizeof(double);
+    nd = EPI__ROBUST_WORK_DOUBLES(n); /* one block: 9n doubles, 2n indices, 4n bytes */
     block = epi__alloc_array(al, nd, sizeof(double));
     EPI_FAIL_IF(block == NULL, msg, EPI_E_NO_MEMORY, "cannot allocate the robust estimation's %zu doubles", nd);
     s.q = (double *)block;

@@ -8,13 +8,16 @@
  * reprojection error wins (end of 4.5.2).
  */
 
+#include <stdint.h>
+
 #include "recon.h"
 
 #define EPI__RNPARAM 16
 #define EPI__RNINFO 14
 
 struct epi_recon {
-    epi__allocator alloc;
+    epi__allocator alloc; /* the caller's, or malloc/free; also the F step's */
+    epi__workspace ws;    /* per-call scratch, kept between calls (internal.h) */
     epi__msg msg;
     double param[EPI__RNPARAM]; /* indexed by key - EPI_RECON_FOCAL_METHOD */
     int has_pp;
@@ -64,22 +67,37 @@ static int epi__recon_param_index(epi_recon_param p)
     return (k >= 0 && k < EPI__RNPARAM) ? (int)k : -1;
 }
 
-epi_recon *epi_recon_create(void)
+static epi_recon *epi__recon_new(const epi__allocator *a)
 {
-    epi_recon *rec = (epi_recon *)epi__alloc_array(&epi__default_allocator, 1, sizeof(epi_recon));
+    epi_recon *rec = (epi_recon *)epi__alloc_array(a, 1, sizeof(epi_recon));
     int k;
     if (rec == NULL)
         return NULL;
     memset(rec, 0, sizeof *rec);
-    rec->alloc = epi__default_allocator;
+    rec->alloc = *a;
+    epi__ws_init(&rec->ws, &rec->alloc);
     for (k = 0; k < EPI__RNPARAM; k++)
         rec->param[k] = epi__recon_params[k].def;
-    rec->fm = epi_fmat_create();
+    rec->fm = epi__fmat_new(&rec->alloc);
     if (rec->fm == NULL) {
         epi__release(&rec->alloc, rec);
         return NULL;
     }
     return rec;
+}
+
+epi_recon *epi_recon_create(void)
+{
+    return epi__recon_new(&epi__default_allocator);
+}
+
+epi_recon *epi_recon_create_with_allocator(void *(*alloc_fn)(void *user, size_t size),
+                                           void (*free_fn)(void *user, void *ptr), void *user)
+{
+    epi__allocator a;
+    if (epi__allocator_make(&a, alloc_fn, free_fn, user) < 0)
+        return NULL;
+    return epi__recon_new(&a);
 }
 
 void epi_recon_free(epi_recon *rec)
@@ -89,6 +107,7 @@ void epi_recon_free(epi_recon *rec)
         return;
     a = rec->alloc;
     epi_fmat_free(rec->fm);
+    epi__ws_free(&rec->ws);
     epi__release(&a, rec->X);
     epi__release(&a, rec->front);
     epi__release(&a, rec);
@@ -267,25 +286,55 @@ static int epi__failure_rank(epi_status s)
     }
 }
 
+/* The results (8n doubles, n bytes; kept) and the workspace of one run: two
+ * hypotheses' corrections (10n doubles). Called when the handle holds no
+ * result: the old arrays go first, so the peak is the new size only. */
 static epi_status epi__recon_reserve(epi_recon *rec, size_t n)
 {
-    double *X;
-    unsigned char *front;
-    if (rec->cap >= n)
-        return EPI_OK;
-    X = (double *)epi__alloc_array(&rec->alloc, n, 8 * sizeof(double));
-    front = (unsigned char *)epi__alloc_array(&rec->alloc, n, 1);
-    if (X == NULL || front == NULL) {
-        epi__release(&rec->alloc, X);
-        epi__release(&rec->alloc, front);
-        return epi__fail(&rec->msg, EPI_E_NO_MEMORY, "cannot allocate the results of %zu points", n);
+    if (rec->cap < n) {
+        epi__release(&rec->alloc, rec->X);
+        epi__release(&rec->alloc, rec->front);
+        rec->cap = 0;
+        rec->X = (double *)epi__alloc_array(&rec->alloc, n, 8 * sizeof(double));
+        rec->front = (unsigned char *)epi__alloc_array(&rec->alloc, n, 1);
+        if (rec->X == NULL || rec->front == NULL) {
+            epi__release(&rec->alloc, rec->X);
+            epi__release(&rec->alloc, rec->front);
+            rec->X = NULL;
+            rec->front = NULL;
+            return epi__fail(&rec->msg, EPI_E_NO_MEMORY, "cannot allocate the results of %zu points", n);
+        }
+        rec->cap = n;
     }
-    epi__release(&rec->alloc, rec->X);
-    epi__release(&rec->alloc, rec->front);
-    rec->X = X;
-    rec->front = front;
-    rec->cap = n;
+    EPI_FAIL_IF(epi__ws_reserve(&rec->ws, epi__ws_bytes(n, 10 * sizeof(double))) < 0, &rec->msg, EPI_E_NO_MEMORY,
+                "cannot allocate scratch for %zu points", n);
     return EPI_OK;
+}
+
+epi_status epi_recon_reserve(epi_recon *rec, size_t n)
+{
+    epi_status st;
+    if (rec == NULL)
+        return EPI_E_INVALID_ARG;
+    epi__msg_clear(&rec->msg);
+    rec->has_result = 0;
+    EPI_FAIL_IF(n > SIZE_MAX / (8 * sizeof(double)), &rec->msg, EPI_E_OVERFLOW,
+                "n = %zu correspondences: array sizes overflow", n);
+    EPI_TRY(epi__recon_reserve(rec, n));
+    /* the F step never runs robust estimation; any method may be set */
+    st = epi__fmat_reserve(rec->fm, n, 0);
+    if (st < 0)
+        return epi__fail(&rec->msg, st, "F step: %s", epi_fmat_last_message(rec->fm));
+    return EPI_OK;
+}
+
+size_t epi_recon_memory_bound(size_t n)
+{
+    size_t fm = epi__fmat_memory_bound(n, 0);
+    if (fm == 0)
+        return 0;
+    /* the handle, its F step, the results, the workspace */
+    return sizeof(epi_recon) + fm + n * (8 * sizeof(double) + 1) + epi__ws_bytes(n, 10 * sizeof(double));
 }
 
 static epi_status epi__recon_pipeline(epi_recon *rec, const double *x1, const double *x2, size_t n,
@@ -516,10 +565,10 @@ epi_status epi_recon_run(epi_recon *rec, const double *x1, const double *x2, siz
     rec->c1 = rec->X + 3 * n;
     rec->c2 = rec->c1 + 2 * n;
     rec->err = rec->c2 + 2 * n;
-    scratch = (double *)epi__alloc_array(&rec->alloc, n, 10 * sizeof(double));
+    scratch = (double *)epi__alloc_array(epi__ws_allocator(&rec->ws), n, 10 * sizeof(double));
     EPI_FAIL_IF(scratch == NULL, &rec->msg, EPI_E_NO_MEMORY, "cannot allocate scratch for %zu points", n);
     st = epi__recon_pipeline(rec, x1, x2, n, scratch);
-    epi__release(&rec->alloc, scratch);
+    epi__release(epi__ws_allocator(&rec->ws), scratch);
     if (st < 0)
         rec->has_result = 0;
     return st;
