@@ -38,3 +38,30 @@ set_tests_properties(consumer PROPERTIES TIMEOUT 300)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt)
   add_subdirectory(reliability)
 endif()
+
+# include/epipolar.h in every language mode (C89 ... C++17) with gcc, clang, g++, clang++, -Werror
+add_test(NAME header_modes
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/header/check_modes.sh ${PROJECT_SOURCE_DIR}/include
+          ${CMAKE_CURRENT_BINARY_DIR}/header-modes)
+set_tests_properties(header_modes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# stack budget (docs/embedded.md): the library compiled once more with the
+# build's flags plus -fstack-usage and the call graph (gcc >= 10); every
+# public entry point's worst chain of library frames must stay within
+# EPI_STACK_BUDGET. Instrumented builds have other frames: not checked.
+set(EPI_STACK_BUDGET 24576 CACHE STRING "Stack budget of every public entry point, bytes of library frames")
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_C_COMPILER_VERSION VERSION_GREATER_EQUAL 10 AND Python3_FOUND
+   AND NOT EPI_SANITIZE AND NOT CMAKE_C_FLAGS MATCHES "coverage|sanitize|fprofile")
+  add_library(epi_stack_objects OBJECT ${EPI_SOURCES})
+  target_include_directories(epi_stack_objects PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(epi_stack_objects PRIVATE ${EPI_WARNINGS} -Wvla -fstack-usage -fcallgraph-info=su)
+  target_link_libraries(epi_stack_objects PRIVATE PkgConfig::LAPACKE)
+  set_target_properties(epi_stack_objects PROPERTIES C_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" _epi_bt)
+  add_test(NAME stack_budget
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/stack/stack_report.py
+            --header ${PROJECT_SOURCE_DIR}/include/epipolar.h --budget ${EPI_STACK_BUDGET}
+            "--flags=${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION} ${CMAKE_SYSTEM_PROCESSOR} ${CMAKE_C_FLAGS_${_epi_bt}}"
+            ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/epi_stack_objects.dir)
+endif()
