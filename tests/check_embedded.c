@@ -4,8 +4,10 @@
  * be called at all, by the library, LAPACK or libc on its behalf), the peak
  * stays within epi_*_memory_bound(N) for N = 8, 100, 1000, and a reserved
  * handle makes no allocation in 1000 further calls. */
+#define _POSIX_C_SOURCE 200809L /* pthread_attr_setstack */
 #include <check.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
@@ -354,6 +356,8 @@ START_TEST(arena_limits)
     ck_assert_int_eq(epi_fmat_estimate(e, T1, T2, 100, F), EPI_OK); /* EFNS needs no workspace */
     epi_fmat_free(e);
     ck_assert_int_eq(a.live, 0);
+    printf("handles alone: epi_fmat %zu bytes, epi_recon %zu bytes (memory_bound(0))\n", epi_fmat_memory_bound(0),
+           epi_recon_memory_bound(0));
     ck_assert_int_eq(epi_fmat_memory_bound(SIZE_MAX / 2), 0);
     ck_assert_int_eq(epi_recon_memory_bound(SIZE_MAX / 2), 0);
     ck_assert_int_eq(epi_fmat_reserve(NULL, 8), EPI_E_INVALID_ARG);
@@ -369,6 +373,85 @@ START_TEST(arena_limits)
 }
 END_TEST
 
+/* ------------------------------------------------------------ measured stack
+ * Each heavy entry point runs on a thread whose stack is painted first; the
+ * deepest byte it changed is its whole stack use, LAPACK and libc included
+ * (tests/stack/stack_report.py bounds the library's own frames statically).
+ * docs/embedded.md asks for a 32 KiB stack: this is the check. */
+#define STACK_BYTES (256u << 10)
+#define STACK_ASKED (32u << 10)
+static union {
+    unsigned char b[STACK_BYTES];
+    double align;
+} stack_mem;
+
+typedef struct stack_job {
+    int what;
+    size_t n;
+} stack_job;
+
+static void *stack_run(void *arg)
+{
+    const stack_job *j = (const stack_job *)arg;
+    epi_fmat *e;
+    epi_recon *r;
+    double cov[81];
+    switch (j->what) {
+    case 0: /* every method with LO-RANSAC, then without robust estimation */
+        e = epi_fmat_create();
+        if (e != NULL) {
+            int m;
+            for (m = 0; m <= EPI_FMAT_METHOD_GOLD_STANDARD; m++) {
+                fmat_calls(e, j->n, m, EPI_FMAT_ROBUST_LO_RANSAC);
+                fmat_calls(e, j->n, m, EPI_FMAT_ROBUST_NONE);
+                OK(epi_fmat_covariance(e, cov));
+            }
+        }
+        epi_fmat_free(e);
+        break;
+    case 1:
+        r = epi_recon_create();
+        if (r != NULL) {
+            int f;
+            for (f = 0; f <= EPI_FOCAL_KNOWN; f++)
+                recon_calls(r, j->n, f, EPI_FMAT_METHOD_GOLD_STANDARD);
+        }
+        epi_recon_free(r);
+        break;
+    default:
+        utility_calls(j->n);
+        break;
+    }
+    return NULL;
+}
+
+START_TEST(stack_measured)
+{
+    static const char *names[3] = { "epi_fmat_* (every method, robust and not)", "epi_recon_* (every focal method)",
+                                    "the functions without a handle" };
+    stack_job j;
+    pthread_attr_t at;
+    pthread_t th;
+    size_t used, k;
+    make_scene(100);
+    j.what = _i;
+    j.n = 100;
+    memset(stack_mem.b, 0xA5, sizeof stack_mem.b);
+    ck_assert_int_eq(pthread_attr_init(&at), 0);
+    ck_assert_int_eq(pthread_attr_setstack(&at, stack_mem.b, sizeof stack_mem.b), 0);
+    ck_assert_int_eq(pthread_create(&th, &at, stack_run, &j), 0);
+    ck_assert_int_eq(pthread_join(th, NULL), 0);
+    pthread_attr_destroy(&at);
+    CHECK_NO_FAILURE();
+    for (k = 0; k < sizeof stack_mem.b && stack_mem.b[k] == 0xA5; k++) /* the stack grows down */
+        ;
+    used = sizeof stack_mem.b - k;
+    printf("stack measured: %-42s %6zu bytes (thread start, LAPACK and libc included)\n", names[_i], used);
+    ck_assert_msg(used <= STACK_ASKED, "%s used %zu bytes of stack, docs/embedded.md asks for %u", names[_i], used,
+                  STACK_ASKED);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("embedded");
@@ -380,6 +463,7 @@ int main(void)
     tcase_add_loop_test(tc, recon_arena, 0, 3);
     tcase_add_test(tc, reserved_steady_state);
     tcase_add_test(tc, arena_limits);
+    tcase_add_loop_test(tc, stack_measured, 0, 3);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# CI stage: cross-build the library and the C test suite for arm64 with
+# Debian's cross compiler and multiarch LAPACKE, and run the C tests (ctest)
+# under qemu-user. ARCHES="arm64 armhf" adds armhf when its LAPACKE exists
+# (the default is arm64 only, to stay within the stage's time). Prints one
+# line with the time of each architecture. Run as root (or with sudo).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+ARCHES=${ARCHES:-arm64}
+JOBS=${JOBS:-2}
+
+triplet() {
+  case "$1" in
+    arm64) echo aarch64-linux-gnu ;;
+    armhf) echo arm-linux-gnueabihf ;;
+    *) echo "unknown architecture $1" >&2; exit 2 ;;
+  esac
+}
+
+export DEBIAN_FRONTEND=noninteractive
+for a in $ARCHES; do $SUDO dpkg --add-architecture "$a"; done
+$SUDO apt-get update -q
+pkgs=(cmake pkg-config python3 qemu-user)
+for a in $ARCHES; do
+  pkgs+=("crossbuild-essential-$a" "liblapacke-dev:$a" "check:$a")
+done
+$SUDO apt-get install -y -q --no-install-recommends "${pkgs[@]}"
+
+for a in $ARCHES; do
+  t0=$(date +%s)
+  b=build-cross-$a
+  # the C library and C tests: no CLI (its tests are Python), bindings, benchmarks or fuzz replays
+  cmake -S . -B "$b" -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/linux-cross.cmake -DEPI_TRIPLET="$(triplet "$a")" \
+        -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEPI_WERROR=ON -DEPI_BUILD_TOOLS=OFF -DEPI_BUILD_BENCH=OFF \
+        -DEPI_BUILD_FUZZ=OFF -DEPI_BUILD_PYTHON=OFF -DEPI_BUILD_JAVA=OFF
+  cmake --build "$b" -j"$JOBS"
+  t1=$(date +%s)
+  # consumer builds a host program against the installed library: not for a cross build
+  ctest --test-dir "$b" -j"$JOBS" --output-on-failure -E '^consumer$'
+  t2=$(date +%s)
+  echo "cross $a: build $((t1 - t0)) s, ctest under $(basename "$(grep -m1 '^EPI_QEMU:' "$b/CMakeCache.txt" | cut -d= -f2)") $((t2 - t1)) s, total $((t2 - t0)) s"
+done
