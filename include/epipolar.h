@@ -160,6 +160,7 @@ EPI_API const char *epi_status_message(epi_status s);
  *       TOO_FEW_POINTS, DEGENERATE
  *   epi_fmat_get_info, _inliers ..... OK, INVALID_ARG, NO_RESULT
  *   epi_fmat_covariance ............. OK, INVALID_ARG, NUMERICAL, NO_RESULT
+ *   epi_fmat_reserve, epi_recon_reserve  OK, INVALID_ARG, NO_MEMORY, OVERFLOW
  *   epi_kcr_bound ................... OK, INVALID_ARG, NONFINITE, OVERFLOW,
  *       NUMERICAL, ALIASING, TOO_FEW_POINTS, DEGENERATE
  *   epi_sampson_errors .............. OK, INVALID_ARG, NONFINITE, OVERFLOW,

@@ -10,8 +10,8 @@ is the call graph of one translation unit, with the frame size of each
 function; inlined functions are part of their caller's frame. The worst
 stack of an entry point is the largest sum of frames along any call chain
 from it (the graph must be acyclic: the library is not recursive). Calls
-through function pointers are resolved by the table INDIRECT below; an
-indirect call it does not list fails the check. Functions outside the
+through function pointers are resolved by the table INDIRECT below (by the
+file that makes them); an indirect call it does not list fails the check. Functions outside the
 library (LAPACK, libm, memcpy, vsnprintf, a caller's allocator) are listed
 but not counted: their frames belong to the platform (docs/embedded.md).
 
@@ -24,19 +24,16 @@ import os
 import re
 import sys
 
-# caller (without gcc's .part/.isra/.constprop suffixes) -> possible targets
+# Indirect calls by the source file that makes them (which function of the
+# file makes the call depends on inlining, so the file is the key):
+# the possible targets. A caller's allocator is outside the library.
 ALLOCATORS = ["epi__malloc_cb", "epi__free_cb", "epi__ws_slice_alloc", "epi__ws_slice_release"]
 INDIRECT = {
-    "epi__alloc_array": ALLOCATORS,       # the handle's allocator: malloc/free or the workspace
-    "epi__release": ALLOCATORS,
-    "epi__ws_slice_alloc": ["epi__malloc_cb"],  # the workspace's parent (or the caller's allocator)
-    "epi__ws_slice_release": ["epi__free_cb"],
-    "epi__cov_through": ["epi__F_to_u_raw", "epi__u_to_F_raw"],
-    "epi__h_lm": ["epi__model_general", "epi__model_rotation"],
-    "epi__robust_estimate": ["epi__fmat_fit_cb"],  # robust.c's refits: the fmat handle's fit
-    "epi__rs_local_opt": ["epi__fmat_fit_cb"],
-    "epi__rs_refit": ["epi__fmat_fit_cb"],
-    "epi__rs_search": ["epi__fmat_fit_cb"],
+    "alloc.c": ALLOCATORS,                            # the handle's allocator: malloc/free or the workspace
+    "workspace.c": ["epi__malloc_cb", "epi__free_cb"],  # the workspace's parent (or a caller's allocator)
+    "convert.c": ["epi__F_to_u_raw", "epi__u_to_F_raw"],  # the maps of the covariance propagation
+    "homography.c": ["epi__model_general", "epi__model_rotation"],  # src/recon: the homography models
+    "robust.c": ["epi__fmat_fit_cb"],                 # the refits of robust estimation: the fmat handle's fit
 }
 
 NODE = re.compile(r'node: \{ title: "([^"]+)" label: "([^"]*)"( shape : ellipse)?')
@@ -59,6 +56,7 @@ def main():
     a = ap.parse_args()
 
     frames = {}     # node title -> (bytes, kind)
+    home = {}       # node title -> source file name
     edges = {}      # node title -> set of target titles
     external = set()
     by_name = {}    # base name -> [titles defined in the library]
@@ -77,6 +75,7 @@ def main():
                 external.add(title)
                 continue
             frames[title] = (int(fm.group(1)), fm.group(2))
+            home[title] = os.path.basename(f)[:-len(".ci")].replace(".c.o", ".c").replace(".o", "")
             by_name.setdefault(base(title), []).append(title)
             edges.setdefault(title, set())
         for m in EDGE.finditer(text):
@@ -98,9 +97,10 @@ def main():
         out = set()
         for t in tgts:
             if t == "__indirect_call":
-                targets = INDIRECT.get(base(src))
+                targets = INDIRECT.get(home[src])
                 if targets is None:
-                    print("FAIL: %s makes an indirect call that INDIRECT does not resolve" % base(src))
+                    print("FAIL: %s (%s) makes an indirect call that INDIRECT does not resolve" %
+                          (base(src), home[src]))
                     status = 1
                     continue
                 for name in targets:
