@@ -20,13 +20,19 @@ triplet() {
 }
 
 export DEBIAN_FRONTEND=noninteractive
-for a in $ARCHES; do $SUDO dpkg --add-architecture "$a"; done
-$SUDO apt-get update -q
 pkgs=(cmake pkg-config python3 qemu-user)
 for a in $ARCHES; do
   pkgs+=("crossbuild-essential-$a" "liblapacke-dev:$a" "check:$a")
 done
-$SUDO apt-get install -y -q --no-install-recommends "${pkgs[@]}"
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  for a in $ARCHES; do $SUDO dpkg --add-architecture "$a"; done
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
 
 for a in $ARCHES; do
   t0=$(date +%s)

@@ -23,7 +23,7 @@ for cc in gcc clang; do
   echo "size ($cc -Os, $(uname -m)): libepipolar.a text $text B, data $data B, bss $bss B;" \
        "libepipolar.so $(stat -c %s "$so") B (with symbols)"
   if [ "$cc" = gcc ]; then
-    ctest --test-dir "$b" -R '^stack_budget$' -V | sed -n 's/^[0-9]*: //p' | grep -E 'budget|epi_fmat_estimate|epi_recon_run|deepest|largest'
+    ctest --test-dir "$b" -R '^stack_budget$' -V | sed -n 's/^[0-9]*: //p' | grep -v 'Test command' | grep -E 'budget|epi_fmat_estimate|epi_recon_run|deepest|largest'
   fi
 done
 echo "embedded stage: $(( $(date +%s) - t0 )) s"

@@ -66,6 +66,18 @@ epi_status epi__allocator_make(epi__allocator *out, void *(*alloc_fn)(void *user
  * from epi__ws_allocator(): slices of the workspace, returned in reverse
  * order (LIFO), so that steady-state calls allocate nothing. A request
  * the workspace cannot hold goes to the handle's allocator.
+ *
+ * The pattern of every handle (fmat_handle.c, recon_handle.c):
+ *   struct epi_x { epi__allocator alloc; epi__workspace ws; ... };
+ *   new(a):   x = epi__alloc_array(a, 1, sizeof *x); x->alloc = *a;
+ *             epi__ws_init(&x->ws, &x->alloc);
+ *   epi_x_create(void) = new(&epi__default_allocator);
+ *   epi_x_create_with_allocator(alloc_fn, free_fn, user) =
+ *             epi__allocator_make(&a, ...) then new(&a);
+ *   a call:   epi__ws_reserve(&x->ws, bytes of this call) first, then
+ *             epi__alloc_array(epi__ws_allocator(&x->ws), ...) / epi__release;
+ *   epi_x_reserve(x, n): epi__ws_reserve for the largest call with n points;
+ *   epi_x_free: epi__ws_free(&x->ws), then release x with x->alloc.
  * --------------------------------------------------------------------- */
 
 #define EPI__WS_ALIGN 16
