@@ -65,3 +65,12 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_C_COMPILER_VERSION VERSION_GREAT
             "--flags=${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION} ${CMAKE_SYSTEM_PROCESSOR} ${CMAKE_C_FLAGS_${_epi_bt}}"
             ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/epi_stack_objects.dir)
 endif()
+
+# cross builds run their tests under qemu-user (CMAKE_CROSSCOMPILING_EMULATOR),
+# several times slower than native: the Check suites get a longer time limit
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  foreach(src IN LISTS EPI_CHECK_SOURCES)
+    get_filename_component(name ${src} NAME_WE)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 3000)
+  endforeach()
+endif()
