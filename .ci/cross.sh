@@ -45,8 +45,10 @@ for a in $ARCHES; do
   t1=$(date +%s)
   # consumer builds a host program against the installed library: not for a cross build.
   # Check's per-test time limits are for native speed: qemu-user is several times slower.
+  st=0
   CK_TIMEOUT_MULTIPLIER=${CK_TIMEOUT_MULTIPLIER:-10} \
-  ctest --test-dir "$b" -j"$JOBS" --output-on-failure -E '^consumer$'
+  ctest --test-dir "$b" -j"$JOBS" --output-on-failure -E '^consumer$' || st=$?
   t2=$(date +%s)
-  echo "cross $a: build $((t1 - t0)) s, ctest under $(basename "$(grep -m1 '^EPI_QEMU:' "$b/CMakeCache.txt" | cut -d= -f2)") $((t2 - t1)) s, total $((t2 - t0)) s"
+  echo "cross $a: build $((t1 - t0)) s, ctest under $(basename "$(grep -m1 '^EPI_QEMU:' "$b/CMakeCache.txt" | cut -d= -f2)") $((t2 - t1)) s, total $((t2 - t0)) s$([ "$st" -eq 0 ] || echo ", FAILED")"
+  [ "$st" -eq 0 ] || exit "$st"
 done
