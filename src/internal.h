@@ -91,6 +91,8 @@ typedef struct epi__workspace {
 /** Bytes a slice of count * size bytes takes (rounded up to EPI__WS_ALIGN);
  *  SIZE_MAX on overflow. Sum these to size a reserve. */
 size_t epi__ws_bytes(size_t count, size_t size);
+/** a + b, or SIZE_MAX when it overflows (sums of epi__ws_bytes). */
+size_t epi__size_add(size_t a, size_t b);
 /** An empty workspace over @p parent (which must outlive it). */
 void epi__ws_init(epi__workspace *ws, const epi__allocator *parent);
 /** Grow the workspace to at least @p bytes (no slice may be live).

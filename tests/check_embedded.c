@@ -360,6 +360,16 @@ START_TEST(arena_limits)
            epi_recon_memory_bound(0));
     ck_assert_int_eq(epi_fmat_memory_bound(SIZE_MAX / 2), 0);
     ck_assert_int_eq(epi_recon_memory_bound(SIZE_MAX / 2), 0);
+    /* near the largest n the checks accept, the sums overflow: 0, never a wrapped value */
+    ck_assert_int_eq(epi_fmat_memory_bound(SIZE_MAX / 64), 0);
+    ck_assert_int_eq(epi_recon_memory_bound(SIZE_MAX / 64), 0);
+    ck_assert_uint_ge(epi_fmat_memory_bound(SIZE_MAX / 256), 124 * (SIZE_MAX / 256));
+    ck_assert_uint_ge(epi_recon_memory_bound(SIZE_MAX / 256), 177 * (SIZE_MAX / 256));
+    arena_init(&a);
+    e = epi_fmat_create_with_allocator(arena_alloc, arena_free, &a);
+    ck_assert_int_eq(epi_fmat_reserve(e, SIZE_MAX / 64), EPI_E_NO_MEMORY); /* the arena refuses */
+    epi_fmat_free(e);
+    ck_assert_int_eq(a.live, 0);
     ck_assert_int_eq(epi_fmat_reserve(NULL, 8), EPI_E_INVALID_ARG);
     /* the interposition sees the default allocator: the zero counts above are not vacuous */
     sys_calls = 0;

@@ -18,6 +18,11 @@ size_t epi__ws_bytes(size_t count, size_t size)
     return (b + EPI__WS_ALIGN - 1) / EPI__WS_ALIGN * EPI__WS_ALIGN;
 }
 
+size_t epi__size_add(size_t a, size_t b)
+{
+    return a > SIZE_MAX - b ? SIZE_MAX : a + b;
+}
+
 static void *epi__ws_slice_alloc(void *ctx, size_t size)
 {
     epi__workspace *ws = (epi__workspace *)ctx;

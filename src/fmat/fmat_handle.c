@@ -114,20 +114,22 @@ void epi_fmat_free(epi_fmat *est)
  * it (its trial and final fits) the Gold Standard's 4n corrections. */
 static size_t epi__fmat_ws_need(size_t n, int robust, int gold)
 {
-    size_t b = 0;
+    size_t b = 0; /* SIZE_MAX when it overflows (n <= SIZE_MAX / 64 keeps the counts exact) */
     if (robust)
-        b += epi__ws_bytes(EPI__ROBUST_WORK_DOUBLES(n), sizeof(double));
+        b = epi__ws_bytes(EPI__ROBUST_WORK_DOUBLES(n), sizeof(double));
     if (gold)
-        b += epi__ws_bytes(4 * n, sizeof(double));
+        b = epi__size_add(b, epi__ws_bytes(4 * n, sizeof(double)));
     return b;
 }
 
 size_t epi__fmat_memory_bound(size_t n, int robust)
 {
+    size_t b;
     if (n > SIZE_MAX / (8 * sizeof(double)))
         return 0;
     /* the handle, the inlier mask (robust only), the workspace */
-    return sizeof(epi_fmat) + (robust ? n : 0) + epi__fmat_ws_need(n, robust, 1);
+    b = epi__size_add(sizeof(epi_fmat) + (robust ? n : 0), epi__fmat_ws_need(n, robust, 1));
+    return b == SIZE_MAX ? 0 : b;
 }
 
 size_t epi_fmat_memory_bound(size_t n)

@@ -330,11 +330,13 @@ epi_status epi_recon_reserve(epi_recon *rec, size_t n)
 
 size_t epi_recon_memory_bound(size_t n)
 {
-    size_t fm = epi__fmat_memory_bound(n, 0);
-    if (fm == 0)
+    size_t fm = epi__fmat_memory_bound(n, 0), b;
+    if (fm == 0 || n > SIZE_MAX / (8 * sizeof(double) + 1))
         return 0;
     /* the handle, its F step, the results, the workspace */
-    return sizeof(epi_recon) + fm + n * (8 * sizeof(double) + 1) + epi__ws_bytes(n, 10 * sizeof(double));
+    b = epi__size_add(epi__size_add(sizeof(epi_recon) + fm, n * (8 * sizeof(double) + 1)),
+                      epi__ws_bytes(n, 10 * sizeof(double)));
+    return b == SIZE_MAX ? 0 : b;
 }
 
 static epi_status epi__recon_pipeline(epi_recon *rec, const double *x1, const double *x2, size_t n,
