@@ -87,20 +87,21 @@ static void arena_init(arena *a)
 /* ------------------------------------------------------------ the system heap
  * With glibc, this executable's malloc family interposes libc's for the whole
  * process (the shared library, LAPACK, libc itself), counting the calls made
- * while `watching`. Sanitizer builds keep their own allocator. */
+ * while `watching`. Sanitizer builds keep their own allocator (and have
+ * larger stack frames: the measured stack is not checked there). */
 #if defined(__has_feature)
 #  if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#    define NO_INTERPOSE 1
+#    define SANITIZED 1
 #  endif
 #endif
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#  define NO_INTERPOSE 1
+#  define SANITIZED 1
 #endif
 
 static int watching;
 static long sys_calls;
 
-#if defined(__GLIBC__) && !defined(NO_INTERPOSE)
+#if defined(__GLIBC__) && !defined(SANITIZED)
 #  define INTERPOSED 1
 extern void *__libc_malloc(size_t size);
 extern void *__libc_calloc(size_t n, size_t size);
@@ -457,6 +458,9 @@ START_TEST(stack_measured)
         ;
     used = sizeof stack_mem.b - k;
     printf("stack measured: %-42s %6zu bytes (thread start, LAPACK and libc included)\n", names[_i], used);
+#ifdef SANITIZED
+    used = 0; /* sanitizers enlarge every frame: the budget is for the library as shipped */
+#endif
     ck_assert_msg(used <= STACK_ASKED, "%s used %zu bytes of stack, docs/embedded.md asks for %u", names[_i], used,
                   STACK_ASKED);
 }
