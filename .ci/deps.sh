@@ -10,9 +10,12 @@ PKGS=(
   check                                    
   python3 python3-venv python3-dev         
   swig default-jdk-headless                
+  clang-format                             
   clang libclang-rt-14-dev llvm            
   abigail-tools                            
   gcovr                                    
+  librsvg2-bin                             
+  libsqlite3-dev                           
 )
 missing=()
 for p in "${PKGS[@]}"; do

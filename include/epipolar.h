@@ -91,6 +91,15 @@ enum epi_status_code {
     EPI_W_FOCAL_UNCERTAIN = 3,
     /** Some reconstructed points lie behind a camera. */
     EPI_W_POINTS_BEHIND = 4,
+    /** The scene is planar: motion and structure were computed from the
+     *  homography of the plane (@since 1.1). */
+    EPI_W_PLANAR_SCENE = 5,
+    /** Pure rotation (no parallax): the rotation was computed from the
+     *  homography; there is no 3-D structure (@since 1.1). */
+    EPI_W_PURE_ROTATION = 6,
+    /** A robust search found a model but its refit on the inliers could not
+     *  be trusted: the best consistent hypothesis is returned (@since 1.1). */
+    EPI_W_UNREFINED = 7,
 
     /** NULL pointer, unknown key, or a value outside its bounds. */
     EPI_E_INVALID_ARG = -1,
@@ -108,7 +117,8 @@ enum epi_status_code {
     /** An output array overlaps an input array. */
     EPI_E_ALIASING = -7,
 
-    /** Fewer than 8 correspondences. */
+    /** Fewer correspondences than the model needs (8 for F, 5 for E, 4 for
+     *  a homography). */
     EPI_E_TOO_FEW_POINTS = -20,
     /** The correspondences do not determine F (identical or collinear
      *  points, a homography fitting exactly, ...). */
@@ -136,16 +146,25 @@ enum epi_status_code {
     EPI_E_PURE_TRANSLATION = -46,
     /** Camera advancing along its optical axis (one viewpoint on the other
      *  camera's optical axis): the free method fails, the fixed one works. */
-    EPI_E_ADVANCING_CAMERA = -47
+    EPI_E_ADVANCING_CAMERA = -47,
+    /** A camera matrix K is invalid: not finite, singular, last row not
+     *  (0, 0, 1), or a focal length not positive (@since 1.1). */
+    EPI_E_INVALID_CAMERA = -48
 };
 
 /** @return a static, never-NULL English sentence for status @p s
  *  ("unknown status" for values that are not defined). */
 EPI_API const char *epi_status_message(epi_status s);
 
+/** @return the C name of status @p s ("EPI_E_DEGENERATE"), static and
+ *  never NULL: "EPI_W_UNKNOWN" / "EPI_E_UNKNOWN" for undefined positive /
+ *  negative values (@since 1.1). */
+EPI_API const char *epi_status_name(epi_status s);
+
 /* ----------------------------------------------------------------------
- * Statuses by function (docs/reliability.md has the table; the tests and
- * fuzz targets check every returned status against it). For every
+ * Statuses by function: the one list of what each function can return
+ * (every @return below lists the same; tests/status_contract.py checks
+ * that, docs/reliability.md explains the tests). For every
  * function: NULL pointers and unknown keys give EPI_E_INVALID_ARG first,
  * then EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW (before any element is read),
  * EPI_E_NONFINITE, EPI_E_ALIASING (an output overlapping an input or
@@ -155,12 +174,18 @@ EPI_API const char *epi_status_message(epi_status s);
  *   epi_fmat_set_param, _get_param, _param_bounds,
  *   epi_recon_set_param, _get_param, _param_bounds,
  *   epi_recon_set_image_size ........ OK, INVALID_ARG
+ *   epi_fmat_param_key, _param_info, _param_choice,
+ *   epi_recon_param_key, _param_info, _param_choice
+ *       ............................. OK, INVALID_ARG
  *   epi_fmat_estimate ............... OK, W_NOT_CONVERGED, W_HOMOGRAPHY,
  *       INVALID_ARG, NO_MEMORY, NONFINITE, OVERFLOW, NUMERICAL, ALIASING,
  *       TOO_FEW_POINTS, DEGENERATE
+ *   epi_fmat_estimate_batch ......... OK, INVALID_ARG, NO_MEMORY, OVERFLOW,
+ *       ALIASING (each pair's status as epi_fmat_estimate's, in status_out)
  *   epi_fmat_get_info, _inliers ..... OK, INVALID_ARG, NO_RESULT
  *   epi_fmat_covariance ............. OK, INVALID_ARG, NUMERICAL, NO_RESULT
- *   epi_fmat_reserve, epi_recon_reserve  OK, INVALID_ARG, NO_MEMORY, OVERFLOW
+ *   epi_fmat_reserve, epi_recon_reserve
+ *       ............................. OK, INVALID_ARG, NO_MEMORY, OVERFLOW
  *   epi_kcr_bound ................... OK, INVALID_ARG, NONFINITE, OVERFLOW,
  *       NUMERICAL, ALIASING, TOO_FEW_POINTS, DEGENERATE
  *   epi_sampson_errors .............. OK, INVALID_ARG, NONFINITE, OVERFLOW,
@@ -171,6 +196,7 @@ EPI_API const char *epi_status_message(epi_status s);
  *   epi_recon_set_principal_points,
  *   epi_recon_set_world_frame ....... OK, INVALID_ARG, NONFINITE
  *   epi_recon_get_principal_points .. OK, INVALID_ARG, NO_PRINCIPAL_POINT
+ *   epi_recon_set_cameras ........... OK, INVALID_ARG, INVALID_CAMERA
  *   epi_recon_run ................... OK, W_NOT_CONVERGED, W_HOMOGRAPHY,
  *       W_FOCAL_UNCERTAIN, W_POINTS_BEHIND, INVALID_ARG, NO_MEMORY,
  *       NONFINITE, OVERFLOW, NUMERICAL, TOO_FEW_POINTS, DEGENERATE,
@@ -191,7 +217,56 @@ EPI_API const char *epi_status_message(epi_status s);
  *       NONFINITE, OVERFLOW, NUMERICAL, ALIASING
  *   epi_fundamental_from_pose ....... OK, INVALID_ARG, NONFINITE, NUMERICAL,
  *       ALIASING
+ *   epi_five_point ................... OK, INVALID_ARG, NONFINITE,
+ *       NUMERICAL, ALIASING, DEGENERATE
+ *   epi_emat_set_param, _get_param, _param_bounds, _param_key,
+ *   _param_info, _param_choice, epi_hmat_set_param, _get_param,
+ *   _param_bounds, _param_key, _param_info, _param_choice .. OK,
+ *       INVALID_ARG
+ *   epi_emat_estimate ................ OK, W_NOT_CONVERGED, W_UNREFINED,
+ *       INVALID_ARG, NO_MEMORY, NONFINITE, OVERFLOW, NUMERICAL, ALIASING,
+ *       TOO_FEW_POINTS, DEGENERATE, INVALID_CAMERA
+ *   epi_emat_pose, _inliers, _covariance, _get_info,
+ *   epi_hmat_get_info, _covariance, _inliers .. OK, INVALID_ARG, NO_RESULT
+ *   epi_emat_kcr_bound ............... OK, INVALID_ARG, NONFINITE,
+ *       OVERFLOW, ALIASING, TOO_FEW_POINTS, DEGENERATE, INVALID_CAMERA
+ *   epi_hmat_estimate ................ OK, W_NOT_CONVERGED, INVALID_ARG,
+ *       NO_MEMORY, NONFINITE, OVERFLOW, NUMERICAL, ALIASING,
+ *       TOO_FEW_POINTS, DEGENERATE
+ *   epi_hmat_kcr_bound ............... OK, INVALID_ARG, NONFINITE,
+ *       OVERFLOW, NUMERICAL, ALIASING, TOO_FEW_POINTS, DEGENERATE
+ *   epi_hmat_decompose ............... OK, INVALID_ARG, NONFINITE,
+ *       OVERFLOW, NUMERICAL, ALIASING, DEGENERATE, INVALID_CAMERA
+ *   epi_hmat_rotation ................ OK, INVALID_ARG, NONFINITE,
+ *       NUMERICAL, ALIASING, DEGENERATE, INVALID_CAMERA
+ *   epi_hmat_fit_rotation ............ OK, W_NOT_CONVERGED, INVALID_ARG,
+ *       NONFINITE, OVERFLOW, NUMERICAL, ALIASING, TOO_FEW_POINTS,
+ *       DEGENERATE, INVALID_CAMERA
+ *   epi_hmat_rotation_focal .......... OK, W_NOT_CONVERGED, INVALID_ARG,
+ *       NONFINITE, OVERFLOW, NUMERICAL, ALIASING, TOO_FEW_POINTS,
+ *       DEGENERATE
  * ---------------------------------------------------------------------- */
+
+/* ======================================================================
+ * Parameters (every handle)
+ *
+ * Every handle's parameters are doubles keyed by an enum, with a name,
+ * a kind, a default, bounds and a one-line doc that the library reports
+ * (epi_<handle>_param_info); epi_<handle>_param_count and _param_key
+ * enumerate them in header order, and _param_choice names the values of
+ * an ENUM parameter. Names are lower_snake_case ("max_iter", "method";
+ * choices "gold_standard"): the spelling of the bindings and of the CLI
+ * (which writes --max-iter and accepts both - and _). docs/parameters.md
+ * is printed from these tables (`epipolar params --markdown`).
+ * ====================================================================== */
+
+/** Kinds of parameter values (@since 1.1). */
+enum epi_param_kind {
+    EPI_PARAM_REAL = 0,    /* a real in [lo, hi] */
+    EPI_PARAM_INTEGER = 1, /* an integer in [lo, hi] */
+    EPI_PARAM_ENUM = 2,    /* one of the named choices (lo, hi: the smallest and largest) */
+    EPI_PARAM_FLAG = 3     /* 0 or 1 */
+};
 
 /* ======================================================================
  * Fundamental matrix: epi_fmat
@@ -371,6 +446,29 @@ EPI_API epi_status epi_fmat_get_param(const epi_fmat *est, epi_fmat_param p, dou
  *  @return EPI_OK or EPI_E_INVALID_ARG (NULL pointer, unknown key). */
 EPI_API epi_status epi_fmat_param_bounds(epi_fmat_param p, double *lo_out, double *hi_out);
 
+/** Number of parameters of epi_fmat (@since 1.1). */
+EPI_API size_t epi_fmat_param_count(void);
+
+/** The @p index-th parameter key of epi_fmat in header order, 0 <= index <
+ *  epi_fmat_param_count() (@since 1.1).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, index past the end). */
+EPI_API epi_status epi_fmat_param_key(size_t index, int *key_out);
+
+/** What the library knows of parameter @p p (@since 1.1): its name
+ *  (static, lower_snake_case), kind (enum epi_param_kind), default,
+ *  inclusive bounds and a one-line doc (static). Every output may be NULL.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (unknown key). */
+EPI_API epi_status epi_fmat_param_info(epi_fmat_param p, const char **name_out, int *kind_out, double *default_out,
+                                      double *lo_out, double *hi_out, const char **doc_out);
+
+/** The @p index-th named value of the EPI_PARAM_ENUM parameter @p p
+ *  (@since 1.1): its name (static), value and doc (static). Every output
+ *  may be NULL.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (unknown key, not an ENUM, index past
+ *  the last choice). */
+EPI_API epi_status epi_fmat_param_choice(epi_fmat_param p, size_t index, const char **name_out, double *value_out,
+                                        const char **doc_out);
+
 /** Estimate F from @p n correspondences.
  *  @param x1     n interleaved (x, y) pixel pairs of image 1 (2n doubles)
  *  @param x2     the corresponding points of image 2 (2n doubles)
@@ -395,7 +493,8 @@ EPI_API epi_status epi_fmat_get_info(const epi_fmat *est, epi_fmat_info key, dou
  *  the estimate, sigma^2 = SIGMA^2): 81 doubles, row-major, indexed like
  *  the row-major entries of F. It has rank 7: its null space holds F itself
  *  and the direction normal to det F = 0.
- *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. */
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT, EPI_E_NUMERICAL (the
+ *  covariance is not finite). */
 EPI_API epi_status epi_fmat_covariance(const epi_fmat *est, double cov_out[81]);
 
 /** Inlier mask of the last successful epi_fmat_estimate: mask_out[i] = 1 if
@@ -414,6 +513,50 @@ EPI_API epi_status epi_fmat_inliers(const epi_fmat *est, unsigned char *mask_out
  *  NULL (a NULL handle gives a static text). */
 EPI_API const char *epi_fmat_last_message(const epi_fmat *est);
 
+/* ----------------------------------------------------------------------
+ * Batches of independent problems (docs/scale.md)
+ * ---------------------------------------------------------------------- */
+
+/** Largest worker count epi_fmat_estimate_batch accepts (@since 1.1). */
+#define EPI_BATCH_MAX_THREADS 256
+
+/** Estimate F for @p npairs independent problems in one call, with the
+ *  parameters of @p est for all of them (@since 1.1). Pair k is the
+ *  offsets[k+1] - offsets[k] correspondences starting at correspondence
+ *  offsets[k] of the flat arrays x1, x2 (interleaved x, y in pixels, 2 *
+ *  offsets[npairs] doubles each). Pair k is estimated as by
+ *  epi_fmat_estimate on a handle with the same parameters and EPI_FMAT_SEED
+ *  = (seed + k) mod 2^53, seed the handle's: re-running that one call
+ *  gives the same status, F and mask, and its message. Results depend
+ *  only on the data, the parameters and k, never on @p threads.
+ *  @param offsets  npairs + 1 non-decreasing values, offsets[0] = 0.
+ *  @param threads  0 or 1: the calling thread does all the work; > 1: up to
+ *         that many threads (the caller's and threads - 1 started for the
+ *         call, ended before it returns); at most EPI_BATCH_MAX_THREADS.
+ *  @param F_out  9 * npairs doubles: F of pair k at F_out + 9k.
+ *  @param status_out  npairs statuses: that of pair k's estimate (a pair
+ *         with fewer than 8 correspondences gets EPI_E_TOO_FEW_POINTS, one
+ *         with NaN EPI_E_NONFINITE, ...). A failed pair's F, mask and
+ *         residual are left untouched.
+ *  @param mask_out  offsets[npairs] bytes, or NULL: the inlier mask of pair
+ *         k (epi_fmat_inliers) at mask_out + offsets[k].
+ *  @param residual_out  npairs doubles, or NULL: EPI_FMAT_INFO_RESIDUAL of
+ *         pair k (px^2).
+ *  Memory: one handle and one workspace per worker, from the allocator of
+ *  @p est, reused from pair to pair (it grows only for a pair larger than
+ *  every earlier one of that worker). Afterwards @p est holds no result;
+ *  its message names how many pairs failed and why the first one did.
+ *  @return EPI_OK when the call was valid and every status is written
+ *  (look at status_out for each pair); EPI_E_INVALID_ARG (NULL handle,
+ *  offsets, F_out or status_out; x1 or x2 NULL with correspondences;
+ *  threads out of range; offsets[0] != 0 or decreasing), EPI_E_OVERFLOW
+ *  (npairs or offsets[npairs] so large that array sizes overflow),
+ *  EPI_E_ALIASING (an output overlaps an input or another output),
+ *  EPI_E_NO_MEMORY (no worker could be set up): then nothing is written. */
+EPI_API epi_status epi_fmat_estimate_batch(epi_fmat *est, const double *x1, const double *x2, const size_t *offsets,
+                                           size_t npairs, int threads, double *F_out, epi_status *status_out,
+                                           unsigned char *mask_out, double *residual_out);
+
 /* ======================================================================
  * Fundamental-matrix utilities (no handle; they report by status only)
  * ====================================================================== */
@@ -427,13 +570,15 @@ EPI_API const char *epi_fmat_last_message(const epi_fmat *est);
  *                  the pseudo-inverse of rank 7 (the papers print 8; see
  *                  docs/kcr.md). sqrt(trace) is the D_KCR of eq. (70).
  *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW,
- *          EPI_E_NONFINITE, EPI_E_DEGENERATE, EPI_E_NUMERICAL. */
+ *          EPI_E_NONFINITE, EPI_E_ALIASING (cov_out overlaps an input),
+ *          EPI_E_DEGENERATE, EPI_E_NUMERICAL. */
 EPI_API epi_status epi_kcr_bound(const double *x1, const double *x2, size_t n, const double F[9],
                                  double sigma, double cov_out[81]);
 
 /** Sampson error of each correspondence for F (eq. 80 in px^2).
  *  @param err_out  n doubles. @return EPI_OK, EPI_E_INVALID_ARG,
- *  EPI_E_NONFINITE, EPI_E_OVERFLOW, EPI_E_ALIASING. */
+ *  EPI_E_NONFINITE, EPI_E_OVERFLOW, EPI_E_ALIASING, EPI_E_DEGENERATE (F = 0,
+ *  or a point without epipolar lines), EPI_E_NUMERICAL. */
 EPI_API epi_status epi_sampson_errors(const double F[9], const double *x1, const double *x2, size_t n,
                                       double *err_out);
 
@@ -450,6 +595,154 @@ EPI_API epi_status epi_sampson_errors(const double F[9], const double *x1, const
  *          collinear points, ...), EPI_E_NUMERICAL. */
 EPI_API epi_status epi_seven_point(const double *x1, const double *x2, double F_out[27], int *count_out);
 
+/** The 5-point minimal solver (Stewenius, Engels & Nister 2006; Nister
+ *  2004): the essential matrices E with y2^T E y1 = 0 for five
+ *  correspondences of normalised coordinates y = K^-1 x (interleaved
+ *  x, y; the third coordinate is 1).
+ *  @param y1, y2     10 doubles each (5 points).
+ *  @param E_out      90 doubles: *count_out matrices of 9, row-major, each
+ *                    of unit Frobenius norm with its entry of largest
+ *                    magnitude positive; entries past them are untouched.
+ *  @param count_out  number of real solutions, 0 to 10 (0 is possible with
+ *                    noisy points).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL), EPI_E_NONFINITE, EPI_E_ALIASING,
+ *          EPI_E_DEGENERATE (the five equations are dependent: repeated or
+ *          collinear points, ...), EPI_E_NUMERICAL.
+ *  @since 1.1 */
+EPI_API epi_status epi_five_point(const double y1[10], const double y2[10], double E_out[90], int *count_out);
+
+/* ======================================================================
+ * Essential matrix with known cameras (epi_emat, @since 1.1)
+ *
+ * E satisfies y2^T E y1 = 0 for normalised coordinates y = K^-1 x (x in
+ * pixels, homogeneous); F = K2^-T E K1^-1. K is row-major 3x3 (OpenCV's
+ * cameraMatrix) with last row (0, 0, 1), positive focal lengths, skew
+ * allowed. The pose maps camera 1 to camera 2: X2 = R X1 + t, |t| = 1.
+ * Robust estimation draws samples of 5 (epi_five_point), scores them by
+ * the Sampson distance in pixels, selects the pose by cheirality, and
+ * refits the 5-DOF pose that minimises the sum of squared Sampson
+ * distances on the inliers (docs/calibrated.md).
+ * ====================================================================== */
+
+typedef struct epi_emat epi_emat;
+
+/** Robust estimation (values of EPI_EMAT_ROBUST); the same values as the
+ *  epi_fmat choices of the same name. @since 1.1 */
+typedef enum epi_emat_robust {
+    EPI_EMAT_ROBUST_NONE = 0,     /* every correspondence is an inlier */
+    EPI_EMAT_ROBUST_RANSAC = 1,   /* the sample with the most inliers d <= threshold wins */
+    EPI_EMAT_ROBUST_MSAC = 2,     /* ... the least sum of min(d^2, threshold^2) */
+    EPI_EMAT_ROBUST_LO_RANSAC = 4 /* MSAC, each new best refitted on its inliers and rescored (default) */
+} epi_emat_robust;
+
+/** Parameters of epi_emat (keys 500..599). @since 1.1 */
+typedef enum epi_emat_param {
+    EPI_EMAT_ROBUST = 500,            /* enum epi_emat_robust, default LO_RANSAC */
+    EPI_EMAT_ROBUST_THRESHOLD = 501,  /* inlier threshold on the Sampson distance, px, default 1; [1e-6, 1e6] */
+    EPI_EMAT_ROBUST_CONFIDENCE = 502, /* probability of drawing one outlier-free sample, default 0.999; [0, 1] */
+    EPI_EMAT_ROBUST_MAX_TRIALS = 503, /* samples of 5 at most, default 10000; [1, 1e9] */
+    EPI_EMAT_SEED = 504,              /* seed of the handle's generator, reset at every estimate (same seed,
+                                         same result on any thread), default 0 */
+    EPI_EMAT_MAX_ITER = 505,          /* iteration limit of the refit, default 100 */
+    EPI_EMAT_TOL = 506,               /* convergence of the refit: relative decrease of the cost, default 1e-10 */
+    EPI_EMAT_DROP_BEHIND = 507        /* 1 = inliers behind a camera are dropped from the inlier set (default) */
+} epi_emat_param;
+
+/** Results of the last estimate (epi_emat_get_info). @since 1.1 */
+typedef enum epi_emat_info {
+    EPI_EMAT_INFO_RESIDUAL = 600,         /* sum of squared Sampson distances over the inliers, px^2 */
+    EPI_EMAT_INFO_SIGMA = 601,            /* noise estimate sqrt(residual / (inliers - 5)), px */
+    EPI_EMAT_INFO_ITERATIONS = 602,       /* iterations of the last refit */
+    EPI_EMAT_INFO_N = 603,                /* number of correspondences */
+    EPI_EMAT_INFO_INLIERS = 604,          /* inliers of the returned E */
+    EPI_EMAT_INFO_TRIALS = 605,           /* samples of 5 drawn (0 when ROBUST is NONE) */
+    EPI_EMAT_INFO_ROBUST_THRESHOLD = 606, /* inlier threshold used, px */
+    EPI_EMAT_INFO_REFINED = 607,          /* 1 if E is the refit, 0 if the search's hypothesis (EPI_W_UNREFINED) */
+    EPI_EMAT_INFO_IN_FRONT = 608          /* inliers in front of both cameras for the returned pose */
+} epi_emat_info;
+
+/** Create an estimator with default parameters.
+ *  @return the handle, or NULL when out of memory. @since 1.1 */
+EPI_API epi_emat *epi_emat_create(void);
+/** Free the handle; NULL is a no-op. @since 1.1 */
+EPI_API void epi_emat_free(epi_emat *est);
+/** Set parameter @p p. @return EPI_OK, or EPI_E_INVALID_ARG (NULL handle,
+ *  unknown key, NaN, value out of bounds, not an integer or a choice where
+ *  one is needed); the old value is kept on failure. @since 1.1 */
+EPI_API epi_status epi_emat_set_param(epi_emat *est, epi_emat_param p, double value);
+/** Read parameter @p p. @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
+EPI_API epi_status epi_emat_get_param(const epi_emat *est, epi_emat_param p, double *value_out);
+/** Inclusive bounds of parameter @p p. @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
+EPI_API epi_status epi_emat_param_bounds(epi_emat_param p, double *lo_out, double *hi_out);
+/** Number of parameters. @since 1.1 */
+EPI_API size_t epi_emat_param_count(void);
+/** Key of the parameter at @p index (0 .. count - 1, header order).
+ *  @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
+EPI_API epi_status epi_emat_param_key(size_t index, int *key_out);
+/** Name ("robust_threshold", ...), kind (0 real, 1 integer, 2 enum,
+ *  3 flag), default, bounds and one-line doc of @p p; every output may be
+ *  NULL; the strings are static. @return EPI_OK or EPI_E_INVALID_ARG. @since 1.1 */
+EPI_API epi_status epi_emat_param_info(epi_emat_param p, const char **name_out, int *kind_out,
+                                       double *default_out, double *lo_out, double *hi_out,
+                                       const char **doc_out);
+/** Choice @p index of the enum parameter @p p: name, value, doc (each may
+ *  be NULL). @return EPI_OK or EPI_E_INVALID_ARG (not an enum, index past
+ *  the end). @since 1.1 */
+EPI_API epi_status epi_emat_param_choice(epi_emat_param p, size_t index, const char **name_out,
+                                         double *value_out, const char **doc_out);
+
+/** Estimate E from n pixel correspondences and the two camera matrices.
+ *  @param x1, x2  2n doubles each, pixels, interleaved.
+ *  @param K1, K2  camera matrices, row-major 3x3 (each pair of a batch may
+ *                 have its own).
+ *  @param E_out   9 doubles, row-major, unit Frobenius norm, the entry of
+ *                 largest magnitude positive; y2^T E y1 = 0.
+ *  @return EPI_OK; EPI_W_UNREFINED (the refit could not be trusted: the
+ *          best hypothesis of the robust search, with its pose and
+ *          inliers), EPI_W_NOT_CONVERGED (E written);
+ *          EPI_E_INVALID_ARG (NULL), EPI_E_TOO_FEW_POINTS (n < 5, or fewer
+ *          than 5 inliers), EPI_E_OVERFLOW, EPI_E_NONFINITE,
+ *          EPI_E_INVALID_CAMERA, EPI_E_ALIASING (E_out overlaps an input),
+ *          EPI_E_DEGENERATE (no sample gives an E), EPI_E_NUMERICAL,
+ *          EPI_E_NO_MEMORY. Results depend only on the data, the
+ *          parameters and EPI_EMAT_SEED. @since 1.1 */
+EPI_API epi_status epi_emat_estimate(epi_emat *est, const double *x1, const double *x2, size_t n,
+                                     const double K1[9], const double K2[9], double E_out[9]);
+/** Pose of the last estimate: R (9, row-major, proper rotation) and t
+ *  (3, unit) with X2 = R X1 + t and the most inliers in front of both
+ *  cameras; E = [t]x R up to scale and sign.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. @since 1.1 */
+EPI_API epi_status epi_emat_pose(const epi_emat *est, double R_out[9], double t_out[3]);
+/** Inlier mask of the last estimate (1 inlier, 0 not; all 1 when ROBUST is
+ *  NONE). @return EPI_OK, EPI_E_INVALID_ARG (NULL, n differs), EPI_E_NO_RESULT.
+ *  @since 1.1 */
+EPI_API epi_status epi_emat_inliers(const epi_emat *est, unsigned char *mask_out, size_t n);
+/** Covariance of the pose, 6 x 6 row-major over (w, t): w the rotation
+ *  vector of the error, R_true = exp([w]x) R (radians), and t the
+ *  3-vector of the unit translation (rank 5: t varies on the sphere);
+ *  sigma^2 H^-1 of the refit, sigma = EPI_EMAT_INFO_SIGMA.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT (no result, or the
+ *  result is not a refit, or has no redundancy: 5 inliers). @since 1.1 */
+EPI_API epi_status epi_emat_covariance(const epi_emat *est, double cov_out[36]);
+/** A result of the last estimate. @return EPI_OK, EPI_E_INVALID_ARG,
+ *  EPI_E_NO_RESULT. @since 1.1 */
+EPI_API epi_status epi_emat_get_info(const epi_emat *est, epi_emat_info key, double *value_out);
+/** Message of the last call on the handle ("" after success); borrowed
+ *  until the next call; never NULL (for NULL: a static text). @since 1.1 */
+EPI_API const char *epi_emat_last_message(const epi_emat *est);
+/** KCR lower bound (Kanatani's Cramer-Rao bound for the calibrated model)
+ *  on the covariance of the pose (w, t) of epi_emat_covariance, for
+ *  isotropic Gaussian pixel noise of standard deviation @p sigma (px):
+ *  sigma^2 (sum grad d_i grad d_i^T)^-1 at the true pose and the true
+ *  (noise-free) points x1, x2.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, sigma not positive),
+ *          EPI_E_TOO_FEW_POINTS (n < 5), EPI_E_OVERFLOW, EPI_E_NONFINITE,
+ *          EPI_E_INVALID_CAMERA, EPI_E_ALIASING, EPI_E_DEGENERATE (the
+ *          points do not determine the pose). @since 1.1 */
+EPI_API epi_status epi_emat_kcr_bound(const double *x1, const double *x2, size_t n, const double K1[9],
+                                      const double K2[9], const double R[9], const double t[3], double sigma,
+                                      double cov_out[36]);
+
 /* ======================================================================
  * Two-view reconstruction: epi_recon   (see docs/reconstruction.md)
  *
@@ -463,7 +756,8 @@ EPI_API epi_status epi_seven_point(const double *x1, const double *x2, double F_
  * Conventions: pixels x right, y down; camera frame x right, y down,
  * z forward; the pose maps camera-1 to camera-2 coordinates X2 = R X1 + t,
  * R row-major; x2^T F x1 = 0. Cameras are ideal pinholes: square pixels, no
- * skew, known principal point (required), focal lengths f1, f2 in px.
+ * skew, known principal point (required), focal lengths f1, f2 in px; or,
+ * calibrated, full camera matrices K1, K2 (epi_recon_set_cameras).
  *
  * Every failure mode of section 4.6 has its own status (-40 .. -59) and a
  * message telling the user what to do; docs/reconstruction.md has the table.
@@ -576,6 +870,29 @@ EPI_API epi_status epi_recon_get_param(const epi_recon *rec, epi_recon_param p, 
 /** Inclusive bounds of parameter @p p. @return EPI_OK or EPI_E_INVALID_ARG. */
 EPI_API epi_status epi_recon_param_bounds(epi_recon_param p, double *lo_out, double *hi_out);
 
+/** Number of parameters of epi_recon (@since 1.1). */
+EPI_API size_t epi_recon_param_count(void);
+
+/** The @p index-th parameter key of epi_recon in header order, 0 <= index <
+ *  epi_recon_param_count() (@since 1.1).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, index past the end). */
+EPI_API epi_status epi_recon_param_key(size_t index, int *key_out);
+
+/** What the library knows of parameter @p p (@since 1.1): its name
+ *  (static, lower_snake_case), kind (enum epi_param_kind), default,
+ *  inclusive bounds and a one-line doc (static). Every output may be NULL.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (unknown key). */
+EPI_API epi_status epi_recon_param_info(epi_recon_param p, const char **name_out, int *kind_out, double *default_out,
+                                      double *lo_out, double *hi_out, const char **doc_out);
+
+/** The @p index-th named value of the EPI_PARAM_ENUM parameter @p p
+ *  (@since 1.1): its name (static), value and doc (static). Every output
+ *  may be NULL.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (unknown key, not an ENUM, index past
+ *  the last choice). */
+EPI_API epi_status epi_recon_param_choice(epi_recon_param p, size_t index, const char **name_out, double *value_out,
+                                        const char **doc_out);
+
 /** Set the principal points (px) of image 1 and image 2. Both NULL unsets
  *  them (the state after create), which makes epi_recon_run fail with
  *  EPI_E_NO_PRINCIPAL_POINT.
@@ -600,6 +917,26 @@ EPI_API epi_status epi_recon_get_principal_points(const epi_recon *rec, double p
  *  @return EPI_OK, EPI_E_INVALID_ARG (NULL handle, only one NULL, Rc not a
  *  rotation within 1e-6), EPI_E_NONFINITE. */
 EPI_API epi_status epi_recon_set_world_frame(epi_recon *rec, const double Rc[9], const double tc[3]);
+
+/** Set the camera matrices of image 1 and image 2: the calibrated case
+ *  with real cameras (non-square pixels, skew). Each K is row-major 3x3
+ *  (OpenCV's cameraMatrix), [fx s cx; 0 fy cy; 0 0 1], fx, fy > 0 px.
+ *  While cameras are set, epi_recon_run is calibrated: the focal method is
+ *  EPI_FOCAL_KNOWN whatever EPI_RECON_FOCAL_METHOD says, and
+ *  EPI_RECON_F1, EPI_RECON_F2 and the principal points are ignored (they
+ *  are kept, and apply again once the cameras are unset); the principal
+ *  points need not be set. F = K2^-T [t]x R K1^-1; the pose is refined to
+ *  the minimum of the reprojection error in the user's pixels, and
+ *  reprojection errors and corrected points stay in those pixels;
+ *  EPI_RECON_INFO_F1, _F2 report fx of K1, K2. The diagnosis of a pure
+ *  rotation models each camera as square-pixel with f = sqrt(fx fy).
+ *  Both NULL unsets the cameras (the state after create).
+ *  @since 1.1
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL handle, only one NULL),
+ *  EPI_E_INVALID_CAMERA (not finite, last row not (0, 0, 1), K[3] != 0,
+ *  fx or fy not positive, inverse not finite); on failure the old
+ *  cameras are kept. */
+EPI_API epi_status epi_recon_set_cameras(epi_recon *rec, const double K1[9], const double K2[9]);
 
 /** Run the pipeline on @p n correspondences (pixels, interleaved x, y; the
  *  library keeps no pointer). Results are read with the getters below.
@@ -729,6 +1066,178 @@ EPI_API epi_status epi_triangulate_points(const double R[9], const double t[3], 
  *  EPI_E_NONFINITE, EPI_E_ALIASING, EPI_E_NUMERICAL. */
 EPI_API epi_status epi_fundamental_from_pose(const double R[9], const double t[3], const double f[2],
                                              const double pp1[2], const double pp2[2], double F_out[9]);
+
+/* ======================================================================
+ * Homography: epi_hmat (@since 1.1)
+ *
+ * H maps image 1 to image 2 in pixels, x2 ~ H x1 (homogeneous (x, y, 1)),
+ * row-major 9 doubles, unit Frobenius norm, the entry of largest magnitude
+ * positive (as for F). Kanatani, Sugaya & Kanazawa's constraint x2 x (H x1)
+ * = 0 has two independent rows per point; docs/homography.md gives the
+ * methods, the parametrisation of the covariance and the KCR bound.
+ * A handle holds sticky parameters (epi_hmat_set_param) and the results of
+ * its last epi_hmat_estimate. Statuses follow the rules above; n >= 4.
+ * ====================================================================== */
+
+typedef struct epi_hmat epi_hmat;
+
+/** Methods (values of EPI_HMAT_METHOD) @since 1.1. */
+enum epi_hmat_method {
+    EPI_HMAT_METHOD_DLT = 0,          /* normalised DLT: algebraic least squares (centroids, RMS scale) */
+    EPI_HMAT_METHOD_OPTIMAL = 1,      /* FNS on the Sampson error: ML to first order (default) */
+    EPI_HMAT_METHOD_GOLD_STANDARD = 2 /* minimum reprojection error: FNS on corrected points, iterated */
+};
+
+/** Robust estimation (values of EPI_HMAT_ROBUST) @since 1.1: 4-point samples,
+ *  then the configured method on the inliers (docs/homography.md). */
+enum epi_hmat_robust {
+    EPI_HMAT_ROBUST_NONE = 0,     /* every correspondence is an inlier (default) */
+    EPI_HMAT_ROBUST_RANSAC = 1,   /* the sample with the most inliers d <= threshold wins */
+    EPI_HMAT_ROBUST_MSAC = 2,     /* ... the least sum of min(d^2, threshold^2) */
+    EPI_HMAT_ROBUST_LO_RANSAC = 4 /* MSAC, each new best sample refined on its inliers */
+};
+
+/** Parameters (src/hmat/hmat_params.def has names, defaults and bounds) @since 1.1. */
+typedef enum epi_hmat_param {
+    EPI_HMAT_METHOD = 700,            /* enum epi_hmat_method, default OPTIMAL */
+    EPI_HMAT_MAX_ITER = 701,          /* iteration limit of every loop, default 100 */
+    EPI_HMAT_TOL = 702,               /* convergence: update of unit-norm H below this, default 1e-10 */
+    EPI_HMAT_F0 = 703,                /* internal scale f0, px; 0 = RMS distance from the centroids */
+    EPI_HMAT_ROBUST = 720,            /* enum epi_hmat_robust, default NONE */
+    EPI_HMAT_ROBUST_THRESHOLD = 721,  /* inlier threshold on the Sampson distance, px, default 3.5 */
+    EPI_HMAT_ROBUST_CONFIDENCE = 722, /* probability of one outlier-free sample, default 0.999 */
+    EPI_HMAT_ROBUST_MAX_TRIALS = 723, /* samples of 4 at most, default 100000 */
+    EPI_HMAT_ROBUST_ADAPTIVE = 724,   /* 1 = stop once the confidence is reached (default) */
+    EPI_HMAT_SEED = 725               /* seed of the sampling, reset at every estimate, default 0 */
+} epi_hmat_param;
+
+/** Results of the last successful epi_hmat_estimate @since 1.1. */
+typedef enum epi_hmat_info {
+    EPI_HMAT_INFO_RESIDUAL = 800,           /* Sampson error sum J of the returned H, px^2 */
+    EPI_HMAT_INFO_REPROJECTION_ERROR = 801, /* minimum reprojection error, px^2 (GOLD_STANDARD only) */
+    EPI_HMAT_INFO_SIGMA = 802,              /* noise estimate sqrt(J / (2N - 8)), px (0 when N = 4) */
+    EPI_HMAT_INFO_ITERATIONS = 803,         /* iterations of the main loop */
+    EPI_HMAT_INFO_CONVERGED = 804,          /* 1 or 0 */
+    EPI_HMAT_INFO_METHOD_USED = 805,        /* enum epi_hmat_method */
+    EPI_HMAT_INFO_N = 806,                  /* number of correspondences */
+    EPI_HMAT_INFO_F0 = 807,                 /* f0 used, px */
+    EPI_HMAT_INFO_INLIERS = 811,            /* inliers of H (n when ROBUST is NONE) */
+    EPI_HMAT_INFO_TRIALS = 812,             /* samples of 4 drawn (0 when NONE) */
+    EPI_HMAT_INFO_ROBUST_SCORE = 813,       /* RANSAC inlier count, MSAC / LO-RANSAC sum of min(d^2, t^2) */
+    EPI_HMAT_INFO_ROBUST_THRESHOLD = 814    /* inlier threshold used, px (EPI_E_NO_RESULT when NONE) */
+} epi_hmat_info;
+
+/** A new estimator with default parameters @since 1.1.
+ *  @return the handle, or NULL only when out of memory. */
+EPI_API epi_hmat *epi_hmat_create(void);
+/** Free @p est (NULL allowed) @since 1.1. */
+EPI_API void epi_hmat_free(epi_hmat *est);
+/** Set a parameter @since 1.1.
+ *  @return EPI_OK, or EPI_E_INVALID_ARG (NULL handle, unknown key, NaN, out of
+ *  bounds, non-integer for an integer parameter, not a choice of an enum). */
+EPI_API epi_status epi_hmat_set_param(epi_hmat *est, epi_hmat_param p, double value);
+/** Read a parameter @since 1.1. @return EPI_OK or EPI_E_INVALID_ARG. */
+EPI_API epi_status epi_hmat_get_param(const epi_hmat *est, epi_hmat_param p, double *value_out);
+/** Smallest and largest value of a parameter @since 1.1. @return EPI_OK or EPI_E_INVALID_ARG. */
+EPI_API epi_status epi_hmat_param_bounds(epi_hmat_param p, double *lo_out, double *hi_out);
+/** Number of parameters of epi_hmat @since 1.1. */
+EPI_API size_t epi_hmat_param_count(void);
+/** The @p index-th parameter key in header order @since 1.1.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, index past the end). */
+EPI_API epi_status epi_hmat_param_key(size_t index, int *key_out);
+/** Name (lower_snake_case, static), kind (enum epi_param_kind), default,
+ *  bounds and doc of parameter @p p @since 1.1; every output may be NULL.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (unknown key). */
+EPI_API epi_status epi_hmat_param_info(epi_hmat_param p, const char **name_out, int *kind_out, double *default_out,
+                                       double *lo_out, double *hi_out, const char **doc_out);
+/** The @p index-th named value of the ENUM parameter @p p @since 1.1; every
+ *  output may be NULL. @return EPI_OK, EPI_E_INVALID_ARG. */
+EPI_API epi_status epi_hmat_param_choice(epi_hmat_param p, size_t index, const char **name_out, double *value_out,
+                                         const char **doc_out);
+
+/** Estimate H (x2 ~ H x1, unit norm, sign fixed) from @p n >= 4
+ *  correspondences (x1, x2: 2n interleaved pixel coordinates) @since 1.1.
+ *  @return EPI_OK; EPI_W_NOT_CONVERGED (H written); EPI_E_INVALID_ARG (NULL),
+ *  EPI_E_TOO_FEW_POINTS (n < 4, or fewer than 4 inliers), EPI_E_OVERFLOW,
+ *  EPI_E_NONFINITE, EPI_E_ALIASING (H_out overlaps x1 or x2),
+ *  EPI_E_DEGENERATE (H undetermined: coincident points, three of four
+ *  collinear, ...), EPI_E_NUMERICAL, EPI_E_NO_MEMORY. Results depend only
+ *  on the data, the parameters and EPI_HMAT_SEED. */
+EPI_API epi_status epi_hmat_estimate(epi_hmat *est, const double *x1, const double *x2, size_t n,
+                                     double H_out[9]);
+/** Read a result of the last successful estimate @since 1.1.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. */
+EPI_API epi_status epi_hmat_get_info(const epi_hmat *est, epi_hmat_info key, double *value_out);
+/** First-order covariance of the returned unit-norm H @since 1.1:
+ *  SIGMA^2 (sum A^T W A)^-_8 at the estimate, carried to the pixel H; 81
+ *  doubles, row-major, indexed like the entries of H; rank 8 (H itself
+ *  spans the null space). @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_NO_RESULT. */
+EPI_API epi_status epi_hmat_covariance(const epi_hmat *est, double cov_out[81]);
+/** Inlier mask of the last estimate (n bytes, 1 = inlier) @since 1.1.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, n differs), EPI_E_NO_RESULT. */
+EPI_API epi_status epi_hmat_inliers(const epi_hmat *est, unsigned char *mask_out, size_t n);
+/** Message of the last call on @p est, "" if it succeeded plainly; never NULL @since 1.1. */
+EPI_API const char *epi_hmat_last_message(const epi_hmat *est);
+
+/** The KCR lower bound on the covariance of any unbiased estimator of the
+ *  unit-norm H, in the parametrisation of epi_hmat_covariance @since 1.1:
+ *  sigma^2 (sum A^T W A)^-_8 at the TRUE points and H. sqrt(trace) is D_KCR.
+ *  @param x1, x2  true correspondences (n >= 4); @param H  true H (any scale);
+ *  @param sigma   noise sd per coordinate, px; @param cov_out  81 doubles.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW,
+ *  EPI_E_NONFINITE, EPI_E_ALIASING, EPI_E_DEGENERATE, EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_kcr_bound(const double *x1, const double *x2, size_t n, const double H[9],
+                                      double sigma, double cov_out[81]);
+
+/** Motion and plane from a homography of a planar scene @since 1.1. With
+ *  camera matrices K1, K2 (row-major 3x3, OpenCV's cameraMatrix), K2^-1 H K1
+ *  = s (R + t n^T) for X2 = R X1 + t, the plane n^T X1 = 1 in camera 1 (n
+ *  = normal / distance, so t here is t / d). Of the four algebraic
+ *  solutions, those are kept that put every given correspondence in front
+ *  of both cameras (cheirality; at most a tenth of them may fail, for
+ *  noise); ranked by the number of points in front, then by the smaller
+ *  angle between n and the first camera's axis. @p count_out receives 1, or
+ *  2 when the data cannot resolve the two-fold ambiguity.
+ *  @param R_out  2 x 9 doubles; t_out 2 x 3 (t / d, camera-1 units of the
+ *  plane distance); n_out 2 x 3 (unit normals, pointing away from camera 1).
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, n = 0, H = 0), EPI_E_INVALID_CAMERA,
+ *  EPI_E_NONFINITE, EPI_E_OVERFLOW, EPI_E_ALIASING, EPI_E_DEGENERATE (H
+ *  singular, a rotation: use epi_hmat_rotation, or no solution in front),
+ *  EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_decompose(const double H[9], const double K1[9], const double K2[9],
+                                      const double *x1, const double *x2, size_t n, double R_out[18],
+                                      double t_out[6], double n_out[6], int *count_out);
+
+/** Rotation from a rotation homography H ~ K2 R K1^-1 (pure rotation, or a
+ *  scene at infinity) @since 1.1: the rotation nearest to K2^-1 H K1 (scaled
+ *  so that x2 ~ H x1 holds with positive scale). X2 = R X1.
+ *  @return EPI_OK, EPI_E_INVALID_ARG, EPI_E_INVALID_CAMERA, EPI_E_NONFINITE,
+ *  EPI_E_ALIASING, EPI_E_DEGENERATE (H singular), EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_rotation(const double H[9], const double K1[9], const double K2[9], double R_out[9]);
+
+/** Rotation of a pure rotation with known cameras, X2 = R X1, from the
+ *  correspondences @since 1.1: the model H = K2 R K1^-1 fitted by
+ *  Levenberg-Marquardt on the Sampson error (ML to first order, 3
+ *  parameters instead of the 8 of a general H), started from the rotation
+ *  nearest to K2^-1 H K1 for the optimal H. n >= 4.
+ *  @return EPI_OK, EPI_W_NOT_CONVERGED, EPI_E_INVALID_ARG, EPI_E_TOO_FEW_POINTS,
+ *  EPI_E_OVERFLOW, EPI_E_NONFINITE, EPI_E_ALIASING, EPI_E_INVALID_CAMERA,
+ *  EPI_E_DEGENERATE, EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_fit_rotation(const double *x1, const double *x2, size_t n, const double K1[9],
+                                         const double K2[9], double R_out[9]);
+
+/** Focal length f (px, f1 = f2, square pixels, known principal point @p pp)
+ *  and rotation from the correspondences of a pure rotation @since 1.1: the
+ *  model H = K R K^-1, K = [f 0 pp.x; 0 f pp.y; 0 0 1], fitted by
+ *  Gauss-Newton on the Sampson error from a closed-form start; @p sd_out
+ *  the first-order standard deviation of f (px) with sigma^2 = J / (2n - 4).
+ *  Any of R_out, sd_out may be NULL. n >= 4.
+ *  @return EPI_OK, EPI_W_NOT_CONVERGED, EPI_E_INVALID_ARG, EPI_E_TOO_FEW_POINTS,
+ *  EPI_E_OVERFLOW, EPI_E_NONFINITE, EPI_E_ALIASING, EPI_E_DEGENERATE (f not
+ *  determined: no rotation about an axis other than the optical one),
+ *  EPI_E_NUMERICAL. */
+EPI_API epi_status epi_hmat_rotation_focal(const double *x1, const double *x2, size_t n, const double pp[2],
+                                           double *f_out, double *sd_out, double R_out[9]);
 
 #ifdef __cplusplus
 }

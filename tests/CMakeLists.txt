@@ -7,10 +7,10 @@ set(EPI_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "VGG data 
 
 add_library(epi_test_support STATIC
   support/synth.c
-  ${PROJECT_SOURCE_DIR}/tools/io/vgg.c)
-target_include_directories(epi_test_support PUBLIC support ${PROJECT_SOURCE_DIR}/tools/io)
+  support/planar.c)
+target_include_directories(epi_test_support PUBLIC support)
 target_compile_options(epi_test_support PRIVATE ${EPI_WARNINGS})
-target_link_libraries(epi_test_support PUBLIC m)
+target_link_libraries(epi_test_support PUBLIC epi_io m)
 
 file(GLOB EPI_CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/check_*.c)
 foreach(src IN LISTS EPI_CHECK_SOURCES)
@@ -39,6 +39,23 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt)
   add_subdirectory(reliability)
 endif()
 
+# bit-identity fingerprint of the results (tests/bitid/bitid.c)
+add_subdirectory(bitid)
+
+# each function's @return in the header lists the statuses of its entry in
+# the header's block "Statuses by function"
+find_package(Python3 QUIET COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME status_contract
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/status_contract.py ${PROJECT_SOURCE_DIR}/include/epipolar.h)
+endif()
+if(Python3_Interpreter_FOUND)
+  # the "default X" of the header's parameter comments agree with the library (docs/parameters.md)
+  add_test(NAME param_header_defaults
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/param_header_defaults.py
+            ${PROJECT_SOURCE_DIR}/include/epipolar.h ${PROJECT_SOURCE_DIR}/docs/parameters.md)
+endif()
+
 # include/epipolar.h in every language mode (C89 ... C++17) with gcc, clang, g++, clang++, -Werror
 add_test(NAME header_modes
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/header/check_modes.sh ${PROJECT_SOURCE_DIR}/include
@@ -54,10 +71,8 @@ find_package(Python3 COMPONENTS Interpreter QUIET)
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_C_COMPILER_VERSION VERSION_GREATER_EQUAL 10 AND Python3_FOUND
    AND NOT EPI_SANITIZE AND NOT CMAKE_C_FLAGS MATCHES "coverage|sanitize|fprofile")
   add_library(epi_stack_objects OBJECT ${EPI_SOURCES})
-  target_include_directories(epi_stack_objects PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
-  target_compile_options(epi_stack_objects PRIVATE ${EPI_WARNINGS} -Wvla -fstack-usage -fcallgraph-info=su)
-  target_link_libraries(epi_stack_objects PRIVATE PkgConfig::LAPACKE)
-  set_target_properties(epi_stack_objects PROPERTIES C_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)
+  epi_configure_library(epi_stack_objects) # the library's flags and definitions (EPI_HAVE_PTHREADS)
+  target_compile_options(epi_stack_objects PRIVATE -Wvla -fstack-usage -fcallgraph-info=su)
   string(TOUPPER "${CMAKE_BUILD_TYPE}" _epi_bt)
   add_test(NAME stack_budget
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/stack/stack_report.py

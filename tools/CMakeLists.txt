@@ -1,12 +1,20 @@
 # The epipolar command-line tool: public API only, installed with the library.
 add_executable(epipolar_cli
   epipolar.c
-  cli/names.c cli/json.c cli/geom.c cli/input.c cli/files.c cli/scene.c
-  cli/fundamental.c cli/reconstruct.c cli/demo.c
-  io/corr_text.c io/vgg.c)
-target_include_directories(epipolar_cli PRIVATE cli io)
+  cli/names.c cli/json.c cli/geom.c cli/input.c cli/files.c cli/scene.c cli/cameras.c
+  cli/fundamental.c cli/reconstruct.c cli/demo.c cli/suggest.c cli/params.c)
+target_include_directories(epipolar_cli PRIVATE cli)
+# colmap-verify reads and writes COLMAP databases with libsqlite3
+pkg_check_modules(SQLITE3 QUIET IMPORTED_TARGET sqlite3)
+if(SQLITE3_FOUND)
+  target_sources(epipolar_cli PRIVATE cli/colmap.c io/colmap_db.c)
+  target_link_libraries(epipolar_cli PRIVATE PkgConfig::SQLITE3)
+else()
+  target_sources(epipolar_cli PRIVATE cli/colmap_none.c)
+  message(STATUS "epipolar colmap-verify: libsqlite3 not found, the command only says so")
+endif()
 target_compile_options(epipolar_cli PRIVATE ${EPI_WARNINGS})
-target_link_libraries(epipolar_cli PRIVATE epipolar m)
+target_link_libraries(epipolar_cli PRIVATE epipolar epi_io m)
 set_target_properties(epipolar_cli PROPERTIES OUTPUT_NAME epipolar)
 if(NOT APPLE)
   # run from the build tree and from an installed prefix alike

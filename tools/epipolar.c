@@ -40,6 +40,8 @@ static const epi_cli_optdef epi_cli_optdefs[] = {
     { "image-size", 1, C_F | C_R },
     { "focal", 1, C_R },
     { "focal-method", 1, C_R },
+    { "K1", 1, C_R },
+    { "K2", 1, C_R },
     { "baseline", 1, C_R },
     { "focal-sd-warn", 1, C_R },
     { "sigma", 1, C_D },
@@ -47,18 +49,22 @@ static const epi_cli_optdef epi_cli_optdefs[] = {
     { "trials", 1, C_D },
     { "outliers", 1, C_D },
     { "json", 0, C_ALL },
+    { "per-point", 0, C_F | C_R },
     { "ply", 1, C_R | C_D },
     { "svg", 1, C_ALL },
     { "image1", 1, C_F | C_R },
     { "image2", 1, C_F | C_R },
     { "svg-lines", 1, C_ALL },
+    { "embed-images", 0, C_F | C_R },
     { "quiet", 0, C_ALL },
 };
 
 static const char epi_cli_usage[] =
     "usage: epipolar fundamental [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
     "       epipolar reconstruct [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
+    "       epipolar colmap-verify [--threads N] [--overwrite] DATABASE.db\n"
     "       epipolar demo [OPTIONS]\n"
+    "       epipolar params [--markdown]\n"
     "       epipolar --help | --version | COMMAND --help\n";
 
 static const char epi_cli_help_main[] =
@@ -72,6 +78,7 @@ static const char epi_cli_help_main[] =
     "  demo          the papers' two-planar-grids scene with noise: every method\n"
     "                side by side against the KCR bound, then the reconstruction;\n"
     "                writes epipolar-demo.{txt,svg,ply} to the current directory\n"
+    "  params        every parameter: name, kind, default, bounds, choices, meaning\n"
     "\n"
     "Input (fundamental, reconstruct):\n"
     "  FILE          one correspondence \"x1 y1 x2 y2\" per line (pixels), separated\n"
@@ -129,12 +136,16 @@ static const char epi_cli_help_fundamental[] =
     "\n"
     "Output:\n"
     "  --json            print the results as JSON instead of text\n"
+    "  --per-point       with --json, also the per-correspondence arrays (Sampson\n"
+    "                    errors, inlier mask)\n"
     "  --svg FILE        write an epipolar-line plot of both images side by side\n"
     "                    (outliers: hollow dark-red circles)\n"
     "  --image1 IMG, --image2 IMG   draw the plot over these images (PNG/JPEG)\n"
     "  --image-size WxH[,WxH]       image frames of the plot (default: the images'\n"
     "                    own size, or the points' extent)\n"
     "  --svg-lines N     epipolar lines per image in the plot (default 60; 0 = all)\n"
+    "  --embed-images    put the photographs inside the SVG (base64) instead of\n"
+    "                    linking them by path, so that it can be moved\n"
     "  --quiet           print nothing but errors (and the JSON with --json)\n"
     "\n"
     "Examples:\n"
@@ -158,6 +169,11 @@ static const char epi_cli_help_reconstruct[] =
     "  --image-size WxH[,WxH]  image size(s); the principal point defaults to the\n"
     "                    centre; also the frames of the SVG plot\n"
     "  --focal F1[,F2]   known focal lengths in pixels (implies --focal-method known)\n"
+    "  --K1 FX,FY,CX,CY[,SKEW]|FILE  camera matrix of image 1 in pixels (a file: the\n"
+    "                    9 entries of K row by row); real cameras, non-square pixels\n"
+    "                    and skew: the calibrated case, instead of --focal and\n"
+    "                    --principal-point\n"
+    "  --K2 ...          camera matrix of image 2 (default: that of --K1)\n"
     "  --focal-method M  auto (default: the better of equalised and fixed), free,\n"
     "                    equalised, fixed, known\n"
     "  --baseline L      scale the result so that |t| = L\n"
@@ -173,6 +189,8 @@ static const char epi_cli_help_reconstruct[] =
     "                    the PLY holds the inliers with their input_index\n"
     "  --inliers FILE    write the inlier mask (see fundamental)\n"
     "  --json            print the results as JSON instead of text\n"
+    "  --per-point       with --json, also the per-correspondence arrays (3-D points,\n"
+    "                    reprojection errors, in front, inlier mask)\n"
     "  --ply FILE        write the 3-D points and both camera centres (ASCII PLY)\n"
     "  --svg FILE        write the epipolar-line plot (see fundamental)\n"
     "  --image1 IMG, --image2 IMG, --svg-lines N   as for fundamental; with --vgg the\n"
@@ -374,6 +392,12 @@ static int epi_cli_set(epi_cli_opts *o, int cmd, const char *name, const char *v
         o->focal[0] = v[0];
         o->focal[1] = k == 2 ? v[1] : v[0];
         o->n_focal = k;
+    } else if (strcmp(name, "K1") == 0 || strcmp(name, "K2") == 0) {
+        char why[300];
+        int w = name[1] - '1';
+        if (epi_cli_camera_parse(val, o->K + 9 * w, why, sizeof why) < 0)
+            return epi_cli_bad_value(name, val, why);
+        o->has_K[w] = 1;
     } else if (strcmp(name, "focal-method") == 0) {
         if ((o->focal_method = epi_cli_focal_parse(val)) < 0)
             return epi_cli_bad_value(name, val, "expected auto, free, equalised, fixed or known");
@@ -400,6 +424,8 @@ static int epi_cli_set(epi_cli_opts *o, int cmd, const char *name, const char *v
             return epi_cli_bad_value(name, val, "expected a fraction in [0, 0.6]");
     } else if (strcmp(name, "json") == 0) {
         o->json = 1;
+    } else if (strcmp(name, "per-point") == 0) {
+        o->per_point = 1;
     } else if (strcmp(name, "ply") == 0) {
         o->ply = val;
     } else if (strcmp(name, "svg") == 0) {
@@ -412,6 +438,8 @@ static int epi_cli_set(epi_cli_opts *o, int cmd, const char *name, const char *v
         if (epi_cli_parse_int(val, 0, 1000000L, &l) < 0)
             return epi_cli_bad_value(name, val, "expected an integer >= 0 (0 = all)");
         o->svg_lines = (int)l;
+    } else if (strcmp(name, "embed-images") == 0) {
+        o->embed_images = 1;
     } else if (strcmp(name, "quiet") == 0) {
         o->quiet = 1;
     }
@@ -467,6 +495,10 @@ int main(int argc, char **argv)
                epi_version_string());
         return epi_cli_print("Kanatani-Sugaya fundamental matrix and two-view reconstruction.\n");
     }
+    if (strcmp(argv[1], "colmap-verify") == 0)
+        return epi_cli_colmap_verify(argc - 2, argv + 2);
+    if (strcmp(argv[1], "params") == 0)
+        return epi_cli_params(argc, argv);
     if (strcmp(argv[1], "fundamental") == 0) {
         cmd = C_F;
         help = epi_cli_help_fundamental;
@@ -477,7 +509,12 @@ int main(int argc, char **argv)
         cmd = C_D;
         help = epi_cli_help_demo;
     } else {
-        epi_cli_error("unknown command '%s' (expected fundamental, reconstruct or demo)", argv[1]);
+        static const char *const commands[] = { "fundamental", "reconstruct", "demo", "params", "colmap-verify" };
+        const char *near = epi_cli_closest(argv[1], commands, sizeof commands / sizeof commands[0]);
+        if (near != NULL)
+            epi_cli_error("unknown command '%s'; did you mean '%s'?", argv[1], near);
+        else
+            epi_cli_error("unknown command '%s' (expected fundamental, reconstruct or demo)", argv[1]);
         fputs(epi_cli_usage, stderr);
         return EPI_EXIT_USAGE;
     }
@@ -506,7 +543,18 @@ int main(int argc, char **argv)
                 if (strcmp(epi_cli_optdefs[k].name, name) == 0)
                     d = &epi_cli_optdefs[k];
             if (d == NULL) {
-                epi_cli_error("unknown option '--%s'; see 'epipolar %s --help'", name, argv[1]);
+                const char *names[sizeof epi_cli_optdefs / sizeof epi_cli_optdefs[0]];
+                const char *near;
+                size_t m = 0;
+                for (k = 0; k < sizeof epi_cli_optdefs / sizeof epi_cli_optdefs[0]; k++)
+                    if (epi_cli_optdefs[k].commands & cmd)
+                        names[m++] = epi_cli_optdefs[k].name;
+                near = epi_cli_closest(name, names, m);
+                if (near != NULL)
+                    epi_cli_error("unknown option '--%s'; did you mean '--%s'? (see 'epipolar %s --help')", name,
+                                  near, argv[1]);
+                else
+                    epi_cli_error("unknown option '--%s'; see 'epipolar %s --help'", name, argv[1]);
                 return EPI_EXIT_USAGE;
             }
             if (!(d->commands & cmd)) {

@@ -28,7 +28,7 @@ epi_status epi__fmat_taubin(epi__msg *msg, const epi__data *d, double u[9]);  /*
  *  M_LS / (n f0^4), ascending. */
 epi_status epi__fmat_ls_checked(epi__msg *msg, const epi__data *d, double u[9], double ls_eval_out[9]);
 
-/* Homography test (homography.c): planar scene or pure rotation. */
+/* Homography test (homography_test.c): planar scene or pure rotation. */
 int epi__fmat_homography_screen(const double ls_eval[9]);
 epi_status epi__fmat_homography_residual(const epi__data *d, double *J_H);
 int epi__fmat_prefers_homography(double J_F, double J_H, size_t n);
@@ -57,13 +57,10 @@ epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const 
 epi_status epi__fmat_gold_standard(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o,
                                    epi__iterinfo *it, double *tilde, double *E_out, int *method_out);
 
-/** |a - b| after flipping b to the sign of a. */
-double epi__u_distance(const double a[9], const double b[9]);
-/** Flip u to the hemisphere of ref. */
-void epi__u_align(double u[9], const double ref[9]);
+/* epi__u_distance and epi__u_align (unit-vector comparisons): kernels.h */
 
 /* ======================================================================
- * Robust estimation (issue 8): robust.c, seven_point.c
+ * Robust estimation: src/fmat/robust/, seven_point.c
  * ====================================================================== */
 
 #include <stdint.h>
@@ -108,16 +105,16 @@ typedef struct epi__robust_info {
 /** Seed the per-handle generator. */
 void epi__robust_seed(uint64_t *state, uint64_t seed);
 
-/** Robust estimate on n >= 8 points (checked by the caller) in the frame fr
- *  of all points: search, then refit with @p fit on the inliers until the
- *  set is stable. The last final fit (F_start == NULL) produced F_out. mask_out (n
- *  bytes) receives 1 for the inliers of F_out. Scratch comes from @p al.
- *  On failure mask_out, F_out and info are untouched. */
 /** Doubles of the one block epi__robust_estimate allocates for n points:
  *  9n doubles, 2n indices, 4n bytes (n <= SIZE_MAX / 64, checked by the caller). */
 #define EPI__ROBUST_WORK_DOUBLES(n) \
     (9 * (n) + 2 * (n) * ((sizeof(size_t) + sizeof(double) - 1) / sizeof(double)) + \
      (4 * (n) + sizeof(double) - 1) / sizeof(double))
+/** Robust estimate on n >= 8 points (checked by the caller) in the frame fr
+ *  of all points: search, then refit with @p fit on the inliers until the
+ *  set is stable. The last final fit (F_start == NULL) produced F_out. mask_out (n
+ *  bytes) receives 1 for the inliers of F_out. Scratch comes from @p al.
+ *  On failure mask_out, F_out and info are untouched. */
 epi_status epi__robust_estimate(epi__msg *msg, const epi__allocator *al, const epi__robust_opts *o,
                                 const double *x1, const double *x2, size_t n, const epi__frame *fr,
                                 epi__robust_fit_fn fit, void *ctx, uint64_t *rng, unsigned char *mask_out,

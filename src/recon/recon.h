@@ -47,11 +47,29 @@ epi_status epi__focal_compute(epi__msg *msg, int method, const double F[9], cons
 
 /* --- motion and 3-D points (motion.c) ----------------------------------- */
 
-/** Chapter pose from the paper F @p u of frame @p fr and f = {f1, f2}:
- *  E of (4.23), t by (4.40) over the n points, R by (4.41)-(4.42).
+/* --- cameras ------------------------------------------------------------
+ * Every step below takes a full camera matrix per image, K row-major
+ * [fx s cx; 0 fy cy; 0 0 1] (fx, fy > 0); the ideal pinhole of the chapter
+ * (square pixels, no skew) is K = [f 0 cx; 0 f cy; 0 0 1]. The formulas are
+ * written so that for that K they perform exactly the chapter's operations
+ * (skew terms skipped when s = 0, fy / fx = 1 exactly): results for ideal
+ * cameras do not depend on which form was used. */
+
+/** K = [f 0 pp_x; 0 f pp_y; 0 0 1]. */
+void epi__camera_ideal(double f, const double pp[2], double K_out[9]);
+
+/** 1 if K is a valid camera: finite, upper triangular with last row
+ *  (0, 0, 1), fx, fy > 0 and a finite inverse. */
+int epi__camera_valid(const double K[9]);
+
+/** Chapter pose from the paper F @p u of frame @p fr (origins at the
+ *  principal points K1[2], K1[5] and K2[2], K2[5]) and the cameras K1, K2:
+ *  E of (4.23) generalised to E = B1^T u B2 (B maps the scaled line of
+ *  sight (fx/f0) K^-1 x to the frame's point), t by (4.40) over the n
+ *  points, R by (4.41)-(4.42).
  *  @return EPI_OK or EPI_E_DEGENERATE (E of rank < 2), EPI_E_NUMERICAL. */
-epi_status epi__motion_u(const epi__frame *fr, const double u[9], const double f[2], const double *x1,
-                         const double *x2, size_t n, double Rp_out[9], double tp_out[3]);
+epi_status epi__motion_u(const epi__frame *fr, const double u[9], const double K1[9], const double K2[9],
+                         const double *x1, const double *x2, size_t n, double Rp_out[9], double tp_out[3]);
 
 /** Public pose (X2 = R X1 + t) from the chapter's (X1 = t + R X2). */
 void epi__pose_from_chapter(const double Rp[9], const double tp[3], double R_out[9], double t_out[3]);
@@ -61,13 +79,13 @@ void epi__pose_from_chapter(const double Rp[9], const double tp[3], double R_out
  *  front of both cameras. *vote_out (may be NULL): sum of sgn(Z) of (4.59).
  *  A point whose equations have rank < 3 (on the baseline) gets its
  *  minimum-norm solution and is not in front. @return points in front. */
-size_t epi__points_ls(const double R[9], const double t[3], const double f[2], const double pp1[2],
-                      const double pp2[2], const double *x1, const double *x2, size_t n, double *X_out,
+size_t epi__points_ls(const double R[9], const double t[3], const double K1[9], const double K2[9],
+                      const double *x1, const double *x2, size_t n, double *X_out,
                       unsigned char *front_out, long *vote_out);
 
 /** User F = K2^-T [t]x R K1^-1 for the public pose (unit norm, sign fixed). */
-void epi__fmat_from_pose(const double R[9], const double t[3], const double f[2], const double pp1[2],
-                         const double pp2[2], double F_out[9]);
+void epi__fmat_from_pose(const double R[9], const double t[3], const double K1[9], const double K2[9],
+                         double F_out[9]);
 
 /** Closest rotation to A (SVD, det +1), eq. (4.42) style. */
 epi_status epi__closest_rotation(const double A[9], double R_out[9]);
@@ -77,14 +95,14 @@ int epi__is_rotation(const double R[9], double tol);
 /* --- maximum-likelihood pose for fixed focal lengths (refine.c) --------- */
 
 /** Minimise the reprojection error E (4.52) over the public pose (R, t),
- *  |t| = 1, for the fixed focal lengths f, the points of d being optimally
+ *  |t| = 1, for the fixed cameras K1, K2 (E in the user's pixels), the points of d being optimally
  *  triangulated (4.43)-(4.51) at every evaluation. R, t are updated in
  *  place (from the closed-form pose of 4.5.1); *E_out receives E (px^2).
  *  @return EPI_OK or EPI_E_NUMERICAL (R, t unchanged). */
-epi_status epi__refine_pose(const epi__data *d, const double f[2], const double pp1[2], const double pp2[2],
-                            int max_iter, double R[9], double t[3], double *E_out);
+epi_status epi__refine_pose(const epi__data *d, const double K1[9], const double K2[9], int max_iter, double R[9],
+                            double t[3], double *E_out);
 
-/* --- homography diagnosis (homography.c) -------------------------------- */
+/* --- homography diagnosis (homography_diagnosis.c) ---------------------- */
 
 typedef struct epi__homog_result {
     double J_H;    /* Sampson residual of the best homography, px^2 */
@@ -99,7 +117,7 @@ typedef struct epi__homog_result {
  *  F residual J_F (n >= 8 points): a homography explains the data when
  *  J_H / (2n - 8) <= 2 J_F / (n - 7), and it is a rotation unless J_rot -
  *  J_H exceeds the 99.9% point of s2 chi^2(8 - p_rot), s2 = J_H / (2n - 8),
- *  p_rot = 3 + nfocal (homography.c explains why). Both noise estimates
+ *  p_rot = 3 + nfocal (homography_diagnosis.c explains why). Both noise estimates
  *  are floored at @p sigma2_floor (px^2), for noise-free data. When the
  *  points leave the homography itself undetermined (coincident, collinear)
  *  res->explains stays 0.
@@ -107,5 +125,46 @@ typedef struct epi__homog_result {
 epi_status epi__homography_test(const double *x1, const double *x2, size_t n, const double pp1[2],
                                 const double pp2[2], int nfocal, const double fknown[2], double J_F,
                                 double sigma2_floor, epi__homog_result *res);
+
+/* --- the pipeline of epi_recon_run (pipeline.c) ------------------------- */
+
+/** The parameters of one reconstruction (from the handle's). */
+typedef struct epi__recon_config {
+    int focal_method;        /* enum epi_focal_method */
+    double f_known[2];       /* EPI_RECON_F1, F2, px */
+    int fmat_method;         /* enum epi_fmat_method of the F step */
+    int max_iter;            /* F step, triangulation and pose refinement */
+    double tol;              /* F step */
+    int scale_mode;          /* enum epi_recon_scale */
+    double baseline, distance;
+    size_t point_i, point_j; /* EPI_SCALE_DISTANCE, checked < n by the caller */
+    double focal_sd_warn;
+    int homography_test;
+    int refine_pose;
+    epi__degen dg;
+    double pp1[2], pp2[2];
+    int has_world;           /* the world frame of eq. (4.60): X_world = Rc X + tc */
+    double Rc[9], tc[3];
+    int has_cam;             /* epi_recon_set_cameras: KNOWN, f_known = fx, pp1, pp2 those of K1, K2 */
+    double K1[9], K2[9];
+} epi__recon_config;
+
+/** Where the pipeline writes: the handle's result arrays (X 3n, c1 and c2
+ *  2n, err n, front n bytes), F, R, t, and info[EPI__RECON_NINFO] indexed
+ *  by key - EPI_RECON_INFO_F1. */
+#define EPI__RECON_INFO_LAST EPI_RECON_INFO_FMAT_RESIDUAL /* the last key of enum epi_recon_info */
+#define EPI__RECON_NINFO (EPI__RECON_INFO_LAST - EPI_RECON_INFO_F1 + 1)
+typedef struct epi__recon_out {
+    double *X, *c1, *c2, *err;
+    unsigned char *front;
+    double *F, *R, *t, *info;
+} epi__recon_out;
+
+/** 001 Fig. 4.1 on n >= 8 checked points: F by @p fm (a private epi_fmat),
+ *  the diagnosis of section 4.6, focal lengths, motion, triangulation,
+ *  3-D points, scale and world frame. scratch: 10n doubles. @return the
+ *  status of epi_recon_run (out is complete when >= 0). */
+epi_status epi__recon_pipeline(epi__msg *msg, epi_fmat *fm, const epi__recon_config *cfg, const double *x1,
+                               const double *x2, size_t n, double *scratch, const epi__recon_out *out);
 
 #endif /* EPI_RECON_H */

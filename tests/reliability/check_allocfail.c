@@ -21,7 +21,8 @@
 enum {
     S_FMAT_CREATE, S_FMAT_ESTIMATE, S_FMAT_RESULTS, S_KCR, S_SAMPSON, S_SEVEN,
     S_RECON_CREATE, S_RECON_SETUP, S_RECON_RUN, S_RECON_RESULTS,
-    S_FOCAL, S_MOTION, S_TRI_OPT, S_TRI_PTS, S_FROM_POSE
+    S_FOCAL, S_MOTION, S_TRI_OPT, S_TRI_PTS, S_FROM_POSE,
+    S_RECON_CAMERAS /* epi_recon_set_cameras, then the run */
 };
 
 typedef struct ctx {
@@ -85,6 +86,10 @@ static void prepare(ctx *c)
         }
         if (c->scenario == S_RECON_RESULTS)
             ck_assert_int_ge(epi_recon_run(c->r, sc.x1, sc.x2, sc.n), 0);
+        break;
+    case S_RECON_CAMERAS:
+        c->r = epi_recon_create();
+        ck_assert_ptr_nonnull(c->r);
         break;
     default:
         break;
@@ -162,6 +167,14 @@ static epi_status call(ctx *c)
         const double f[2] = { sc.f1, sc.f2 };
         return epi_fundamental_from_pose(sc.R, sc.t, f, sc.pp1, sc.pp2, o);
     }
+    case S_RECON_CAMERAS: {
+        /* non-square pixels and skew (variant 1) or the ideal camera (0) */
+        const double K1[9] = { sc.f1, c->variant ? 4.0 : 0.0, sc.pp1[0], 0, sc.f1 * (c->variant ? 0.97 : 1.0),
+                               sc.pp1[1], 0, 0, 1 };
+        const double K2[9] = { sc.f2, c->variant ? -9.0 : 0.0, sc.pp2[0], 0, sc.f2, sc.pp2[1], 0, 0, 1 };
+        EPI_TRY(epi_recon_set_cameras(c->r, K1, K2));
+        return epi_recon_run(c->r, nx1, nx2, sc.n);
+    }
     default:
         return EPI_E_INVALID_ARG;
     }
@@ -180,7 +193,7 @@ static void check_failed_state(ctx *c)
         ck_assert_int_eq(epi_fmat_get_info(c->e, EPI_FMAT_INFO_RESIDUAL, &v), EPI_E_NO_RESULT);
         ck_assert_str_ne(epi_fmat_last_message(c->e), "");
     }
-    if (c->scenario == S_RECON_RUN) {
+    if (c->scenario == S_RECON_RUN || c->scenario == S_RECON_CAMERAS) {
         double v;
         ck_assert_int_eq(epi_recon_get_info(c->r, EPI_RECON_INFO_F1, &v), EPI_E_NO_RESULT);
         ck_assert_str_ne(epi_recon_last_message(c->r), "");
@@ -286,6 +299,79 @@ START_TEST(triangulate_points) { alloc_loop(S_TRI_PTS, 0); }
 END_TEST
 START_TEST(from_pose) { alloc_loop(S_FROM_POSE, 0); }
 END_TEST
+START_TEST(recon_cameras) { alloc_loop(S_RECON_CAMERAS, _i); }
+END_TEST
+
+/* The batch call (threads = 1: the injector is per thread). A failure
+ * while setting up fails the call with nothing written; a failure inside a
+ * pair fails that pair only (EPI_E_NO_MEMORY in status_out, its outputs
+ * untouched) and the others give the reference bit for bit. Nothing leaks. */
+#define BP 3
+static epi_status batch_run(epi_fmat *e, size_t np, size_t m, double *F, epi_status *st, unsigned char *mask, double *res)
+{
+    static double bx1[2 * 512 * BP], bx2[2 * 512 * BP];
+    size_t off[BP + 1], k;
+    for (k = 0; k < np; k++) {
+        memcpy(bx1 + 2 * m * k, nx1, 2 * m * sizeof(double));
+        memcpy(bx2 + 2 * m * k, nx2, 2 * m * sizeof(double));
+        off[k] = m * k;
+    }
+    off[np] = m * np;
+    return epi_fmat_estimate_batch(e, bx1, bx2, off, np, 1, F, st, mask, res);
+}
+
+START_TEST(fmat_batch)
+{
+    static double F0[9 * BP], r0[BP], F[9 * BP], r[BP];
+    static unsigned char m0[512 * BP], mk[512 * BP];
+    epi_status s0[BP], sk[BP], st;
+    size_t m;
+    epi_fmat *e;
+    long k;
+    int persistent;
+    size_t p;
+    data();
+    m = sc.n;
+    e = epi_fmat_create();
+    ck_assert_int_eq(epi_fmat_set_param(e, EPI_FMAT_ROBUST, EPI_FMAT_ROBUST_LO_RANSAC), EPI_OK);
+    epi__test_alloc_arm(0, 0);
+    ck_assert_int_eq(batch_run(e, BP, m, F0, s0, m0, r0), EPI_OK);
+    for (p = 0; p < BP; p++)
+        ck_assert_int_ge(s0[p], 0);
+    for (persistent = 0; persistent <= 1; persistent++)
+        for (k = 1;; k++) {
+            long injected;
+            rel_fill(F, 9 * BP);
+            rel_fill(r, BP);
+            memset(mk, 0xAA, sizeof mk);
+            memset(sk, 0x55, sizeof sk);
+            epi__test_alloc_arm(k, persistent);
+            st = batch_run(e, BP, m, F, sk, mk, r);
+            injected = epi__test_alloc_failed();
+            epi__test_alloc_arm(0, 0);
+            if (st == EPI_E_NO_MEMORY) {
+                ck_assert(rel_untouched(F, 9 * BP) && rel_untouched(r, BP) && mk[0] == 0xAA);
+                ck_assert(((unsigned char *)sk)[0] == 0x55);
+                continue;
+            }
+            ck_assert_int_eq(st, EPI_OK);
+            for (p = 0; p < BP; p++) {
+                if (sk[p] == EPI_E_NO_MEMORY) {
+                    ck_assert(rel_untouched(F + 9 * p, 9) && rel_untouched(r + p, 1) && mk[p * m] == 0xAA);
+                    continue;
+                }
+                ck_assert_int_eq(sk[p], s0[p]);
+                ck_assert(memcmp(F + 9 * p, F0 + 9 * p, 9 * sizeof(double)) == 0 && r[p] == r0[p]);
+                ck_assert(memcmp(mk + p * m, m0 + p * m, m) == 0);
+            }
+            if (injected == 0)
+                break;
+        }
+    epi_fmat_free(e);
+    ck_assert_int_eq(epi__test_alloc_live(), 0);
+    printf("alloc-fail: batch of %d pairs\n", BP);
+}
+END_TEST
 
 START_TEST(injector_works)
 {
@@ -328,6 +414,8 @@ int main(void)
     tcase_add_test(tc, triangulate_optimal);
     tcase_add_test(tc, triangulate_points);
     tcase_add_test(tc, from_pose);
+    tcase_add_test(tc, fmat_batch);
+    tcase_add_loop_test(tc, recon_cameras, 0, 2);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);

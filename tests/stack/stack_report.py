@@ -32,8 +32,10 @@ INDIRECT = {
     "alloc.c": ALLOCATORS,                            # the handle's allocator: malloc/free or the workspace
     "workspace.c": ["epi__malloc_cb", "epi__free_cb"],  # the workspace's parent (or a caller's allocator)
     "convert.c": ["epi__F_to_u_raw", "epi__u_to_F_raw"],  # the maps of the covariance propagation
-    "homography.c": ["epi__model_general", "epi__model_rotation"],  # src/recon: the homography models
-    "robust.c": ["epi__fmat_fit_cb"],                 # the refits of robust estimation: the fmat handle's fit
+    "homography_diagnosis.c": ["epi__model_general", "epi__model_rotation"],  # src/recon: the homography models
+    "robust.c": ["epi__fmat_fit_cb"],                 # the refits of robust estimation (src/fmat/robust/): fit.c's fit
+    "score.c": ["epi__fmat_fit_cb"],
+    "refit.c": ["epi__fmat_fit_cb"],
 }
 
 NODE = re.compile(r'node: \{ title: "([^"]+)" label: "([^"]*)"( shape : ellipse)?')

@@ -51,6 +51,8 @@ typedef struct epi_cli_opts {
     int n_focal;          /* 0, 1 or 2 known focal lengths */
     double focal[2];
     int focal_method;     /* enum epi_focal_method, -1 = default */
+    int has_K[2];         /* --K1, --K2 given */
+    double K[18];         /* K1, K2 row-major (--K1 alone: both images) */
     double baseline;      /* > 0: EPI_SCALE_BASELINE */
     double focal_sd_warn; /* < 0: default */
     /* demo */
@@ -60,10 +62,12 @@ typedef struct epi_cli_opts {
     double outliers;      /* fraction of the correspondences made mismatches */
     /* outputs */
     int json;
+    int per_point;        /* JSON: per-correspondence arrays too (--per-point) */
     const char *ply;
     const char *svg;
     const char *image1, *image2;
     int svg_lines;        /* epipolar lines drawn per image: -1 = automatic, 0 = all */
+    int embed_images;     /* --embed-images: the photographs inside the SVG */
     int quiet;
 } epi_cli_opts;
 
@@ -86,19 +90,20 @@ void epi_cli_input_free(epi_cli_input *in);
 
 /* ---------------------------------------------------------------- names */
 
-const char *epi_cli_method_name(int method);     /* "efns", ... */
+const char *epi_cli_method_name(int method);     /* the library's name: "efns", "gold_standard", ... */
 const char *epi_cli_method_title(int method);    /* "EFNS", ... */
 int epi_cli_method_parse(const char *s);         /* -1 if unknown */
 const char *epi_cli_init_name(int init);
 int epi_cli_init_parse(const char *s);
 const char *epi_cli_solver_name(int solver);
 int epi_cli_solver_parse(const char *s);
-const char *epi_cli_robust_name(int r);          /* "lo-ransac", ... */
+const char *epi_cli_robust_name(int r);          /* "lo_ransac", ... */
 const char *epi_cli_robust_title(int r);         /* "LO-RANSAC", ... */
 int epi_cli_robust_parse(const char *s);
 const char *epi_cli_focal_name(int fm);
 int epi_cli_focal_parse(const char *s);
-const char *epi_cli_status_name(epi_status s);   /* "EPI_OK", ... */
+/** 1 if a and b are equal ignoring case, with '_' and '-' the same ("ML_SVD" = "ml-svd"). */
+int epi_cli_same(const char *a, const char *b);
 /** What to do about status s, in plain words ("" if nothing to add). */
 const char *epi_cli_status_advice(epi_status s);
 
@@ -121,6 +126,8 @@ void epi_json_num(epi_json *j, const char *key, double v); /* non-finite -> null
 void epi_json_int(epi_json *j, const char *key, long v);
 void epi_json_bool(epi_json *j, const char *key, int v);
 void epi_json_str(epi_json *j, const char *key, const char *s); /* NULL -> null */
+/** A library choice name in the command line's spelling ("gold_standard" -> "gold-standard"). */
+void epi_json_name(epi_json *j, const char *key, const char *name);
 void epi_json_null(epi_json *j, const char *key);
 void epi_json_mat(epi_json *j, const char *key, const double *m, int rows, int cols);
 void epi_json_vec(epi_json *j, const char *key, const double *v, size_t n);
@@ -149,6 +156,16 @@ int epi_cli_decompose_P(const double P[12], double K[9], double R[9], double t[3
 /** Image size (width, height) read from a PNG or JPEG header.
  *  @return 0, or -1 if the file is not a PNG/JPEG we understand. */
 int epi_cli_image_size(const char *path, double *w_out, double *h_out);
+/** --K1 / --K2 value: "fx,fy,cx,cy[,skew]" or a file of the 9 entries of K.
+ *  @return 0, or -1 with a message in err. (cameras.c) */
+int epi_cli_camera_parse(const char *val, double K_out[9], char *err, size_t errlen);
+/** Option conflicts of --K1/--K2. @return 0 or EPI_EXIT_USAGE (printed). */
+int epi_cli_cameras_check(const epi_cli_opts *o);
+/** With --K1: epi_recon_set_cameras (K2 = K1 without --K2) and the
+ *  principal points of the cameras. @return 0 or EPI_EXIT_USAGE (printed). */
+int epi_cli_cameras_apply(const epi_cli_opts *o, epi_recon *rec, double pp1_out[2], double pp2_out[2]);
+/** "K1", "K2" of the JSON options, when given. */
+void epi_cli_cameras_json(epi_json *j, const epi_cli_opts *o);
 
 typedef struct epi_svg_data {
     size_t n;
@@ -156,6 +173,7 @@ typedef struct epi_svg_data {
     const double *F;        /* 9 */
     double size1[2], size2[2];
     const char *image1, *image2; /* NULL: draw the frames only */
+    int embed_images;       /* 1: the images inside the SVG (base64 data URIs), 0: linked by path */
     int max_lines;          /* lines drawn per image; 0 = all */
     const unsigned char *inlier; /* n flags, or NULL (all inliers): outliers are drawn hollow, without lines */
     const char *title;
@@ -198,6 +216,8 @@ double epi_demo_uniform(epi_demo_rng *r); /* in (0, 1) */
 int epi_cli_fundamental(const epi_cli_opts *o);
 int epi_cli_reconstruct(const epi_cli_opts *o);
 int epi_cli_demo(const epi_cli_opts *o);
+/** epipolar params [--markdown] (argv[1] is "params"). @return an exit code. */
+int epi_cli_params(int argc, char **argv);
 
 /** Write the --svg plot for an input and its F (frames from --image-size,
  *  the images' own size, or the points' extent); inlier (NULL: all) marks
@@ -256,7 +276,7 @@ void epi_cli_robust_params(const epi_fmat *e, epi_cli_robust *rb);
 int epi_cli_robust_results(const epi_fmat *e, size_t n, epi_cli_robust *rb);
 void epi_cli_robust_free(epi_cli_robust *rb);
 /** "robust": {...} and "inlier_mask": [...] (nothing when robust is off). */
-void epi_cli_robust_json(epi_json *j, const epi_cli_robust *rb);
+void epi_cli_robust_json(epi_json *j, const epi_cli_robust *rb, int per_point);
 /** The text lines "Robust ..." (nothing when robust is off). */
 void epi_cli_robust_print(FILE *f, const epi_cli_robust *rb, const char *uses);
 /** After a failure with status st: what to do about it with robust estimation on. */
@@ -271,10 +291,19 @@ void epi_cli_error(const char *fmt, ...)
     __attribute__((format(printf, 1, 2)))
 #endif
     ;
+/** The candidate closest to @p word (a typo of it), or NULL when none is
+ *  close; '-' and '_' count as the same letter (suggest.c). */
+const char *epi_cli_closest(const char *word, const char *const *candidates, size_t n);
 void epi_cli_warn(const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 1, 2)))
 #endif
     ;
+
+/* ---------------------------------------------------------------- colmap-verify */
+
+/** The colmap-verify command (colmap.c) on the arguments after its name;
+ *  returns the exit code. Without SQLite at build time it says so. */
+int epi_cli_colmap_verify(int argc, char **argv);
 
 #endif

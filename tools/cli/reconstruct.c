@@ -70,6 +70,10 @@ static int epi_cli_recon_setup(const epi_cli_opts *o, size_t n, const double pp1
             return EPI_EXIT_USAGE;
         }
     }
+    if (epi_cli_cameras_apply(o, rec, r->pp1, r->pp2) != 0) {
+        epi_recon_free(rec);
+        return EPI_EXIT_USAGE;
+    }
     if (pp1 != NULL && pp2 != NULL) {
         epi_status st = epi_recon_set_principal_points(rec, pp1, pp2);
         if (st < 0) {
@@ -81,6 +85,8 @@ static int epi_cli_recon_setup(const epi_cli_opts *o, size_t n, const double pp1
         memcpy(r->pp2, pp2, sizeof r->pp2);
     }
     epi_recon_get_param(rec, EPI_RECON_FOCAL_METHOD, &r->focal_method);
+    if (o->has_K[0])
+        r->focal_method = EPI_FOCAL_KNOWN; /* the cameras override the focal method */
     epi_recon_get_param(rec, EPI_RECON_FMAT_METHOD, &r->fmat_method);
     *rec_out = rec;
     return 0;
@@ -145,7 +151,7 @@ static void epi_cli_recon_warnings(const epi_cli_recon_result *r)
     for (w = 1; w < 20; w++)
         if (bits & (1ul << (w - 1))) {
             epi_cli_warn("%s [%s]", (w == r->st && r->detail[0]) ? r->detail : epi_status_message(w),
-                         epi_cli_status_name(w));
+                         epi_status_name(w));
             if (epi_cli_status_advice(w)[0])
                 fprintf(stderr, "  what to do: %s\n", epi_cli_status_advice(w));
         }
@@ -215,8 +221,9 @@ static void epi_cli_vgg_truth(const epi_cli_input *in, epi_cli_truth *g)
  * input order: the per-point arrays of the JSON keep one entry per input
  * correspondence, null for an outlier, so that entry i is always input
  * correspondence i. */
-static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli_recon_result *r,
-                               const epi_cli_truth *g, const char *pp_source, const epi_cli_robust *rb)
+static void epi_cli_recon_json(FILE *out, const epi_cli_opts *o, const epi_cli_input *in,
+                               const epi_cli_recon_result *r, const epi_cli_truth *g, const char *pp_source,
+                               const epi_cli_robust *rb)
 {
     epi_json j;
     double d[3];
@@ -232,8 +239,8 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
     epi_json_int(&j, "n", (long)in->n);
     epi_json_obj_end(&j);
     epi_json_obj(&j, "options");
-    epi_json_str(&j, "fmat_method", epi_cli_method_name((int)r->fmat_method));
-    epi_json_str(&j, "focal_method", epi_cli_focal_name((int)r->focal_method));
+    epi_json_name(&j, "fmat_method", epi_cli_method_name((int)r->fmat_method));
+    epi_json_name(&j, "focal_method", epi_cli_focal_name((int)r->focal_method));
     if (strcmp(pp_source, "none") != 0) {
         epi_json_vec(&j, "principal_point1", r->pp1, 2);
         epi_json_vec(&j, "principal_point2", r->pp2, 2);
@@ -242,9 +249,10 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
         epi_json_null(&j, "principal_point2");
     }
     epi_json_str(&j, "principal_point_source", pp_source);
+    epi_cli_cameras_json(&j, o);
     epi_json_obj_end(&j);
     epi_json_status(&j, "status", r->st, r->detail);
-    epi_cli_robust_json(&j, rb);
+    epi_cli_robust_json(&j, rb, o->per_point);
     if (r->st >= 0) {
         unsigned long bits = (r->warnings >= 0 && r->warnings < 1e9) ? (unsigned long)r->warnings : 0;
         int w;
@@ -255,14 +263,14 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
         epi_json_arr_end(&j);
         epi_json_obj(&j, "fundamental");
         epi_json_mat(&j, "F", r->F, 3, 3);
-        epi_json_str(&j, "method", epi_cli_method_name((int)r->fmat_method));
+        epi_json_name(&j, "method", epi_cli_method_name((int)r->fmat_method));
         epi_json_status(&j, "status", (int)r->fmat_status, NULL);
         epi_json_num(&j, "residual", r->J);
         epi_json_num(&j, "sigma", r->sigma);
         epi_json_num(&j, "homography_residual", r->hres);
         epi_json_obj_end(&j);
         epi_json_obj(&j, "focal");
-        epi_json_str(&j, "method_used", epi_cli_focal_name((int)r->focal_used));
+        epi_json_name(&j, "method_used", epi_cli_focal_name((int)r->focal_used));
         epi_json_num(&j, "f1", r->f1);
         epi_json_num(&j, "f2", r->f2);
         epi_json_num(&j, "f1_sd", r->f1_sd);
@@ -279,7 +287,8 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
         epi_json_num(&j, "reprojection_rms", r->n ? sqrt(r->E / (double)r->n) : NAN);
         epi_json_int(&j, "n_in_front", (long)r->n_front);
         epi_json_num(&j, "seconds", r->seconds);
-        if (mask == NULL) {
+        /* per-correspondence arrays only with --per-point */
+        if (o->per_point && mask == NULL) {
             epi_json_arr(&j, "points");
             for (i = 0; i < r->n; i++) {
                 epi_json_key(&j, NULL);
@@ -293,7 +302,7 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_input *in, const epi_cli
                 fputs(r->front[i] ? "true" : "false", out);
             }
             epi_json_arr_end(&j);
-        } else {
+        } else if (o->per_point) {
             /* k runs over the reconstructed inliers as i runs over the input */
             epi_json_arr(&j, "points");
             for (i = k = 0; i < in->n; i++) {
@@ -399,6 +408,8 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
                       epi_cli_focal_name(o->focal_method));
         return EPI_EXIT_USAGE;
     }
+    if (epi_cli_cameras_check(o) != 0)
+        return EPI_EXIT_USAGE;
     if (o->focal_method == EPI_FOCAL_KNOWN && o->n_focal == 0) {
         epi_cli_error("--focal-method known needs --focal F1[,F2]");
         return EPI_EXIT_USAGE;
@@ -412,7 +423,9 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
     show = !o->json && !o->quiet;
     /* principal points: given, or the centre of the image size (given, or
      * read from the image files), as epi_recon_set_image_size defines it */
-    if (o->n_pp > 0) {
+    if (o->has_K[0]) {
+        pp_source = "--K1/--K2";
+    } else if (o->n_pp > 0) {
         memcpy(pp, o->pp, sizeof pp);
         have_pp = 1;
         pp_source = "--principal-point";
@@ -459,7 +472,7 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
             /* the reconstruction's own homography test diagnoses planar scenes */
             if (fst > 0 && fst != EPI_W_HOMOGRAPHY)
                 epi_cli_warn("robust estimation of F: %s [%s]", fdetail[0] ? fdetail : epi_status_message(fst),
-                             epi_cli_status_name(fst));
+                             epi_status_name(fst));
             for (i = 0; i < in.n; i++)
                 k += rb.mask[i] != 0;
             rx1 = (double *)malloc(2 * k * sizeof(double) + 1);
@@ -502,14 +515,14 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
     }
     epi_cli_vgg_truth(&in, &g);
     if (o->json)
-        epi_cli_recon_json(stdout, &in, &r, &g, pp_source, &rb);
+        epi_cli_recon_json(stdout, o, &in, &r, &g, pp_source, &rb);
     /* the mask is the robust step's result: written even when the reconstruction then fails */
     rc_mask = 0;
     if (o->inliers != NULL && !robust_failed)
         rc_mask = epi_cli_write_mask(o->inliers, rb.have_result ? rb.mask : NULL, in.n);
     if (r.st < 0) {
         epi_cli_error("%s: %s [%s]", in.source, r.detail[0] ? r.detail : epi_status_message(r.st),
-                      epi_cli_status_name(r.st));
+                      epi_status_name(r.st));
         if (epi_cli_status_advice(r.st)[0])
             fprintf(stderr, "  what to do: %s\n", epi_cli_status_advice(r.st));
         if (robust_failed)
@@ -527,7 +540,7 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
         printf("Input          %zu correspondences from %s\n", in.n, in.source);
         printf("Principal pts  (%.2f, %.2f) and (%.2f, %.2f) px  (%s)\n", r.pp1[0], r.pp1[1], r.pp2[0], r.pp2[1],
                pp_source);
-        printf("Status         %s (%s)\n", epi_status_message(r.st), epi_cli_status_name(r.st));
+        printf("Status         %s (%s)\n", epi_status_message(r.st), epi_status_name(r.st));
         epi_cli_robust_print(stdout, &rb, "only the inliers are reconstructed");
         epi_cli_recon_print(stdout, &r);
         if (g.ok) {
