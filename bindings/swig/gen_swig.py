@@ -330,6 +330,10 @@ def generate(enums: List[Enum], handles: List[str], decls: List[str], constants:
             snake = fname[len("epi_"):]
             free.append("%%epi_function(%s, %s, %s)" % (fname, camel(snake, False), snake))
             continue
+        if "(*" in args:
+            # function-pointer arguments (caller-supplied allocators) are for C
+            # callers only; epipolar.i ignores the C function
+            continue
         if verb in ("create", "free", "last_message"):
             has[owner].add(verb)
             if verb != "last_message":

@@ -92,3 +92,14 @@ void epi__release(const epi__allocator *a, void *ptr)
 #endif
     a->release(a->ctx, ptr);
 }
+
+epi_status epi__allocator_make(epi__allocator *out, void *(*alloc_fn)(void *user, size_t size),
+                               void (*free_fn)(void *user, void *ptr), void *user)
+{
+    if (alloc_fn == NULL || free_fn == NULL)
+        return EPI_E_INVALID_ARG;
+    out->alloc = alloc_fn;
+    out->release = free_fn;
+    out->ctx = user;
+    return EPI_OK;
+}

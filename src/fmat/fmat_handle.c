@@ -19,7 +19,8 @@
 #define EPI__NFINFO (EPI__FMAT_INFO_LAST - EPI_FMAT_INFO_RESIDUAL + 1)
 
 struct epi_fmat {
-    epi__allocator alloc;
+    epi__allocator alloc;  /* the caller's, or malloc/free */
+    epi__workspace ws;     /* per-call scratch, kept between calls (internal.h) */
     epi__msg msg;
     /* parameters, in the rows of fmat_params.def */
     double param[EPI__NPARAM];
@@ -39,15 +40,30 @@ struct epi_fmat {
 
 static int epi__fmat_param_index(epi_fmat_param p) { return epi__param_index(&epi__fmat_param_table, (int)p); }
 
-epi_fmat *epi_fmat_create(void)
+epi_fmat *epi__fmat_new(const epi__allocator *a)
 {
-    epi_fmat *est = (epi_fmat *)epi__alloc_array(&epi__default_allocator, 1, sizeof(epi_fmat));
+    epi_fmat *est = (epi_fmat *)epi__alloc_array(a, 1, sizeof(epi_fmat));
     if (est == NULL)
         return NULL;
     memset(est, 0, sizeof *est);
-    est->alloc = epi__default_allocator;
+    est->alloc = *a;
+    epi__ws_init(&est->ws, &est->alloc);
     epi__param_defaults(&epi__fmat_param_table, est->param);
     return est;
+}
+
+epi_fmat *epi_fmat_create(void)
+{
+    return epi__fmat_new(&epi__default_allocator);
+}
+
+epi_fmat *epi_fmat_create_with_allocator(void *(*alloc_fn)(void *user, size_t size),
+                                         void (*free_fn)(void *user, void *ptr), void *user)
+{
+    epi__allocator a;
+    if (epi__allocator_make(&a, alloc_fn, free_fn, user) < 0)
+        return NULL;
+    return epi__fmat_new(&a);
 }
 
 void epi_fmat_free(epi_fmat *est)
@@ -56,6 +72,7 @@ void epi_fmat_free(epi_fmat *est)
     if (est == NULL)
         return;
     a = est->alloc;
+    epi__ws_free(&est->ws);
     epi__release(&a, est->mask);
     epi__release(&a, est);
 }
@@ -134,17 +151,64 @@ static void epi__fmat_config_of(const epi_fmat *est, epi__fmat_config *c)
     c->robust.seed = (uint64_t)EPI__P(est, EPI_FMAT_SEED);
 }
 
-/* The inlier mask is kept by the handle, grown when needed. */
-static epi_status epi__fmat_mask_reserve(epi_fmat *est, size_t n)
+/* Workspace bytes of one estimate: the robust search's block, and inside
+ * it (its trial and final fits) the Gold Standard's 4n corrections. */
+static size_t epi__fmat_ws_need(size_t n, int robust, int gold)
 {
-    if (est->mask_cap >= n)
-        return EPI_OK;
-    epi__release(&est->alloc, est->mask);
-    est->mask_cap = 0;
-    est->mask = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
-    EPI_FAIL_IF(est->mask == NULL, &est->msg, EPI_E_NO_MEMORY, "cannot allocate the inlier mask of %zu bytes", n);
-    est->mask_cap = n;
+    size_t b = 0; /* SIZE_MAX when it overflows (n <= SIZE_MAX / 64 keeps the counts exact) */
+    if (robust)
+        b = epi__ws_bytes(EPI__ROBUST_WORK_DOUBLES(n), sizeof(double));
+    if (gold)
+        b = epi__size_add(b, epi__ws_bytes(4 * n, sizeof(double)));
+    return b;
+}
+
+size_t epi__fmat_memory_bound(size_t n, int robust)
+{
+    size_t b;
+    if (n > SIZE_MAX / (8 * sizeof(double)))
+        return 0;
+    /* the handle, the inlier mask (robust only), the workspace */
+    b = epi__size_add(sizeof(epi_fmat) + (robust ? n : 0), epi__fmat_ws_need(n, robust, 1));
+    return b == SIZE_MAX ? 0 : b;
+}
+
+size_t epi_fmat_memory_bound(size_t n)
+{
+    return epi__fmat_memory_bound(n, 1);
+}
+
+/* Grow the inlier mask (robust only; kept by the handle) and the workspace
+ * for n points. */
+static epi_status epi__fmat_grow(epi_fmat *est, size_t n, int robust, int gold)
+{
+    if (robust && est->mask_cap < n) {
+        epi__release(&est->alloc, est->mask);
+        est->mask_cap = 0;
+        est->mask = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
+        EPI_FAIL_IF(est->mask == NULL, &est->msg, EPI_E_NO_MEMORY, "cannot allocate the inlier mask of %zu bytes",
+                    n);
+        est->mask_cap = n;
+    }
+    EPI_FAIL_IF(epi__ws_reserve(&est->ws, epi__fmat_ws_need(n, robust, gold)) < 0, &est->msg, EPI_E_NO_MEMORY,
+                "cannot allocate the workspace for %zu correspondences", n);
     return EPI_OK;
+}
+
+epi_status epi__fmat_reserve(epi_fmat *est, size_t n, int robust)
+{
+    if (est == NULL)
+        return EPI_E_INVALID_ARG;
+    epi__msg_clear(&est->msg);
+    est->has_result = 0; /* growing the mask loses a robust result's */
+    EPI_FAIL_IF(n > SIZE_MAX / (8 * sizeof(double)), &est->msg, EPI_E_OVERFLOW,
+                "n = %zu correspondences: array sizes overflow", n);
+    return epi__fmat_grow(est, n, robust, 1);
+}
+
+epi_status epi_fmat_reserve(epi_fmat *est, size_t n)
+{
+    return epi__fmat_reserve(est, n, 1);
 }
 
 epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, size_t n, double F_out[9])
@@ -168,15 +232,16 @@ epi_status epi_fmat_estimate(epi_fmat *est, const double *x1, const double *x2, 
                     epi__overlaps(F_out, 9 * sizeof(double), x2, 2 * n * sizeof(double)),
                 &est->msg, EPI_E_ALIASING, "F_out overlaps x1 or x2");
 
+    EPI_TRY(epi__fmat_grow(est, n, robust != EPI_FMAT_ROBUST_NONE, method == EPI_FMAT_METHOD_GOLD_STANDARD));
+
     memset(&ri, 0, sizeof ri);
     epi__fmat_config_of(est, &cfg);
     f.msg = &est->msg;
-    f.alloc = &est->alloc;
+    f.alloc = epi__ws_allocator(&est->ws);
     f.cfg = &cfg;
     if (robust == EPI_FMAT_ROBUST_NONE) {
         EPI_TRY(epi__fmat_fit(&f, x1, x2, n, NULL, &r));
     } else {
-        EPI_TRY(epi__fmat_mask_reserve(est, n));
         EPI_TRY(epi__fmat_fit_robust(&f, x1, x2, n, &est->rng, est->mask, &r, &ri));
         n_fit = ri.inliers;
     }
@@ -277,6 +342,9 @@ epi_fmat *epi__fmat_clone(const epi_fmat *est, const epi__allocator *a)
         return NULL;
     memset(c, 0, sizeof *c);
     c->alloc = *a;
+    /* the clone's workspace draws on the clone's own allocator copy, never
+     * on est's: each batch worker grows and frees only its own */
+    epi__ws_init(&c->ws, &c->alloc);
     memcpy(c->param, est->param, sizeof c->param);
     return c;
 }

@@ -105,6 +105,11 @@ typedef struct epi__robust_info {
 /** Seed the per-handle generator. */
 void epi__robust_seed(uint64_t *state, uint64_t seed);
 
+/** Doubles of the one block epi__robust_estimate allocates for n points:
+ *  9n doubles, 2n indices, 4n bytes (n <= SIZE_MAX / 64, checked by the caller). */
+#define EPI__ROBUST_WORK_DOUBLES(n) \
+    (9 * (n) + 2 * (n) * ((sizeof(size_t) + sizeof(double) - 1) / sizeof(double)) + \
+     (4 * (n) + sizeof(double) - 1) / sizeof(double))
 /** Robust estimate on n >= 8 points (checked by the caller) in the frame fr
  *  of all points: search, then refit with @p fit on the inliers until the
  *  set is stable. The last final fit (F_start == NULL) produced F_out. mask_out (n

@@ -14,12 +14,12 @@ void epi__robust_seed(uint64_t *state, uint64_t seed)
 }
 
 /* One scratch block: 9n doubles, 2n indices, 4n bytes (n <= SIZE_MAX / 64
- * is checked by the caller). @return the block, or NULL. */
+ * is checked by the caller; the handle's workspace is sized by the same
+ * EPI__ROBUST_WORK_DOUBLES). @return the block, or NULL. */
 static void *epi__rs_scratch(epi__rs *s, const epi__allocator *al)
 {
     const size_t n = s->n;
-    const size_t nd = 9 * n + 2 * n * ((sizeof(size_t) + sizeof(double) - 1) / sizeof(double)) +
-                      (4 * n + sizeof(double) - 1) / sizeof(double);
+    const size_t nd = EPI__ROBUST_WORK_DOUBLES(n);
     void *block = epi__alloc_array(al, nd, sizeof(double));
     if (block == NULL) {
         epi__fail(s->msg, EPI_E_NO_MEMORY, "cannot allocate the robust estimation's %zu doubles", nd);
