@@ -48,7 +48,7 @@ static void epi__efns_project(const double X[81], const double c[9], double Y[81
 
 epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o, epi__iterinfo *it)
 {
-    double M[81], L[81], X[81], Y[81], eval[9], evec[81], c[9], uh[9], un[9], dlt[9];
+    double M[81], L[81], X[81], Y[81], eval[9], evec[81], c[9], uh[9], un[9], dlt[9], start[18];
     const double local = o->trial ? EPI__EFNS_LOCAL_TRIAL : EPI__EFNS_LOCAL;
     double prev_step = HUGE_VAL;
     int k, i, growing = 0, midpoint = 0;
@@ -64,8 +64,15 @@ epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const 
         epi__cofactor(u, c);
         EPI_FAIL_IF(!(epi__normalize9(c) > 0.0), msg, EPI_E_DEGENERATE, "EFNS: F has rank below 2");
         epi__efns_project(X, c, Y);
-        /* step 3: eq. (64), the two smallest eigenvalues */
-        EPI_FAIL_IF(epi__la_sym_eig(9, Y, eval, evec) < 0, msg, EPI_E_NUMERICAL, "EFNS: eigen-decomposition failed");
+        /* step 3: eq. (64), the two smallest eigenvalues. Y c = 0 and Y u is
+         * small near the solution, so {u, c} spans a close guess of their
+         * subspace: inverse iteration from it, the full decomposition when
+         * that cannot certify its result */
+        memcpy(start, u, 9 * sizeof(double));
+        memcpy(start + 9, c, 9 * sizeof(double));
+        if (epi__la_sym_eig_lowest(9, 2, Y, start, eval, evec) != EPI_OK)
+            EPI_FAIL_IF(epi__la_sym_eig(9, Y, eval, evec) < 0, msg, EPI_E_NUMERICAL,
+                        "EFNS: eigen-decomposition failed");
         /* step 4: eq. (65) */
         p1 = epi__dot9(u, v1);
         p2 = epi__dot9(u, v2);

@@ -12,7 +12,11 @@ epi_status epi__fmat_fns(epi__msg *msg, const epi__data *d, double u[9], const e
                     "FNS: a weight (u, V0 u) vanished");
         for (i = 0; i < 81; i++)
             X[i] = M[i] - L[i]; /* eq. (20) */
-        EPI_FAIL_IF(epi__la_sym_eig(9, X, eval, evec) < 0, msg, EPI_E_NUMERICAL, "FNS: eigen-decomposition failed");
+        /* the previous iterate is the start of an inverse iteration; the
+         * full decomposition when that cannot certify its result */
+        if (epi__la_sym_eig_lowest(9, 1, X, u, eval, evec) != EPI_OK)
+            EPI_FAIL_IF(epi__la_sym_eig(9, X, eval, evec) < 0, msg, EPI_E_NUMERICAL,
+                        "FNS: eigen-decomposition failed");
         memcpy(un, evec, sizeof un); /* eq. (23): smallest eigenvalue */
         epi__u_align(un, u);
         if (epi__u_distance(un, u) < o->tol) {

@@ -30,6 +30,24 @@ epi_status epi__la_sym_eig(int n, const double *A, double *eval_out, double *eve
     return EPI_OK;
 }
 
+epi_status epi__la_chol(int n, double *A)
+{
+    /* symmetric: row-major is column-major; dpotrf touches no workspace */
+    if (!epi__la_valid_order(n) || !epi__all_finite(A, (size_t)(n * n)))
+        return EPI_E_NUMERICAL;
+    return LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'U', n, A, n) == 0 ? EPI_OK : EPI_E_NUMERICAL;
+}
+
+epi_status epi__la_chol_solve(int n, int k, const double *R, double *B)
+{
+    if (!epi__la_valid_order(n) || k < 1 || k > n)
+        return EPI_E_NUMERICAL;
+    /* the k rows of B are the columns of a column-major n x k right-hand side */
+    if (LAPACKE_dpotrs_work(LAPACK_COL_MAJOR, 'U', n, k, R, n, B, n) != 0)
+        return EPI_E_NUMERICAL;
+    return epi__all_finite(B, (size_t)(n * k)) ? EPI_OK : EPI_E_NUMERICAL;
+}
+
 epi_status epi__la_sym_geneig(int n, const double *A, const double *B, double *eval_out, double *evec_out)
 {
     double a[EPI__LA_MAX_N * EPI__LA_MAX_N], b[EPI__LA_MAX_N * EPI__LA_MAX_N];

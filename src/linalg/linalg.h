@@ -22,6 +22,19 @@
 
 /** Eigenvalues (ascending) and eigenvectors (rows) of the symmetric n x n A. */
 epi_status epi__la_sym_eig(int n, const double *A, double *eval_out, double *evec_out);
+/** Cholesky factor of the symmetric n x n A in place (dpotrf, upper).
+ *  @return EPI_E_NUMERICAL unless A is positive definite. */
+epi_status epi__la_chol(int n, double *A);
+/** Solve A X = B for k right-hand sides (the rows of B, in place) with the
+ *  factor from epi__la_chol (dpotrs). */
+epi_status epi__la_chol_solve(int n, int k, const double *R, double *B);
+/** The k (1 or 2) smallest eigenvalues (ascending) and their eigenvectors
+ *  (rows) of the symmetric n x n A, by inverse iteration from start (k rows
+ *  spanning a guess of their subspace); sym_lowest.c.
+ *  @return EPI_E_NO_RESULT when it cannot certify the result quickly (the
+ *  caller then uses epi__la_sym_eig), outputs untouched. */
+epi_status epi__la_sym_eig_lowest(int n, int k, const double *A, const double *start, double *eval_out,
+                                  double *evec_out);
 /** Generalised problem A v = lambda B v, B symmetric positive definite;
  *  eigenvalues ascending, eigenvectors as rows, each of unit norm.
  *  @return EPI_E_NUMERICAL if B is not positive definite. */
