@@ -118,6 +118,7 @@ typedef struct config {
     size_t nsamples, cap, reps;
     double round_med_lo, round_med_hi;
     double cpu_round[64]; /* mean CPU us per call of each round */
+    double round_med[64]; /* median us per call of each round */
     int nrounds;
     int failures;
     /* profile pass */
@@ -203,6 +204,8 @@ static void time_round(config *c, double *scratch)
     if (c->nrounds < 64)
         c->cpu_round[c->nrounds++] = (cpu_s() - c0) * 1e6 / (double)c->reps;
     med = median(scratch, c->reps);
+    if (c->nrounds <= 64)
+        c->round_med[c->nrounds - 1] = med;
     if (med < c->round_med_lo)
         c->round_med_lo = med;
     if (med > c->round_med_hi)
@@ -350,6 +353,53 @@ static void load_average(char *buf, size_t size)
         if (fgets(buf, (int)size, f) != NULL)
             buf[strcspn(buf, "\n")] = '\0';
         fclose(f);
+    }
+}
+
+/* ------------------------------------------------------------ ratios */
+
+/* Median over the rounds of (round median of a) / (round median of b): both
+ * measured in the same round, so the machine's load cancels. */
+static double round_ratio(const config *a, const config *b)
+{
+    double r[64];
+    int i, n = a->nrounds < b->nrounds ? a->nrounds : b->nrounds;
+    for (i = 0; i < n; i++)
+        r[i] = a->round_med[i] / b->round_med[i];
+    return n > 0 ? median(r, (size_t)n) : 0.0;
+}
+
+static void ratio_table(config conf[][MAXCONF], int nc, int nsizes, const size_t *sizes)
+{
+    int i, k, cv = -1, efns = -1;
+    for (i = 0; i < nc; i++) {
+        if (conf[0][i].method == CONF_CV64)
+            cv = i;
+        if (conf[0][i].method == EPI_FMAT_METHOD_EFNS)
+            efns = i;
+    }
+    printf("\n## Ratios (median over the rounds of the ratio of the two round medians)\n\n| method |");
+    for (k = 0; k < nsizes; k++)
+        printf(" N = %zu |", sizes[k]);
+    printf("\n|---|");
+    for (k = 0; k < nsizes; k++)
+        printf("---:|");
+    printf("\n");
+    for (i = 0; cv >= 0 && i < nc; i++) {
+        if (i == cv)
+            continue;
+        printf("| %s / OpenCV FM_8POINT (double) |", conf[0][i].name);
+        for (k = 0; k < nsizes; k++)
+            printf(" %.2f |", round_ratio(&conf[k][i], &conf[k][cv]));
+        printf("\n");
+    }
+    for (i = 0; efns >= 0 && i < nc; i++) {
+        if (conf[0][i].method != EPI_FMAT_METHOD_GOLD_STANDARD)
+            continue;
+        printf("| GOLD_STANDARD / EFNS |");
+        for (k = 0; k < nsizes; k++)
+            printf(" %.2f |", round_ratio(&conf[k][i], &conf[k][efns]));
+        printf("\n");
     }
 }
 
@@ -599,6 +649,8 @@ int main(int argc, char **argv)
         }
         printf("\n");
     }
+
+    ratio_table(conf, nconf[0], nsizes, sizes);
 
     printf("\n## Work per call (untimed pass: counts are means over the %d draws, the share of time inside LAPACK\n"
            "is the median over %d calls; heap: the library's own allocations during one call, the handle\n"
