@@ -1,4 +1,7 @@
-cmake_minimum_required(VERSION 3.16)
+# SPDX-License-Identifier: BSD-3-Clause
+# 3.20: `ctest --test-dir` (the README's and .ci/test.sh's test command) and
+# cmake_path; the library itself builds with what 3.20 has.
+cmake_minimum_required(VERSION 3.20)
 
 # One source of truth for the version: the three lines in include/epipolar.h.
 file(STRINGS include/epipolar.h _epi_version_lines REGEX "^#define EPI_VERSION_(MAJOR|MINOR|PATCH) ")
@@ -19,15 +22,24 @@ set(EPI_SOVERSION 1)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+include(cmake/epi_link.cmake)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 
-option(EPI_BUILD_TESTS "Build the tests" ON)
+# Tests, benchmarks, fuzzers and bindings are on by default only when this is
+# the top-level project, and each is then built only if its tools are found
+# (cmake/epi_parts.cmake says which, and how to enable a skipped one).
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(EPI_TOP_LEVEL ON)
+else()
+  set(EPI_TOP_LEVEL OFF)
+endif()
+option(EPI_BUILD_TESTS "Build the tests (needs Check)" ${EPI_TOP_LEVEL})
 option(EPI_BUILD_TOOLS "Build the epipolar command-line tool" ON)
-option(EPI_BUILD_BENCH "Build the benchmarks" ON)
-option(EPI_BUILD_FUZZ "Build the fuzz targets (libFuzzer with clang, replay driver otherwise)" ON)
-option(EPI_BUILD_PYTHON "Test the Python binding (needs python3 with venv)" ON)
-option(EPI_BUILD_JAVA "Build the Java binding (needs SWIG and a JDK)" ON)
+option(EPI_BUILD_BENCH "Build the benchmarks" ${EPI_TOP_LEVEL})
+option(EPI_BUILD_FUZZ "Build the fuzz targets (libFuzzer with clang, replay driver otherwise)" ${EPI_TOP_LEVEL})
+option(EPI_BUILD_PYTHON "Test the Python binding (needs python3 with venv and headers)" ${EPI_TOP_LEVEL})
+option(EPI_BUILD_JAVA "Build the Java binding (needs SWIG and a JDK)" ${EPI_TOP_LEVEL})
 option(EPI_WERROR "Treat warnings as errors" OFF)
 option(EPI_TESTING "Build test hooks into the library (failing allocator); never for release" OFF)
 set(EPI_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread")
@@ -74,7 +86,7 @@ endfunction()
 add_library(epipolar SHARED ${EPI_SOURCES})
 epi_configure_library(epipolar)
 target_compile_definitions(epipolar PRIVATE EPI_BUILDING_DLL)
-target_link_options(epipolar PRIVATE "LINKER:--version-script=${EPI_MAP}" "LINKER:--no-undefined")
+epi_link_options(epipolar)
 set_target_properties(epipolar PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${EPI_SOVERSION}
   LINK_DEPENDS ${EPI_MAP}
@@ -89,6 +101,16 @@ add_library(epipolar::epipolar ALIAS epipolar)
 add_library(epipolar::epipolar_static ALIAS epipolar_static)
 
 # ---------------------------------------------------------------- install
+# the static link line of a fully static consumer (pkg-config, CMake package):
+# the static archive names its link dependencies by name, not by the path of
+# LAPACKE's shared library, so that -static finds the archives
+include(cmake/epi_static_libs.cmake)
+set_property(TARGET epipolar_static PROPERTY INTERFACE_LINK_LIBRARIES "")
+foreach(_lib IN LISTS EPI_STATIC_LINK_LIBS)
+  set_property(TARGET epipolar_static APPEND PROPERTY INTERFACE_LINK_LIBRARIES "$<LINK_ONLY:${_lib}>")
+endforeach()
+set_property(TARGET epipolar_static APPEND PROPERTY INTERFACE_LINK_DIRECTORIES ${EPI_STATIC_LINK_DIRS})
+list(JOIN EPI_STATIC_LINK_LIBS " " EPI_STATIC_LINK_NAMES)
 install(TARGETS epipolar epipolar_static EXPORT epipolarTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -110,8 +132,19 @@ configure_file(pkgconfig/libepipolar.pc.in ${PROJECT_BINARY_DIR}/libepipolar.pc 
 install(FILES ${PROJECT_BINARY_DIR}/libepipolar.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # ---------------------------------------------------------------- the rest
+include(cmake/epi_parts.cmake)
 if(EPI_BUILD_TESTS)
   enable_testing()
+  # every source file carries the licence (cmake/spdx.cmake); run it last
+  add_test(NAME spdx COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DMODE=check
+                             -P ${PROJECT_SOURCE_DIR}/cmake/spdx.cmake)
+  if(EPI_BUILD_TOOLS)
+    # the README's example as a fully static program (pkg-config --static, epipolar::epipolar_static)
+    add_test(NAME consumer_static
+      COMMAND sh ${PROJECT_SOURCE_DIR}/tests/consumer/static.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+              ${PROJECT_BINARY_DIR}/tests/consumer-static-work ${CMAKE_COMMAND})
+    set_tests_properties(consumer_static PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
 endif()
 # each part is optional: option name, directory
 set(_epi_parts EPI_BUILD_TOOLS tools EPI_BUILD_TESTS tests EPI_BUILD_BENCH bench EPI_BUILD_BENCH bench/robust

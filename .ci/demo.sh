@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The README's first command: install what is missing, build, and run the
 # demo (two planar grids, every method side by side, then the reconstruction).
 # The demo writes epipolar-demo.{txt,svg,ply} to the current directory.

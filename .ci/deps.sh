@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Install every Debian package that building and testing libepipolar needs.
 # Idempotent; run as root (or with sudo) on Debian 12.
 set -euo pipefail
@@ -7,6 +8,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 PKGS=(
   build-essential cmake pkg-config         
   liblapacke-dev liblapack-dev             
+  libgfortran-12-dev                       
   check                                    
   python3 python3-venv python3-dev         
   swig default-jdk-headless                

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The reliability gates (docs/reliability.md), run by .ci/run after
 # .ci/test.sh, which has built $BUILD_DIR (default build) and run every test
 # there (fuzz corpus replay with gcc, bad-input matrix, silence check).

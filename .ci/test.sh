@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The README's test command: install what is missing, build with -Werror,
 # and run every test (C suites, symbol and consumer checks, CLI, Python,
 # Java) through ctest.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # ABI gate: compare the built libepipolar.so with the committed baseline.
 # Usage: abi/check.sh BUILD_DIR        (a RelWithDebInfo/Debug build: abidiff needs DWARF)
 #

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Proves that abi/check.sh fails when it must: a toy library (two
 # functions, an enum, a version script) gets a baseline, then variants are
 # built and checked. Each line states the expected verdict.

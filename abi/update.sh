@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Regenerate the ABI baseline abi/libepipolar.abi from a build of the
 # release (see abi/README.md for when this is allowed).
 # Usage: abi/update.sh BUILD_DIR   (RelWithDebInfo, gcc, the release commit)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Benchmarks (docs/benchmarks.md). Built with EPI_BUILD_BENCH, never run as
 # tests. They use the public API of the shared library only. Scenes:
 # paper_scene.h (accuracy, also used by tests/check_accuracy.c), scene.c

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * bench/accuracy: the accuracy experiment of 000 section 6 (Figs. 8-12, 14-15).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Counting wrappers for the LAPACKE entry points, defined in the speed
  * executable. The shared library's calls to liblapacke bind to these first

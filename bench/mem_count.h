@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Heap accounting for bench/speed: malloc, calloc, realloc and free are
  * defined in the executable (so the shared library's calls land here) and

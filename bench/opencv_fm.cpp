@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // OpenCV's 8-point algorithm for the comparison in bench/speed.
 #include "opencv_fm.h"
 

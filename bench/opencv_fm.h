@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* OpenCV's findFundamentalMat(FM_8POINT) behind a C interface, for
  * bench/speed only (built when OpenCV is found). */
 #ifndef EPI_BENCH_OPENCV_FM_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The accuracy measure of 000 eq. (70) and the KCR bound of eq. (12) in the
  * PAPER's parametrisation, computed from the public API's results.

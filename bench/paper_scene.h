@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The simulated scenes of 000 section 6: two planar grids meeting at an edge
  * (Fig. 3) and a grid on a sphere (Fig. 9), seen by two 600 x 600 px cameras

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The reconstruction entry points that bench/speed times, looked up at run
  * time in the already-loaded libepipolar (dlsym on the public names), so

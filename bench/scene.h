@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Random two-view scenes of any size for bench/speed (tests/support/synth
  * holds at most 512 points). Public conventions: pixels, X2 = R X1 + t,

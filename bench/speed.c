@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * bench/speed: median microseconds per epi_fmat_estimate call of every method
  * for N = 100, 1000, 10000, the LAPACK calls each makes, the library's heap

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzz targets: one fuzz/<name>_fuzzer.c per input surface.
 #
 # Every build makes <name>_replay (the target + standalone_driver.c) and a

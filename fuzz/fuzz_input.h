@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Shared helpers of the fuzz targets: a data producer that takes choices
  * (method, parameters, flags) from the END of the input and bulk data (raw

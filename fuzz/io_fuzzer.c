@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Fuzz target: the command-line tool's input readers (tools/io), on
  * arbitrary bytes. The last byte chooses the reader:

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Regenerate the seed corpora fuzz/corpora/<target>/seed-* from synthetic
 # data. Usage: fuzz/make_corpora.sh BUILD_DIR   (a configured build tree)
 # Regression inputs (regress-*) are kept; old seeds are replaced.

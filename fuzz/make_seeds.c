@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Writes the seed corpora of the fuzz targets from synthetic data
  * (tests/support/synth): make_seeds OUTDIR [TARGET...] creates

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The parameters of both handles as include/epipolar.h documents them:
  * key and whether the value must be an integer. The bounds themselves come

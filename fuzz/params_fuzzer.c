@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Fuzz target: sequences of parameter calls (set, get, bounds) on an
  * epi_fmat and an epi_recon handle, checked against a shadow model built

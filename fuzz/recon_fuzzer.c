@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Fuzz target: two-view reconstruction, the epi_recon handle and the
  * building blocks (focal lengths, motion, triangulation, F from a pose).

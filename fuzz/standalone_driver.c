@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Replay driver for builds without libFuzzer (gcc, or any compiler): feeds
  * every file named on the command line, or every regular file inside a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * libepipolar - statistically optimal fundamental-matrix computation and
  * 3-D reconstruction from two views.

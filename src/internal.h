@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Internal declarations shared between the library's source files.
  * Never installed. Everything here is hidden by -fvisibility=hidden; names

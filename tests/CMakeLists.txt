@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # C tests: one Check suite per module (check_<module>.c), linked against the
 # shared library through its public header only. Tests that need
 # ../shared/data exit 77 when it is absent (ctest reports them as skipped).

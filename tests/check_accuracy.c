@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The accuracy ordering of 000 section 6 (Figs. 8-12), on a small sample:
  * the RMS error D of eq. (70) over the KCR bound of eq. (12), both in the
  * paper's parametrisation, for the scenes of bench/accuracy (which prints

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Fundamental-matrix estimation on the public API: exact recovery,
  * agreement between independent methods, invariances, and bad input. */
 #include <check.h>

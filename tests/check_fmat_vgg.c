@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Real data (Oxford VGG, ../shared/data): the optimal methods reach the same
  * minimum of J (000 Table 1), the Gold Standard error coincides with the
  * Sampson error, LS is above it, and F agrees with the ground-truth cameras.

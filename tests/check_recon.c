@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Two-view reconstruction on the public API (issue 3): exact recovery for
  * every focal method, agreement of the building blocks with the handle and
  * with the ground truth, optimality of the triangulation, invariances,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Two-view reconstruction on real data (Oxford VGG, ../shared/data; issue 3,
  * item 3). Ground truth: P = K [R | t], split by an RQ decomposition; the
  * relative pose is R2 R1^T, t2 - R2 R1^T t1.

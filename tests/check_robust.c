@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Robust estimation (EPI_FMAT_ROBUST) and the 7-point solver on the public
  * API: exact recovery of F and of the inlier set among mismatches, the
  * refit being the plain estimate on the inliers, threshold semantics, the

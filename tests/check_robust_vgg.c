@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Robust estimation on real data (Oxford VGG, ../shared/data): 30% of the
  * correspondences of each pair get the second point of another one (a
  * mismatch onto a real corner). The mask must recover at least 95% of the

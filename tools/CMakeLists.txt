@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The epipolar command-line tool: public API only, installed with the library.
 add_executable(epipolar_cli
   epipolar.c

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * epipolar - command-line front end of libepipolar: estimate a fundamental
  * matrix, reconstruct two views, or run the built-in demo. Uses only the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Call overhead of the Python binding: find_fundamental vs the C call.
 
 Issue 4, item 5: a Python call of epipolar.find_fundamental at N = 100 must

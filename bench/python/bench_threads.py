@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Threads: 8 estimators in 8 threads vs one thread, same 1000 problems.
 
 Issue 4, item 4: the 8-thread run gives bit-identical results to the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # bench/robust: robust estimation against the KCR bound and OpenCV
 # (docs/robust.md). Built with EPI_BUILD_BENCH, never run as a test. Public
 # API of the shared library only, plus the VGG reader of tools/io.

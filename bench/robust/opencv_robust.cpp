@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // OpenCV's robust estimators for the comparison in bench/robust.
 #include "opencv_robust.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* OpenCV's robust findFundamentalMat behind a C interface, for
  * bench/robust only (built when OpenCV is found). */
 #ifndef EPI_BENCH_OPENCV_ROBUST_H

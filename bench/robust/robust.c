@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * bench/robust: robust estimation of F (issue 8, docs/robust.md).
  *

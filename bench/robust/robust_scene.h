@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Synthetic correspondences with mismatches for bench/robust and
  * tests/check_robust.c. Public conventions only: pixels, X2 = R X1 + t,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Java tests (JUnit 5) and the Java example; added by bindings/swig/CMakeLists.txt
 # once the jar and the JNI library are defined (variables EPI_JAVA_JAR, EPI_JNI_NAME).
 #

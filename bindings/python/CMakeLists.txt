@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Python binding: ctest builds the cffi extension against this build tree,
 # runs the pytest suite, and checks `pip install ./bindings/python` in a
 # fresh virtual environment against an installed (staged) copy of the
@@ -10,14 +11,19 @@
 # module and headers; a pyenv shim earlier on PATH may point anywhere.
 set(EPI_PYTHON_EXECUTABLE "" CACHE FILEPATH
     "Python interpreter for the binding's tests (default /usr/bin/python3, else python3 on PATH)")
+set(_epi_py_how "install python3, python3-venv and python3-dev (Debian), set EPI_PYTHON_EXECUTABLE, or -DEPI_BUILD_PYTHON=OFF to silence this")
 if(EPI_PYTHON_EXECUTABLE)
   set(_epi_py "${EPI_PYTHON_EXECUTABLE}")
+elseif(CMAKE_DISABLE_FIND_PACKAGE_Python3)
+  message(STATUS "Python binding tests: skipped (CMAKE_DISABLE_FIND_PACKAGE_Python3)")
+  return()
 elseif(EXISTS /usr/bin/python3)
   set(_epi_py /usr/bin/python3)
 else()
   find_program(EPI_PYTHON_FOUND_EXECUTABLE NAMES python3 python)
   if(NOT EPI_PYTHON_FOUND_EXECUTABLE)
-    message(FATAL_ERROR "EPI_BUILD_PYTHON: no python3 found; set EPI_PYTHON_EXECUTABLE or -DEPI_BUILD_PYTHON=OFF")
+    message(STATUS "Python binding tests: skipped, no python3 (${_epi_py_how})")
+    return()
   endif()
   set(_epi_py "${EPI_PYTHON_FOUND_EXECUTABLE}")
 endif()
@@ -26,9 +32,8 @@ execute_process(
   COMMAND "${_epi_py}" -c "import ensurepip, os, sys, sysconfig, venv; h = os.path.join(sysconfig.get_paths()['include'], 'Python.h'); sys.exit(0 if os.path.exists(h) else 3)"
   RESULT_VARIABLE _epi_py_ok OUTPUT_QUIET ERROR_QUIET)
 if(NOT _epi_py_ok EQUAL 0)
-  message(FATAL_ERROR
-    "EPI_BUILD_PYTHON: ${_epi_py} lacks the venv module or its C headers (Debian: python3-venv python3-dev, "
-    "see .ci/deps.sh). Install them, set EPI_PYTHON_EXECUTABLE, or configure with -DEPI_BUILD_PYTHON=OFF.")
+  message(STATUS "Python binding tests: skipped, ${_epi_py} lacks the venv module or its C headers (${_epi_py_how})")
+  return()
 endif()
 message(STATUS "Python binding tests use ${_epi_py}")
 

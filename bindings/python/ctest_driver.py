@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """ctest steps of the Python binding (see CMakeLists.txt and docs/python.md).
 
     ctest_driver.py --src DIR --work DIR --python PY venv
@@ -5,7 +6,8 @@
         requirements of pyproject.toml; reused while they are unchanged.
     ctest_driver.py ... build --pkgconfig DIR
         pip-install ./bindings/python into WORK/venv against the build tree
-        (DIR holds libepipolar-uninstalled.pc); check the import.
+        (system-library mode, EPIPOLAR_SYSTEM_LIBRARY=1; DIR holds
+        libepipolar-uninstalled.pc); check the import.
     ctest_driver.py ... pytest --header PATH [-- PYTEST ARGS]
         run the pytest suite with WORK/venv.
     ctest_driver.py ... installed --build DIR --cmake CMAKE
@@ -92,6 +94,9 @@ def make_venv(path: str) -> None:
 
 def base_env() -> Dict[str, str]:
     env = dict(os.environ)
+    # these tests build and test the binding against this build's library
+    # (pkg-config), not the default that compiles the sources into it
+    env["EPIPOLAR_SYSTEM_LIBRARY"] = "1"
     env["PYTHONDONTWRITEBYTECODE"] = "1"  # no __pycache__ in the source tree
     env.pop("PYTHONPATH", None)
     env.pop("PYTHONHOME", None)

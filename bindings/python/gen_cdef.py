@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Generate the cffi cdef from the public header include/epipolar.h.
 
 The cdef is never written by hand, so the binding cannot drift from the C

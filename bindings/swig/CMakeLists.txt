@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # SWIG bindings generated from include/epipolar.h (docs/java.md).
 #
 # Java: libepipolar_jni.so (the SWIG wrapper, linked to libepipolar.so) and
@@ -12,7 +13,7 @@ find_package(SWIG 4.0 QUIET)
 find_package(Java 11 QUIET COMPONENTS Development Runtime)
 find_package(JNI QUIET) # only its headers are used: JNI_FOUND also wants libjvm/libjawt
 if(NOT SWIG_FOUND OR NOT Java_Development_FOUND OR NOT JAVA_INCLUDE_PATH OR NOT JAVA_INCLUDE_PATH2)
-  message(STATUS "Java binding: skipped (needs SWIG >= 4.0 and a JDK >= 11 with jni.h)")
+  message(STATUS "Java binding: skipped, needs SWIG >= 4.0 and a JDK >= 11 with jni.h (Debian: swig default-jdk-headless; -DEPI_BUILD_JAVA=OFF silences this)")
   return()
 endif()
 message(STATUS "Java binding: SWIG ${SWIG_VERSION}, Java ${Java_VERSION_STRING}")

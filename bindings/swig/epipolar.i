@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * epipolar.i - the SWIG interface of libepipolar, shared by every language.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * epipolar_java.i - the Java part of the SWIG interface (included by
  * epipolar.i under SWIGJAVA). Package org.epipolar (swig -package).

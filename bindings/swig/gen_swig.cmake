@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Generate the repeated part of the SWIG interface from include/epipolar.h,
 # so that a new C function, enum or constant reaches every SWIG language
 # without hand-written glue (STYLE.md section 11).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Write the javac argument file listing the .java files in DIRS (SWIG's
 # output and the generated enums), and reject SWIGTYPE_p_* classes: SWIG
 # makes one for a C pointer that no typemap of epipolar_java.i covers, and a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 import org.epipolar.EpipolarException;
 import org.epipolar.FmatMethod;
 import org.epipolar.FundamentalEstimator;

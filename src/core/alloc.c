@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The one allocator of the library, and the argument checks every public
  * entry point shares. */
 #include <math.h>

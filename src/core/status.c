@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Status texts, handle messages and the library version. */
 #include <stdarg.h>
 #include <stdio.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* EFNS-based bundle adjustment, the Gold Standard (000 section 7 and its
  * "Procedure"; 001 section 4.3.4). The reprojection error (eq. 71) is
  * minimised by alternating: F for the current corrected points (EFNS on the

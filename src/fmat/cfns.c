@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* CFNS of Chojnacki et al. (000 eqs. 62-63, Appendix B eqs. 107-110),
  * implemented as published so that its behaviour can be compared.
  *

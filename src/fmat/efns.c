@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* EFNS (000 section 5, eqs. 58-66; 001 section 4.3.5): iterations in the
  * 9-D u-space whose fixed points satisfy both the stationarity condition and
  * det F = 0. The two eigenvectors are those of the two smallest eigenvalues

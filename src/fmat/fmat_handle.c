@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The epi_fmat handle: parameters, argument checks, the choice of method,
  * robust estimation (robust.c) around it, and the results users read back. */
 #include <float.h>

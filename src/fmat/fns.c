@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* FNS of Chojnacki et al. (000 eqs. 19-25), with the smallest eigenvalue. */
 #include "methods.h"
 

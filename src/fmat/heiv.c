@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* HEIV of Leedan and Meer (000 eqs. 26-34): the 8-D generalised
  * eigenproblem, smallest generalised eigenvalue. */
 #include "methods.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Is the scene planar (or the motion a pure rotation)? Then a homography
  * x2 ~ H x1 explains the correspondences and F is not determined by them

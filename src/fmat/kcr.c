@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Handle-free utilities: the KCR lower bound (000 eq. 12) and Sampson errors. */
 #include "methods.h"
 

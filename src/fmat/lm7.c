@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* 7-parameter Levenberg-Marquardt search (000 section 4, eqs. 47-57 and
  * Appendix A): F = U diag(cos t, sin t, 0) V^T, with U and V updated by
  * small rotations (Lie-algebra method). The gradient in theta is

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Least squares (000 eqs. 39-40) and the rank test of the data. */
 #include "methods.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The estimators of 000 (Kanatani & Sugaya 2008), in the papers'
  * representation (kernels.h). Each works on a unit 9-vector u in place:

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Projective Gauss-Newton iterations (000 eqs. 35-38), and the dispatch to
  * the unconstrained-ML solver chosen by the user. */
 #include "methods.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* A posteriori rank correction (000 section 3.1): SVD correction and the
  * optimal correction of eqs. (15)-(18). */
 #include "methods.h"

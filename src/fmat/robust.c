@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Robust estimation: which correspondences are mismatches (outliers)?
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The 7-point minimal solver: the fundamental matrices through exactly
  * seven correspondences.

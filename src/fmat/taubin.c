@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Taubin's method with the 8-D reduction of 000 eqs. (41)-(46), 001 4.3.2. */
 #include "methods.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Carrier vectors xi, their covariance V0[xi] in sparse form, and the
  * weighted moment matrices of 000 eqs. (15), (21), (40), (44). No buffer of
  * size N is used: every sum is accumulated point by point. */

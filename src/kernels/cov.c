@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Geometry of the constraint det F = 0 (000 eqs. 9-11) and the covariance of
  * an estimate / the KCR bound (eq. 12). */
 #include "kernels.h"

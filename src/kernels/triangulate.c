@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Optimal triangulation of correspondences for a fixed F: 001 section 4.5.2,
  * eqs. (4.43)-(4.52), which is 000 section 7 "Procedure" with the F step
  * left out. Per point, no allocation; the iteration usually converges in

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The only file that includes <lapacke.h>. Every call uses the *_work entry
  * point in column-major layout with workspace on our stack: in that mode

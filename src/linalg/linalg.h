@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Small dense linear algebra. The LAPACK-backed routines live in
  * lapacke_wrap.c, the only file that includes <lapacke.h>; they take

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Focal lengths from F (001 section 4.4 and appendices D-E): the free
  * method (modified Bougnoux formula, eqs. 4.29-4.30), the equality

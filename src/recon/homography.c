@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Diagnosis of the two failure modes of section 4.6 in which F itself is
  * not determined: a planar scene and a pure rotation (or a scene too far

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Motion parameters from F and the focal lengths (001 section 4.5.1, eqs.
  * 4.40-4.42), 3-D points by least squares on eq. (4.58) and the cheirality

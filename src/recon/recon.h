@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Two-view reconstruction (001 sections 4.4-4.6), internal declarations.
  *

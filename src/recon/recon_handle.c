@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The epi_recon handle: parameters, argument checks, and the pipeline of
  * 001 Fig. 4.1: F (a private epi_fmat, section 4.3), the diagnosis of a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Public triangulation building blocks: optimal correction for a given F
  * (pixel wrapper of the kernel in src/kernels/triangulate.c, 001 eqs.

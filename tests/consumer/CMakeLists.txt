@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.16)
 project(epipolar_consumer C)
 find_package(epipolar 1 CONFIG REQUIRED)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* A small program that uses the installed library: estimate F from exact
  * correspondences of a known F and check the epipolar constraint. */
 #include <epipolar.h>

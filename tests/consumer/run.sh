@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Usage: run.sh BUILD_DIR CONSUMER_SRC WORK_DIR CMAKE
 # Install the build into WORK_DIR/prefix, then build and run the consumer
 # program with pkg-config and with find_package (shared and static).

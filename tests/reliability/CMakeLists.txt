@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Reliability gates (docs/reliability.md):
 #   rel_matrix_<row>   the bad-input matrix, one ctest per row, one Check test per cell (shared library)
 #   rel_recon_<row>    the same for the reconstruction API

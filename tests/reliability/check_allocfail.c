@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Allocation failure, SQLite style: for every public entry point and for
  * every k, the k-th allocation request fails (once, and in a second pass

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The argument sweep: every handle-free entry point (and epi_fmat_estimate)
  * is described by its pointer arguments ("slots": input arrays of doubles,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Error paths of the internals that the public API can reach only in
  * rare numerical situations: the LAPACK wrapper's argument screening (so

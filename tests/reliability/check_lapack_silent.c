@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * LAPACK's error handlers print to stdout/stderr (xerbla_ of LAPACK,
  * LAPACKE_xerbla of LAPACKE; xerbla_ may even stop the program). The

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Iteration caps: no method runs past EPI_FMAT_MAX_ITER (INFO_ITERATIONS
  * <= MAX_ITER), a robust search never draws more than MAX_TRIALS samples,

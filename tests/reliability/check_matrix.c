@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The bad-input matrix: one Check test per cell (function x bad input),
  * each asserting the status documented in docs/reliability.md and that

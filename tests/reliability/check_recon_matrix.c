@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The bad-input matrix of the reconstruction API: one Check test per cell,
  * the status documented in docs/reliability.md, outputs untouched on

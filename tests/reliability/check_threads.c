@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Threads: 8 threads, each with its own handles, solve the same 200
  * problems (every method, noisy scenes, some robust with outliers, some

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Branch coverage of src/ by the C tests (Check suites, reliability gates,
 # fuzz corpus replay, CLI tests), measured with gcc --coverage and gcovr.
 # Usage: tests/reliability/coverage.sh [BUILD_DIR] (default build-cov)

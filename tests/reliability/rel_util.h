@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Helpers of the reliability suites: sentinels for "outputs untouched",
  * the scenes of the bad-input matrix, F under a pixel transform, and the
  * properties every returned F must have. Public API only. */

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Usage: silence.sh LIBRARY.so LIBRARY.a CONTROL_EXE INSTRUMENTED [TESTING]
 #
 # The library must be silent and must never end the process:

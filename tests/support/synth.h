@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Synthetic two-view scenes for tests, benchmarks and fuzz seeds: the
  * papers' two planar grids (000 Fig. 3) and spherical grid (Fig. 9), seen by

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Small helpers shared by the Check suites (public API only). */
 #ifndef EPI_TESTUTIL_H
 #define EPI_TESTUTIL_H

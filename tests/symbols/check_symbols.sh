@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Usage: check_symbols.sh LIBRARY.so MAPFILE HEADER
 # The dynamic exports of the library, the names in the version script and
 # the EPI_API declarations of the public header must be the same set.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Internals of the epipolar command-line tool (not installed). The tool
  * uses only the public API of libepipolar (epipolar.h) and the C library.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* epipolar demo: the papers' two-planar-grids scene, every method side by
  * side against the KCR lower bound, then the reconstruction. */
 #include <math.h>

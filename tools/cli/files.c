@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Output files: the SVG epipolar-line plot and the PLY point cloud; and the
  * image-size sniffing (PNG/JPEG headers) that the plot uses. */
 #define _XOPEN_SOURCE 700

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* epipolar fundamental: estimate F and print it with its accuracy. */
 #include <errno.h>
 #include <math.h>

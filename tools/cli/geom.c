@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Small 3x3 helpers: axis-angle, angles between rotations and vectors, the
  * error of F against the truth, and the clock. */
 #define _POSIX_C_SOURCE 200809L

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Loading correspondences: a text file, standard input, or VGG data. */
 #include <errno.h>
 #include <stdio.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* A minimal streaming JSON writer: numbers with 17 significant digits (they
  * read back bit-exact), non-finite numbers as null, strings escaped. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Names of methods, options and statuses, and plain-words advice. */
 #include <string.h>
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* epipolar reconstruct: the whole two-view pipeline, printed in plain words. */
 #include <math.h>
 #include <stdio.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The demo's scene: two planar grids meeting at a vertical edge, seen by
  * two 600 x 600 px cameras with f = 1200 px, as in the simulations of
  * Kanatani & Sugaya (2008), Fig. 3. The tool's own generator: the test

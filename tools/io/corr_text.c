@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Plain-text correspondence reader; the format is specified in corr_text.h. */
 #include "corr_text.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Reader of plain-text point correspondences, one "x1 y1 x2 y2" per line
  * (pixels; image-1 point, then the corresponding image-2 point).

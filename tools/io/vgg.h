@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Reader of the Oxford VGG multi-view layout (as in ../shared/data):
  * per-view corner files "x y" per line, an n-view track file with one

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests of the epipolar tool: the input readers on byte buffers (Check), and
 # the executable itself (cli_tests.py, one ctest per test function). Tests
 # that use ../shared/data skip (exit 77) when it is absent.

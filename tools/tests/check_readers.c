@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The CLI's input readers on byte buffers (the API the fuzz targets call):
  * exact values, line numbers, all-or-nothing, buffers without terminator. */
 #include <check.h>

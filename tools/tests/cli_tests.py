@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Tests of the epipolar command-line tool (registered one per ctest).
 
 usage: cli_tests.py --exe PATH [--data DIR] [--workdir DIR] TEST

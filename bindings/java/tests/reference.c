@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Reference values for the Java tests, computed by the C API in a separate
  * process: the Java test runs this program, reads its output and checks that

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Install the build tree into a scratch prefix and run the Java example from
 # there, with no library path: NativeLibrary must find libepipolar_jni.so
 # from the installed jar's location, and the JNI library libepipolar.so

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Run a test only when a path exists: exit 77 (ctest "skipped") otherwise.
 #   skip_without.sh PATH COMMAND...
 path=$1

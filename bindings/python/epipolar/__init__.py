@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """libepipolar for Python: statistically optimal fundamental matrices and
 two-view reconstruction (Kanatani & Sugaya), in NumPy terms.
 

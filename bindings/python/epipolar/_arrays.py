@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Conversion of user input to the arrays the C library reads.
 
 Every input is converted once to a C-contiguous float64 array (no copy when

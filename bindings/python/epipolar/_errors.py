@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """One exception hierarchy for every failure status of the C library, one
 warning class per warning status.
 

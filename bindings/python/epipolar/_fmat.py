@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Fundamental-matrix estimation (the epi_fmat handle) and its utilities.
 
 Conventions (those of the C library):

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Options and result keys, read from the header's enums through cffi.
 
 Option names are the C parameter names without their prefix, in lower case

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Two-view reconstruction (the epi_recon handle) and its building blocks.
 
 Conventions (those of the C library, and OpenCV's):

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Shared fixtures. The tests import the *installed* package (ctest runs
 them from the build tree); EPIPOLAR_HEADER names the epipolar.h the
 package was built from (ctest sets it; otherwise the source tree's)."""

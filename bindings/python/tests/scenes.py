@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Synthetic two-view scenes with known ground truth, in the library's
 conventions: pixels x right, y down; camera frame x right, y down, z
 forward; X2 = R X1 + t; x2_h^T F x1_h = 0; F unit norm, largest entry > 0."""

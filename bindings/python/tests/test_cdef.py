@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The binding cannot drift from the C API: the cdef is generated from
 epipolar.h, and these tests read the header text independently."""
 from __future__ import annotations
@@ -105,11 +106,20 @@ def test_method_names_are_the_c_names_in_lower_case(header_text):
     assert set(methods) == {"ls", "taubin", "ml_svd", "ml_optimal", "lm7", "cfns", "efns", "hybrid", "gold_standard"}
 
 
-def test_extension_links_against_the_soname():
+def test_extension_links_the_library_of_its_build_mode():
+    """System-library builds (EPIPOLAR_SYSTEM_LIBRARY=1) need libepipolar.so.1;
+    bundled builds carry the library and export nothing but the module's entry."""
     readelf = shutil.which("readelf")
     if readelf is None:
         pytest.skip("readelf not available")
     so = epipolar._epipolar.__file__
-    out = subprocess.run([readelf, "-d", so], stdout=subprocess.PIPE, text=True, check=True).stdout
+    out = subprocess.run([readelf, "-d", "--dyn-syms", "-W", so], stdout=subprocess.PIPE, text=True,
+                         check=True).stdout
     needed = re.findall(r"\(NEEDED\).*\[(.*)\]", out)
-    assert "libepipolar.so.1" in needed, needed
+    if os.environ.get("EPIPOLAR_SYSTEM_LIBRARY", "") == "1":
+        assert "libepipolar.so.1" in needed, needed
+    else:
+        assert not [n for n in needed if n.startswith("libepipolar")], needed
+        exported = re.findall(r"\bGLOBAL\s+DEFAULT\s+\d+\s+(\S+)", out)
+        assert [e for e in exported if e.startswith("epi_")] == [], exported
+        assert any(e.startswith("PyInit_") for e in exported), exported

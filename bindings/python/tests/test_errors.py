@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Bad input from Python raises a clear exception, never crashes, and a
 failing call returns nothing (issue item 3)."""
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Fundamental-matrix estimation through the Pythonic layer."""
 from __future__ import annotations
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Estimators and reconstructors free their C handles when the last
 reference goes (cffi's ffi.gc): abandoning 50000 of each keeps the resident
 memory bounded, where the C handles alone (1.35 + 2.25 kB) would take about

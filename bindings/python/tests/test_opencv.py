@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Interoperability with OpenCV (issue item 2). These tests document the
 conventions: our F is OpenCV's F (x2_h^T F x1_h = 0, x1 from the first
 image passed to cv2), our pose is OpenCV's (X2 = R X1 + t), pixels and

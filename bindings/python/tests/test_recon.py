@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Two-view reconstruction through the Pythonic layer: ground truth on
 synthetic scenes, the building blocks against the pipeline, failures."""
 from __future__ import annotations

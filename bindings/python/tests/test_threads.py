@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Threads (issue item 4): the GIL is released during C calls, and separate
 estimators in separate threads give bit-identical results to one thread.
 
