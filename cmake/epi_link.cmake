@@ -19,6 +19,11 @@ function(epi_link_options target)
   if(EPI_LINKER_VERSION_SCRIPT)
     target_link_options(${target} PRIVATE "LINKER:--version-script=${EPI_MAP}")
   endif()
+  epi_link_options_no_undefined(${target})
+endfunction()
+
+# epi_link_options_no_undefined(target): undefined symbols are link errors
+function(epi_link_options_no_undefined target)
   if(EPI_LINKER_NO_UNDEFINED)
     target_link_options(${target} PRIVATE "LINKER:--no-undefined")
   elseif(EPI_LINKER_UNDEFINED_ERROR)

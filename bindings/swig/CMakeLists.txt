@@ -77,7 +77,40 @@ set_target_properties(${EPI_JNI_NAME} PROPERTIES
   C_VISIBILITY_PRESET default
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   INSTALL_RPATH "$ORIGIN/${_epi_jni_to_lib}")
-target_link_options(${EPI_JNI_NAME} PRIVATE "LINKER:--no-undefined")
+epi_link_options_no_undefined(${EPI_JNI_NAME})
+
+# ---------------------------------------------------------------- JNI library in the jar
+# The jar also carries a JNI library of its own, built from the same SWIG
+# wrapper but linked to the static archive, so that it needs only LAPACKE at
+# run time: NativeLibrary extracts and loads it when no installed JNI
+# library is found, and a program runs with nothing but the jar on its class
+# path. One platform per jar: the one it is built on.
+string(TOLOWER "${CMAKE_SYSTEM_NAME}-${CMAKE_SYSTEM_PROCESSOR}" EPI_JNI_PLATFORM)
+set(EPI_JNI_RESOURCE_DIR org/epipolar/native/${EPI_JNI_PLATFORM})
+set(_epi_jar_native ${CMAKE_CURRENT_BINARY_DIR}/jar-native)
+set(_epi_wrap_c ${CMAKE_CURRENT_BINARY_DIR}/wrap/epipolarJAVA_wrap.c)
+set_source_files_properties(${_epi_wrap_c} PROPERTIES GENERATED ON)
+add_library(epipolar_jni_embedded MODULE ${_epi_wrap_c})
+add_dependencies(epipolar_jni_embedded ${EPI_JNI_NAME})
+target_include_directories(epipolar_jni_embedded PRIVATE ${JAVA_INCLUDE_PATH} ${JAVA_INCLUDE_PATH2})
+target_link_libraries(epipolar_jni_embedded PRIVATE epipolar_static)
+target_compile_options(epipolar_jni_embedded PRIVATE ${_epi_wrap_warnings} -fno-strict-aliasing)
+set_target_properties(epipolar_jni_embedded PROPERTIES
+  PREFIX "lib" OUTPUT_NAME ${EPI_JNI_NAME}
+  C_VISIBILITY_PRESET default
+  LIBRARY_OUTPUT_DIRECTORY ${_epi_jar_native}/${EPI_JNI_RESOURCE_DIR})
+# only the Java_* entry points are exported (not the archive's epi_*), and
+# only the libraries it calls are needed
+include(CheckLinkerFlag)
+check_linker_flag(C "LINKER:--exclude-libs,ALL" EPI_LINKER_EXCLUDE_LIBS)
+check_linker_flag(C "LINKER:--as-needed" EPI_LINKER_AS_NEEDED)
+if(EPI_LINKER_EXCLUDE_LIBS)
+  target_link_options(epipolar_jni_embedded PRIVATE "LINKER:--exclude-libs,ALL")
+endif()
+if(EPI_LINKER_AS_NEEDED)
+  target_link_options(epipolar_jni_embedded PRIVATE "LINKER:--as-needed")
+endif()
+epi_link_options_no_undefined(epipolar_jni_embedded)
 
 # ---------------------------------------------------------------- jar
 # SWIG writes one .java file per class; their list is made after it ran
@@ -97,7 +130,9 @@ configure_file(${PROJECT_SOURCE_DIR}/bindings/java/src/org/epipolar/NativeLibrar
   ${CMAKE_CURRENT_BINARY_DIR}/config/org/epipolar/NativeLibraryConfig.java @ONLY)
 file(GLOB _epi_java_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bindings/java/src/org/epipolar/*.java)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/MANIFEST.MF
-  "Automatic-Module-Name: ${EPI_JAVA_PACKAGE}\nImplementation-Title: libepipolar\nImplementation-Version: ${PROJECT_VERSION}\n")
+  "Automatic-Module-Name: ${EPI_JAVA_PACKAGE}\nImplementation-Title: libepipolar\nImplementation-Version: ${PROJECT_VERSION}\n"
+  "Bundle-License: BSD-3-Clause\n")
+configure_file(${PROJECT_SOURCE_DIR}/LICENSE ${_epi_jar_native}/META-INF/LICENSE COPYONLY)
 
 set(EPI_JAVA_FLAGS --release 11 -encoding UTF-8 -Xlint:all -Xlint:-options)
 if(EPI_WERROR)
@@ -111,11 +146,28 @@ add_jar(epipolar_java
   VERSION ${PROJECT_VERSION}
   MANIFEST ${CMAKE_CURRENT_BINARY_DIR}/MANIFEST.MF
   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
-add_dependencies(epipolar_java ${EPI_JNI_NAME})
+add_dependencies(epipolar_java ${EPI_JNI_NAME} epipolar_jni_embedded)
 get_target_property(EPI_JAVA_JAR epipolar_java JAR_FILE)
+# the embedded JNI library and the licence go in after the classes
+add_custom_command(TARGET epipolar_java POST_BUILD
+  COMMAND ${Java_JAR_EXECUTABLE} uf ${EPI_JAVA_JAR} -C ${_epi_jar_native}
+          ${EPI_JNI_RESOURCE_DIR}/$<TARGET_FILE_NAME:epipolar_jni_embedded> -C ${_epi_jar_native} META-INF/LICENSE
+  COMMENT "Adding the JNI library (${EPI_JNI_RESOURCE_DIR}) and LICENSE to epipolar.jar"
+  VERBATIM)
 
 install(TARGETS ${EPI_JNI_NAME} LIBRARY DESTINATION ${EPI_JAVA_JNI_INSTALL_DIR})
 install_jar(epipolar_java DESTINATION ${EPI_JAVA_JAR_INSTALL_DIR}) # epipolar-X.Y.Z.jar and the epipolar.jar link
 
 # ---------------------------------------------------------------- tests, example
 add_subdirectory(${PROJECT_SOURCE_DIR}/bindings/java ${CMAKE_CURRENT_BINARY_DIR}/java-tests)
+
+# a program with only the jar on its class path loads the JNI library from the jar
+if(EPI_BUILD_TESTS)
+  add_test(NAME java_jar_only
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_jar_only.sh ${Java_JAVA_EXECUTABLE} ${EPI_JAVA_JAR}
+            ${PROJECT_SOURCE_DIR}/examples/java/FundamentalExample.java ${CMAKE_CURRENT_BINARY_DIR}/jar-only)
+  set_tests_properties(java_jar_only PROPERTIES
+    LABELS java TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "F = "
+    FAIL_REGULAR_EXPRESSION "WARNING in native method|FATAL ERROR in native method|Exception in thread")
+endif()

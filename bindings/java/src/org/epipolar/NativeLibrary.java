@@ -2,11 +2,17 @@
 package org.epipolar;
 
 import java.io.File;
+import java.io.IOException;
+import java.io.InputStream;
 import java.lang.ref.Cleaner;
 import java.net.URISyntaxException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
 import java.security.CodeSource;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 
 /**
  * Loads the JNI library (libepipolar_jni.so) once, from the first of:
@@ -17,10 +23,13 @@ import java.util.List;
  *   <li>the directory of epipolar.jar (the build tree puts both there);
  *   <li>the JNI directory of an installation, found relative to the installed jar (CMake writes
  *       that relative path into {@link NativeLibraryConfig});
+ *   <li>the JNI library inside the jar ({@code org/epipolar/native/OS-ARCH/}, built for the
+ *       platform the jar was built on and linked to the static libepipolar), copied to a
+ *       temporary file that is deleted when the JVM exits;
  *   <li>{@code java.library.path} ({@code System.loadLibrary}).
  * </ol>
  *
- * The JNI library finds libepipolar.so through its RPATH. Also holds the one {@link Cleaner} of
+ * An installed JNI library finds libepipolar.so through its RPATH. Also holds the one {@link Cleaner} of
  * the binding.
  */
 final class NativeLibrary {
@@ -62,6 +71,10 @@ final class NativeLibrary {
         }
       }
     }
+    if (loadFromJar(file, tried)) {
+      loaded = true;
+      return;
+    }
     try {
       System.loadLibrary(NativeLibraryConfig.NAME);
       loaded = true;
@@ -71,6 +84,40 @@ final class NativeLibrary {
           "cannot load " + file + " (set -Depipolar.jni.library=/path/to/" + file + "); tried: "
               + String.join("; ", tried));
     }
+  }
+
+  /** Copies the jar's JNI library for this platform to a temporary file and loads it. */
+  private static boolean loadFromJar(String file, List<String> tried) {
+    String resource = "/org/epipolar/native/" + platform() + "/" + file;
+    try (InputStream in = NativeLibrary.class.getResourceAsStream(resource)) {
+      if (in == null) {
+        tried.add("jar:" + resource + ": not in the jar (it has " + NativeLibraryConfig.JAR_PLATFORM + ")");
+        return false;
+      }
+      Path tmp = Files.createTempFile("epipolar_jni", "-" + file);
+      tmp.toFile().deleteOnExit();
+      Files.copy(in, tmp, StandardCopyOption.REPLACE_EXISTING);
+      System.load(tmp.toAbsolutePath().toString());
+      return true;
+    } catch (IOException | UnsatisfiedLinkError | SecurityException e) {
+      tried.add("jar:" + resource + ": " + e.getMessage());
+      return false;
+    }
+  }
+
+  /** @return os-arch in the jar's naming: linux-x86_64, linux-aarch64, ... */
+  private static String platform() {
+    String os = System.getProperty("os.name", "").toLowerCase(Locale.ROOT).replaceAll("\\s+", "");
+    String arch = System.getProperty("os.arch", "").toLowerCase(Locale.ROOT);
+    if (os.startsWith("macos")) {
+      os = "darwin"; // CMake's name for it
+    }
+    if (arch.equals("amd64") || arch.equals("x86-64")) {
+      arch = "x86_64";
+    } else if (arch.equals("arm64")) {
+      arch = "aarch64";
+    }
+    return os + "-" + arch;
   }
 
   /** @return the directory holding the jar (or class directory) of this class, or null. */
