@@ -138,8 +138,9 @@ if(EPI_BUILD_TESTS)
   # every source file carries the licence (cmake/spdx.cmake); run it last
   add_test(NAME spdx COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DMODE=check
                              -P ${PROJECT_SOURCE_DIR}/cmake/spdx.cmake)
-  if(EPI_BUILD_TOOLS)
-    # the README's example as a fully static program (pkg-config --static, epipolar::epipolar_static)
+  if(EPI_BUILD_TOOLS AND NOT EPI_SANITIZE)
+    # the README's example as a fully static program (pkg-config --static,
+    # epipolar::epipolar_static); sanitizer runtimes do not link statically
     add_test(NAME consumer_static
       COMMAND sh ${PROJECT_SOURCE_DIR}/tests/consumer/static.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
               ${PROJECT_BINARY_DIR}/tests/consumer-static-work ${CMAKE_COMMAND})
