@@ -19,11 +19,13 @@
 #             `pkg-config --static` and from epipolar::epipolar_static
 #   debian    dpkg-buildpackage -us -uc -b, lintian without errors,
 #             `apt-get install ./*.deb`, the consumer test against the
-#             installed packages, then the packages are removed again
+#             installed packages, python3-epipolar estimates F with Debian's
+#             python3, then the packages are removed again
 #   java      a program with only epipolar.jar on its class path (ctest
 #             java_jar_only), and LICENSE in the tree and in the jar
 #
-# Installs what it needs (Debian: dpkg-dev debhelper lintian file git;
+# Installs what it needs (Debian: dpkg-dev debhelper lintian file git and
+# the Python build dependencies of debian/control;
 # PyPI, in venvs: build auditwheel patchelf and the test requirements). One
 # timing line per stage; a failed stage does not stop the others; the script
 # fails if any stage failed. PACKAGING_STAGES="python debian" runs a subset.
@@ -41,7 +43,8 @@ PIP=(--disable-pip-version-check --no-input -q)
 CMAKE=$(command -v cmake)
 
 need=()
-for p in dpkg-dev debhelper lintian file git python3-venv libgfortran-12-dev; do
+for p in dpkg-dev debhelper lintian file git python3-venv libgfortran-12-dev \
+         dh-python python3-dev python3-setuptools python3-cffi; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
 done
 if [ "${#need[@]}" -gt 0 ]; then
@@ -50,6 +53,7 @@ if [ "${#need[@]}" -gt 0 ]; then
   apt-get install -y -q --no-install-recommends "${need[@]}"
 fi
 
+DEB_PKGS="python3-epipolar epipolar libepipolar-dev libepipolar1"
 WORK=$(mktemp -d /tmp/epi-packaging.XXXXXX)
 trap 'rm -rf "$WORK"' EXIT
 version=$(sed -n 's/^#define EPI_VERSION_\(MAJOR\|MINOR\|PATCH\) *\([0-9]*\).*/\2/p' include/epipolar.h | paste -sd.)
@@ -168,9 +172,10 @@ stage_debian() {
   (cd "$deb" && dpkg-buildpackage -us -uc -b > "$WORK/deb/build.log" 2>&1) ||
     { tail -40 "$WORK/deb/build.log"; return 1; }
   (cd "$WORK/deb" && ls ./*.deb && lintian --fail-on error ./*.changes) || return 1
-  trap 'apt-get purge -y -q epipolar libepipolar-dev libepipolar1 >/dev/null 2>&1 || true; rm -rf "$WORK"' EXIT
+  trap 'apt-get purge -y -q $DEB_PKGS >/dev/null 2>&1 || true; rm -rf "$WORK"' EXIT
   (cd "$WORK/deb" && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
-     ./libepipolar1_*.deb ./libepipolar-dev_*.deb ./epipolar_*.deb > "$WORK/deb/install.log") ||
+     ./libepipolar1_*.deb ./libepipolar-dev_*.deb ./epipolar_*.deb ./python3-epipolar_*.deb \
+     > "$WORK/deb/install.log") ||
     { cat "$WORK/deb/install.log"; return 1; }
   local c="$WORK/deb/consumer" out
   mkdir -p "$c"
@@ -182,7 +187,12 @@ stage_debian() {
   (cd "$c" && epipolar demo > demo.txt) || return 1
   out=$(head -1 "$c/demo.txt")
   echo "installed epipolar: $out; manual: $(man -w epipolar 2>/dev/null || echo /usr/share/man/man1/epipolar.1.gz)"
-  apt-get purge -y -q epipolar libepipolar-dev libepipolar1 > /dev/null || return 1
+  # python3-epipolar: Debian's interpreter and numpy, the extension linked to libepipolar.so.1
+  (cd "$c" && /usr/bin/python3 -c "$ESTIMATE") || return 1
+  /usr/bin/python3 -c "import epipolar; print('python3-epipolar loads', epipolar._epipolar.__file__)" || return 1
+  readelf -d /usr/lib/python3/dist-packages/epipolar/_epipolar*.so | grep -q 'NEEDED.*libepipolar\.so\.1' ||
+    { echo "python3-epipolar does not link libepipolar.so.1"; return 1; }
+  apt-get purge -y -q $DEB_PKGS > /dev/null || return 1
 }
 
 stage_java() {
