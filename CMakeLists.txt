@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# 3.20: `ctest --test-dir` (the README's and .ci/test.sh's test command) and
-# cmake_path; the library itself builds with what 3.20 has.
+# 3.20: `ctest --test-dir` (the README's and .ci/test.sh's test command); the
+# build itself needs 3.18 (check_linker_flag).
 cmake_minimum_required(VERSION 3.20)
 
 # One source of truth for the version: the three lines in include/epipolar.h.
@@ -135,7 +135,8 @@ install(FILES ${PROJECT_BINARY_DIR}/libepipolar.pc DESTINATION ${CMAKE_INSTALL_L
 include(cmake/epi_parts.cmake)
 if(EPI_BUILD_TESTS)
   enable_testing()
-  # every source file carries the licence (cmake/spdx.cmake); run it last
+  # every source file carries the licence (cmake/spdx.cmake); a test of its
+  # own, so that it can be run alone: ctest -R '^spdx$'
   add_test(NAME spdx COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DMODE=check
                              -P ${PROJECT_SOURCE_DIR}/cmake/spdx.cmake)
   if(EPI_BUILD_TOOLS AND NOT EPI_SANITIZE)
