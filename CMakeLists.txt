@@ -71,34 +71,50 @@ if(NOT _epi_last_node MATCHES "^LIBEPIPOLAR_${PROJECT_VERSION_MAJOR}\\.${PROJECT
   message(FATAL_ERROR "src/libepipolar.map: newest node '${_epi_last_node}' does not match version ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
 endif()
 
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads)
 function(epi_configure_library target)
   target_include_directories(${target}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(${target} PRIVATE ${EPI_WARNINGS})
   target_link_libraries(${target} PRIVATE PkgConfig::LAPACKE m)
+  if(CMAKE_USE_PTHREADS_INIT) # the workers of epi_fmat_estimate_batch
+    target_compile_definitions(${target} PRIVATE EPI_HAVE_PTHREADS=1)
+    target_link_libraries(${target} PRIVATE Threads::Threads)
+  endif()
   if(EPI_TESTING)
     target_compile_definitions(${target} PRIVATE EPI_TESTING=1)
   endif()
   set_target_properties(${target} PROPERTIES C_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-add_library(epipolar SHARED ${EPI_SOURCES})
+# The sources compile once, into an OBJECT library that both the shared and
+# the static library are made of (position-independent, hidden visibility).
+# EPI_BUILDING_DLL only matters on Windows (dllexport), where a static build
+# would want its own compile without it.
+add_library(epipolar_objects OBJECT ${EPI_SOURCES})
+epi_configure_library(epipolar_objects)
+target_compile_definitions(epipolar_objects PRIVATE EPI_BUILDING_DLL)
+
+add_library(epipolar SHARED $<TARGET_OBJECTS:epipolar_objects>)
 epi_configure_library(epipolar)
-target_compile_definitions(epipolar PRIVATE EPI_BUILDING_DLL)
 epi_link_options(epipolar)
 set_target_properties(epipolar PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${EPI_SOVERSION}
   LINK_DEPENDS ${EPI_MAP}
   EXPORT_NAME epipolar)
 
-add_library(epipolar_static STATIC ${EPI_SOURCES})
+add_library(epipolar_static STATIC $<TARGET_OBJECTS:epipolar_objects>)
 epi_configure_library(epipolar_static)
 target_compile_definitions(epipolar_static PUBLIC EPI_STATIC)
 set_target_properties(epipolar_static PROPERTIES OUTPUT_NAME epipolar EXPORT_NAME epipolar_static)
 
 add_library(epipolar::epipolar ALIAS epipolar)
 add_library(epipolar::epipolar_static ALIAS epipolar_static)
+
+# the CLI's readers (tools/io), one internal library for every user
+add_subdirectory(tools/io)
 
 # ---------------------------------------------------------------- install
 # the static link line of a fully static consumer (pkg-config, CMake package):
@@ -115,7 +131,7 @@ install(TARGETS epipolar epipolar_static EXPORT epipolarTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES include/epipolar.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES include/epipolar.h include/epipolar_experimental.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT epipolarTargets NAMESPACE epipolar:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/epipolar)
 configure_package_config_file(cmake/epipolarConfig.cmake.in
   ${PROJECT_BINARY_DIR}/epipolarConfig.cmake
@@ -150,6 +166,8 @@ if(EPI_BUILD_TESTS)
 endif()
 # each part is optional: option name, directory
 set(_epi_parts EPI_BUILD_TOOLS tools EPI_BUILD_TESTS tests EPI_BUILD_BENCH bench EPI_BUILD_BENCH bench/robust
+               EPI_BUILD_BENCH bench/homography
+               EPI_BUILD_BENCH bench/calibrated
                EPI_BUILD_FUZZ fuzz
                EPI_BUILD_PYTHON bindings/python EPI_BUILD_JAVA bindings/swig)
 while(_epi_parts)

@@ -52,6 +52,11 @@ endif()
 
 set(EPI_STATIC_LINK_LIBS ${LAPACKE_STATIC_LIBRARIES} ${_epi_extra} m)
 list(REMOVE_DUPLICATES EPI_STATIC_LINK_LIBS)
+# the workers of epi_fmat_estimate_batch: -pthread, also where the C library
+# holds the pthread functions (CMAKE_THREAD_LIBS_INIT is empty there)
+if(CMAKE_USE_PTHREADS_INIT)
+  list(APPEND EPI_STATIC_LINK_LIBS -pthread)
+endif()
 # LAPACKE's library directories that the linker does not search anyway
 set(EPI_STATIC_LINK_DIRS "")
 foreach(_d IN LISTS LAPACKE_STATIC_LIBRARY_DIRS)
@@ -74,3 +79,6 @@ if(_epi_extra)
   endforeach()
 endif()
 string(APPEND EPI_PC_LIBS_PRIVATE "-lm")
+if(CMAKE_USE_PTHREADS_INIT)
+  string(APPEND EPI_PC_LIBS_PRIVATE " -pthread")
+endif()

@@ -8,10 +8,10 @@ set(EPI_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "VGG data 
 
 add_library(epi_test_support STATIC
   support/synth.c
-  ${PROJECT_SOURCE_DIR}/tools/io/vgg.c)
-target_include_directories(epi_test_support PUBLIC support ${PROJECT_SOURCE_DIR}/tools/io)
+  support/planar.c)
+target_include_directories(epi_test_support PUBLIC support)
 target_compile_options(epi_test_support PRIVATE ${EPI_WARNINGS})
-target_link_libraries(epi_test_support PUBLIC m)
+target_link_libraries(epi_test_support PUBLIC epi_io m)
 
 file(GLOB EPI_CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/check_*.c)
 foreach(src IN LISTS EPI_CHECK_SOURCES)
@@ -38,4 +38,21 @@ set_tests_properties(consumer PROPERTIES TIMEOUT 300)
 # reliability gates (bad-input matrix, allocation failure, threads, silence)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt)
   add_subdirectory(reliability)
+endif()
+
+# bit-identity fingerprint of the results (tests/bitid/bitid.c)
+add_subdirectory(bitid)
+
+# each function's @return in the header lists the statuses of its entry in
+# the header's block "Statuses by function"
+find_package(Python3 QUIET COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME status_contract
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/status_contract.py ${PROJECT_SOURCE_DIR}/include/epipolar.h)
+endif()
+if(Python3_Interpreter_FOUND)
+  # the "default X" of the header's parameter comments agree with the library (docs/parameters.md)
+  add_test(NAME param_header_defaults
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/param_header_defaults.py
+            ${PROJECT_SOURCE_DIR}/include/epipolar.h ${PROJECT_SOURCE_DIR}/docs/parameters.md)
 endif()

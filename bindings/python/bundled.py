@@ -67,4 +67,10 @@ def extension_kwargs() -> Dict[str, list]:
         kw["extra_link_args"] = ["-Wl,--version-script=" + os.path.join(HERE, "extension.map")] + kw.get(
             "extra_link_args", []
         )
+    if os.name == "posix":
+        # the workers of epi_fmat_estimate_batch (src/fmat/batch.c), as the
+        # CMake build compiles them when it finds pthreads
+        kw.setdefault("define_macros", []).append(("EPI_HAVE_PTHREADS", "1"))
+        kw["extra_compile_args"].append("-pthread")
+        kw["extra_link_args"] = kw.get("extra_link_args", []) + ["-pthread"]
     return kw

@@ -17,7 +17,7 @@
  *   the array typemaps: (pointer, count) pairs arrive as one array whose count
  *                                comes from its length; a raw count never reaches the language.
  *
- * epipolar_gen.i is generated from the header by gen_swig.cmake (build
+ * epipolar_gen.i is generated from the header by gen_swig.py (build
  * directory): the name lists, and one %extend block per handle whose methods
  * are declared WITHOUT bodies, so SWIG binds method <verb> of struct epi_<h>
  * to our own function epi_<h>_<verb>(self, ...). No C shim exists.
@@ -86,6 +86,13 @@ struct H {};
 #endif
 
 %epi_status_typemap(epi_status, epi_status_message($1))
+
+/* The batch entry point takes flat arrays with offsets and per-pair
+ * outputs that no typemap covers; Java callers verify many pairs with one
+ * handle per thread (docs/scale.md). */
+%ignore epi_fmat_estimate_batch;
+%ignore epi_fmat::estimate_batch(const double *, const double *, const size_t *, size_t, int, double *, epi_status *,
+                                 unsigned char *, double *);
 
 %include "epipolar_gen.i"
 %include "epipolar.h"

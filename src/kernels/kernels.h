@@ -62,16 +62,17 @@ void epi__sign_fix9(double v[9]);
 /* --- homographies ------------------------------------------------------ */
 
 /* The homography x2 ~ H x1 at one correspondence, for the two places that
- * fit one: the planar-scene test of F estimation (src/fmat/homography.c, in
- * the kernels' frame) and the failure-mode diagnosis of reconstruction
- * (src/recon/homography.c, centred pixels over a common scale). With
+ * fit one: the planar-scene test of F estimation (src/fmat/homography_test.c,
+ * in the kernels' frame) and the failure-mode diagnosis of reconstruction
+ * (src/recon/homography_diagnosis.c, centred pixels over a common scale). With
  * homogeneous a = (x1, y1, w1) and b = (x2, y2, w2), b x (H a) = 0 has two
  * independent rows, the first two of the cross product:
  *     g1 = y2 (h3 . a) - w2 (h2 . a),   g2 = w2 (h1 . a) - x2 (h3 . a)
  * (h_i the rows of H). Their Sampson error is g^T (J J^T)^-1 g, J the
  * gradients of g with respect to (x1, y1, x2, y2). Inline: the
  * reconstruction's Levenberg-Marquardt evaluates it ten times per point
- * and iteration (a call into another file cost its pipeline 25%). */
+ * and iteration, so a call across files would be a large part of its cost
+ * (bench/speed times epi_recon_run). */
 
 /** The rows g1, g2 as linear forms in h = (H11, H12, ..., H33). */
 static inline void epi__homography_rows(const double a[3], const double b[3], double rows[2][9])
@@ -175,7 +176,7 @@ epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], do
 epi_status epi__accum_hessian(const epi__data *d, const double u[9], double M[81], double L[81], double H[81]);
 /** out[i] = (xi_i, V xi_i) / (u, V0[xi_i] u) for the n points of d (V
  *  symmetric 9 x 9): the leverage of point i for a fit at u whose
- *  covariance is V (robust.c). HUGE_VAL where (u, V0 u) vanishes. */
+ *  covariance is V (src/fmat/robust/refit.c). HUGE_VAL where (u, V0 u) vanishes. */
 void epi__leverage_forms(const epi__data *d, const double u[9], const double V[81], double *out);
 /** J of eq. (14) at u (in px^2); a huge value if some (u, V0 u) vanishes. */
 double epi__residual(const epi__data *d, const double u[9]);
@@ -203,13 +204,17 @@ double epi__det9(const double u[9]);
 void epi__tangent_projector(const double u[9], double P_out[81]);
 /** sigma2 (P_U M P_U)^-_7 with M = sum xi xi^T / (u, V0 u) (eq. 12). */
 epi_status epi__cov_u(const epi__data *d, const double u[9], double sigma2, double V_out[81]);
+/** Y = P X P with P = I - u u^T (|u| = 1, X symmetric): X projected onto
+ *  the tangent space of the unit sphere at u (000 eqs. 18 and 37). Y may
+ *  be X. */
+void epi__project_sym(const double u[9], const double X[81], double Y[81]);
 /** The same from M = sum xi xi^T / (u, V0 u) already accumulated at u. */
 epi_status epi__cov_u_from_M(const double u[9], const double M[81], double sigma2, double V_out[81]);
 
 /* ======================================================================
- * Optimal triangulation for a fixed F (triangulate.c) -- owned by the
- * reconstruction (issue 3); shared with the F estimators, which use it to
- * report the reprojection error of any method.
+ * Optimal triangulation for a fixed F (optimal_correction.c): a step of the
+ * reconstruction, shared with the F estimators, which use it to report the
+ * reprojection error of any method.
  *
  * 001 eqs. (4.43)-(4.52), i.e. 000 section 7 "Procedure" with F held fixed:
  * each correspondence is corrected to x^ = x - x~ by iterating the
@@ -235,5 +240,24 @@ double epi__triangulate_one(const epi__data *d, const double u[9], size_t i, int
  *  outputs may then be partly written: callers pass scratch). */
 epi_status epi__triangulate(const epi__data *d, const double u[9], int max_iter, double *tilde_out,
                             double *err_out, double *E_out);
+
+/* ---------------------------------------------------------------------
+ * Unit 9-vectors up to sign (unit_vector.c)
+ * --------------------------------------------------------------------- */
+
+/** |a - b| after flipping b to the sign of a. */
+double epi__u_distance(const double a[9], const double b[9]);
+/** Flip u to the hemisphere of ref. */
+void epi__u_align(double u[9], const double ref[9]);
+/** The update of an iteration: un flipped to u's hemisphere, then copied
+ *  into u. @return 1 if it moved u by less than tol (converged). */
+int epi__u_accept(double u[9], double un[9], double tol);
+
+/* ---------------------------------------------------------------------
+ * Order statistics (select.c)
+ * --------------------------------------------------------------------- */
+
+/** k-th smallest (0-based, k < n, n >= 1) of v[0..n); v is reordered. */
+double epi__select(double *v, size_t n, size_t k);
 
 #endif /* EPI_KERNELS_H */

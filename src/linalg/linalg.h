@@ -35,6 +35,17 @@ epi_status epi__la_sym_pinv(int n, const double *A, int r, double *out);
 /** Solve A x = b for a general n x n A (LU with pivoting). */
 epi_status epi__la_solve(int n, const double *A, const double *b, double *x_out);
 
+#define EPI__LA_GE_MAX_N 10
+/** Eigenvalues wr + i wi (LAPACK's order) and right eigenvectors of the
+ *  general n x n A, n <= EPI__LA_GE_MAX_N. Eigenvector j is row j of
+ *  vec_out for a real eigenvalue; a complex pair (wi[j] > 0, wi[j+1] < 0)
+ *  holds the real and imaginary parts in rows j and j + 1 (dgeev). */
+epi_status epi__la_eig_general(int n, const double *A, double *wr_out, double *wi_out, double *vec_out);
+/** Real roots of c[3] x^3 + c[2] x^2 + c[1] x + c[0] (c[3] != 0) into r,
+ *  ascending, a multiple root once (poly.c). @return their number, 1..3
+ *  (0 when c[3] = 0 or the coefficients are not finite). */
+int epi__poly3_roots(const double c[4], double r[3]);
+
 /* --- fixed-size helpers ------------------------------------------------ */
 
 static inline double epi__dot3(const double *a, const double *b)
@@ -97,6 +108,20 @@ static inline void epi__mat3_mul(const double *A, const double *B, double *C)
     for (i = 0; i < 3; i++)
         for (j = 0; j < 3; j++)
             C[3 * i + j] = A[3 * i] * B[j] + A[3 * i + 1] * B[3 + j] + A[3 * i + 2] * B[6 + j];
+}
+
+/** C = A B for row-major A (n x m) and B (m x p), each entry summed from
+ *  0 in the order of l; C must not overlap A or B. */
+static inline void epi__mat_mul(int n, int m, int p, const double *A, const double *B, double *C)
+{
+    int i, j, l;
+    for (i = 0; i < n; i++)
+        for (j = 0; j < p; j++) {
+            double s = 0.0;
+            for (l = 0; l < m; l++)
+                s += A[m * i + l] * B[p * l + j];
+            C[p * i + j] = s;
+        }
 }
 
 static inline void epi__mat3_transpose(const double *A, double *T)
