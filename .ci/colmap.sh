@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # COLMAP end to end (docs/scale.md): pycolmap from the package index extracts
 # SIFT features of the Merton College I images and matches them without
 # verification; COLMAP's geometric verification and epipolar.colmap's run on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // OpenCV's five-point solver for the comparison in bench/speed.
 #include "opencv_emat.h"
 

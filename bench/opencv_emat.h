@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* OpenCV's five-point solver behind a C interface, for bench/speed and
  * bench/calibrated only (built when OpenCV is found). */
 #ifndef EPI_BENCH_OPENCV_EMAT_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * bench/speed, minimal solvers: microseconds per call of epi_five_point
  * (and epi_seven_point for scale) on NSAMP noise-free random samples, and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* bench/speed's section on minimal solvers (speed_minimal.c). */
 #ifndef EPI_BENCH_SPEED_MINIMAL_H
 #define EPI_BENCH_SPEED_MINIMAL_H

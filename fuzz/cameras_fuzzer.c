@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Fuzz target: camera matrices as input to the reconstruction
  * (epi_recon_set_cameras, then epi_recon_run with the cameras).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Fuzz target: the COLMAP database reader of epipolar colmap-verify
  * (tools/io/colmap_db.c). The first byte chooses:

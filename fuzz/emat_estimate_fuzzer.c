@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Fuzz target: epi_emat_estimate, the calls that read its results, and
  * epi_five_point.

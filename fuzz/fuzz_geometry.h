@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Geometry helpers of the reconstruction fuzz targets (recon, cameras): a
  * rotation from an angle-axis vector, and the property check of a returned

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Fuzz target: epi_hmat_estimate, the calls that read its results, and the
  * motion from the H it returns (epi_hmat_decompose, epi_hmat_rotation,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Seeds of the colmap_db fuzz target (fuzz/corpora/colmap_db/): small COLMAP
 databases (512-byte pages), valid and with the hostile edits of
 bindings/python/tests/test_colmap.py, prefixed with the mode byte 0, and a

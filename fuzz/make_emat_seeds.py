@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Seeds of the emat_estimate fuzz target (fuzz/emat_estimate_fuzzer.c):
 synthetic calibrated scenes in the target's layout (payload of doubles,
 then the tail choices in reverse order of consumption, one byte each).

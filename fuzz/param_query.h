@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The parameters of both handles as the library reports them
  * (epi_<handle>_param_count, _key, _info, _choice): key, kind and name, for

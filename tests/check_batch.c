@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* epi_fmat_estimate_batch on the public API: every pair equals the single
  * estimate with the documented per-pair seed, results are bit-identical for
  * any worker count, a bad pair fails alone (its outputs untouched, the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Camera matrices as input to the reconstruction (epi_recon_set_cameras):
  * exact recovery with non-square pixels and skew, the square-pixel camera
  * giving bit for bit the results of the focal-length API, the bias of the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Check suite of the essential-matrix module: the 5-point solver and the
  * epi_emat estimator (robust search, refit, covariance, KCR bound).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Check suite of epi_hmat and the homography utilities (public API only). */
 #include <check.h>
 #include <math.h>

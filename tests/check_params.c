@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The parameter queries of every handle (epi_<h>_param_count, _key, _info,
  * _choice) against the handle's own set_param / get_param / param_bounds:
  * what the library reports is what it enforces. */

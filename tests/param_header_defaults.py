@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The header's comments on the parameter enums may say "default X"; X must
 be the default the library reports (docs/parameters.md, which the ctest
 cli_params_doc keeps equal to `epipolar params --markdown`).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The status contract is written once: the block "Statuses by function" of
 include/epipolar.h. Check that every function's @return lists exactly the
 statuses of its entry there, that every function returning epi_status has an

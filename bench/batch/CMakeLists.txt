@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # bench/batch: throughput of many pairs (docs/scale.md). Built with
 # EPI_BUILD_BENCH, never run as a test. Public API of the shared library,
 # the scenes of bench/robust, and OpenCV (libopencv-dev) when installed.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * bench/batch: throughput of geometric verification (docs/scale.md).
  *

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # bench/calibrated: the essential-matrix estimator (epi_emat) against the
 # calibrated KCR bound and OpenCV's findEssentialMat + recoverPose (RANSAC
 # and USAC_MAGSAC, C++ in the same process) on synthetic scenes; poselib.py

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * bench/calibrated: pose from calibrated views, against the calibrated KCR
  * bound (epi_emat_kcr_bound) and OpenCV's findEssentialMat + recoverPose

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // OpenCV's calibrated pose pipeline for the comparison in bench/calibrated.
 #include "opencv_calibrated.h"
 

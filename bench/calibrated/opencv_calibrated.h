@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* OpenCV's findEssentialMat + recoverPose behind a C interface, for
  * bench/calibrated only (built when OpenCV is found). */
 #ifndef EPI_BENCH_OPENCV_CALIBRATED_H

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """PoseLib's estimate_relative_pose and epipolar.find_essential, both from
 Python, on the scenes that `calibrated --save DIR` wrote (same data as the
 C benchmark's table), printed side by side.

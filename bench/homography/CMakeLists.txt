@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # bench/homography: H against the KCR bound, OpenCV and PoseLib; pose from
 # planar scenes and pure rotations (docs/homography.md). Built with
 # EPI_BUILD_BENCH, never run as a test; public API of the shared library,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // OpenCV's findHomography and decomposeHomographyMat behind a C interface
 // for bench/homography.
 #include "opencv_h.h"

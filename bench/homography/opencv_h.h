@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* OpenCV's homography estimators in the same process (C interface to
  * opencv_h.cpp; built only when libopencv-dev is found). */
 #ifndef EPI_BENCH_OPENCV_H_H

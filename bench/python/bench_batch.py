@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Throughput of find_fundamental_many against a Python loop and OpenCV
 (docs/scale.md): P pairs (default 10,000) of N = 500 correspondences, 30%
 mismatches, sigma = 1 px, LO-RANSAC + EFNS, threshold 3 px, confidence

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """COLMAP end to end: COLMAP's geometric verification against
 ``epipolar.colmap.verify_database`` on the same raw matches, each followed
 by COLMAP's incremental mapper (docs/scale.md).

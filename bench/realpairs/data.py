@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Image pairs with ground-truth poses, and their SIFT matches (cached).
 
 Sets (../shared/data, see each folder's README.txt):

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Relative pose on real photographs with ground truth: ours against OpenCV
 and PoseLib on identical SIFT matches (docs/calibrated.md, "Real photographs").
 

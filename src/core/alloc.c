@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The one allocator of the library, and the allocation-failure injector of
  * test builds. */
 #include <stdint.h>

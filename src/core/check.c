@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The argument checks every public entry point shares: finiteness,
  * overlapping arrays, integer-valued parameters, correspondence arrays. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The parameter engine (params.h): checks and queries over a handle's
  * declarative parameter table. */
 #include <math.h>

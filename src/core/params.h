@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The parameter engine: every handle's parameters are one declarative
  * table (src/<module>/<module>_params.def, instantiated by

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The random generator of robust estimation and the sampling arithmetic
  * every hypothesise-and-verify estimator needs: uniform indices without

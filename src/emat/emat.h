@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Internal interface of the essential-matrix module (src/emat): the
  * 5-point solver, the robust search, the maximum-likelihood refit on the

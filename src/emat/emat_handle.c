@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The epi_emat handle: life cycle, parameters, argument checks of the
  * estimate, and the results users read back. The pipeline itself is in
  * estimate_e.c. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The epi_emat handle's state, shared by emat_handle.c, emat_params.c and
  * the estimation pipeline (estimate_e.c). */
 #ifndef EPI_EMAT_HANDLE_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The parameter table of epi_emat, instantiated from emat_params.def by
  * the parameter engine (core/param_table.inc), and the public parameter

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The estimation pipeline of epi_emat: normalised coordinates, an initial
  * E (the robust search, or the linear 8-point solution / the best 5-point

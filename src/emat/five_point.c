@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The 5-point minimal solver: the essential matrices through exactly five
  * correspondences of normalised coordinates y = K^-1 x.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The KCR lower bound of the calibrated model: for isotropic Gaussian
  * pixel noise of standard deviation sigma, the covariance of any unbiased

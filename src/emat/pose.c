@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Cameras and poses of the essential-matrix module: inverse camera
  * matrices, F = K2^-T E K1^-1, E = [t]x R, and the decomposition of E

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The 5-DOF maximum-likelihood refit of E: minimise
  *     J(R, t) = sum_i d_i^2,  d_i = e_i / sqrt(g_i),

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The robust search for E: samples of five correspondences (core/rng.c),
  * every real solution of the 5-point solver scored over all points by its

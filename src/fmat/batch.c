@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * epi_fmat_estimate_batch: many independent F problems in one call.
  *

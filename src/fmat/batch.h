@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * What batch.c needs from the epi_fmat handle (fmat_handle.c) without
  * seeing its layout.

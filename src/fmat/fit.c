@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * One estimate of F with the configured method: least squares first (the
  * rank test of the data, the LS result and the LS initial value), the

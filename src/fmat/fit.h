@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * One estimate of F with the configured method (fit.c): between the
  * epi_fmat handle, which owns the parameters and the results, and the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The epi_fmat handle: parameters, argument checks, and the results users
  * read back. The estimate itself is fit.c, robust estimation around it
  * src/fmat/robust/. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The KCR lower bound (000 eq. 12) on the covariance of F, for any F and points. */
 #include "methods.h"
 

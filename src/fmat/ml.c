@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Unconstrained ML (000 section 3.2): the solver chosen by EPI_FMAT_ML_SOLVER,
  * FNS (eqs. 19-25, the default), HEIV (eqs. 26-34) or projective
  * Gauss-Newton (eqs. 35-38). */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Projective Gauss-Newton iterations (000 eqs. 35-38). */
 #include "methods.h"
 

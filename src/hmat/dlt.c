@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Normalised DLT for H: the unit h minimising sum |A h|^2 with the rows A
  * of the shared homography kernel, in the kernels' frame (centroids, RMS

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The statistically optimal homography: FNS (Chojnacki et al.; 000 eqs.
  * (19)-(25) with two constraint rows instead of one) and the Gold Standard

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Homography estimation in the kernels' frame (kernels.h): point i has the
  * bases a = (x1 - c1x, y1 - c1y, f0), b = (x2 - c2x, y2 - c2y, f0), and h

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The epi_hmat handle: parameters (hmat_params.def), argument checks, the
  * method, robust estimation around it, and the results users read back. */
 #include <stdlib.h>

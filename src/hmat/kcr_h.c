@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Covariances of H: the first-order covariance of the estimate and the KCR
  * lower bound, both sigma^2 (P M P)^-_8 with M = sum A^T W A (the Fisher

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Robust homography estimation: 4-point samples (the DLT through four
  * points, rejected when three of them are collinear in either image),

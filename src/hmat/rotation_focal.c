@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Focal length and rotation from a pure rotation with square pixels and a
  * known principal point: in coordinates centred at the principal point

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Sampson errors of correspondences for a user F (000 eq. 80, in pixels):
  * the public epi_sampson_errors. */
 #include "kernels.h"

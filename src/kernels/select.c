@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Order statistics: the k-th smallest of an array in linear expected time
  * (LMedS scoring, median residuals).

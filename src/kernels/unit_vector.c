@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Comparing unit 9-vectors u, which stand for F up to sign: the iterations
  * of every method measure their update and keep their iterate's sign with
  * these. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Real roots of a cubic, the one solver of the library: the 7-point
  * constraint det(P + t Q) = 0 (seven_point.c) and the fixed focal length

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The pipeline of 001 Fig. 4.1: F (a private epi_fmat, section 4.3), the
  * diagnosis of a planar scene or a pure rotation (section 4.6), focal

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The epi_recon handle: parameters, argument checks, the result arrays,
  * and the results users read back. The pipeline of 001 Fig. 4.1 that

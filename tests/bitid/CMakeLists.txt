@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Bit-identity fingerprint (bitid.c): the ctest `bitid` compares the printed
 # total with expected.txt. Run build/tests/bitid/bitid to see every section.
 add_executable(bitid bitid.c)

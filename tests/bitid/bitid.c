@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Bit-identity fingerprint of the library's results: runs the public API
  * over a fixed set of synthetic scenes (tests/support/synth.c, fixed seeds),

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs BITID and compares its "bitid total" line with the one in EXPECTED.
 execute_process(COMMAND ${BITID} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
 message("${out}")

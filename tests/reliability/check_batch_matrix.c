@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The bad-input matrix of epi_fmat_estimate_batch: NULL arguments, worker
  * counts out of range, offsets that do not start at 0, decrease (pairs

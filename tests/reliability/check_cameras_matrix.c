@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The bad-input matrix of epi_recon_set_cameras and of runs with cameras:
  * one Check test per cell, one ctest per row (rel_cameras_<row>), the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Synthetic planar scenes and pure rotations for the homography tests and
  * benchmarks (public conventions: pixels, X2 = R X1 + t, x2 ~ H x1).

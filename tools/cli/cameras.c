@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* --K1 / --K2 of epipolar reconstruct: a camera matrix from the command line
  * ("fx,fy,cx,cy[,skew]") or from a file (the 9 entries of K row by row, or
  * the same 4 or 5 numbers). The library judges the matrix itself

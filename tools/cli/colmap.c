@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * epipolar colmap-verify DATABASE.db: geometric verification of the raw
  * matches of a COLMAP database (docs/scale.md). Every pair without a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* colmap-verify in a build without libsqlite3: it says so. */
 #include "cli.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Loading correspondences: a text file, standard input, or VGG data. */
 #define _POSIX_C_SOURCE 200809L /* stat, S_ISDIR */
 #include <errno.h>

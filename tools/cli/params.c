@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* epipolar params: every handle's parameters as the library reports them
  * (epi_<handle>_param_info / _param_choice); with --markdown, the text of
  * docs/parameters.md (a ctest compares the two). */

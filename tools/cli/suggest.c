@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* "Did you mean": the closest of a list of words to a mistyped one, by
  * edit distance (insertions, deletions, substitutions and transpositions of
  * neighbours, each costing 1; '-' and '_' are the same letter). */

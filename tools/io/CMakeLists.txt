@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The readers of correspondence files (corr_text.c) and of the VGG data
 # (vgg.c): one internal static library, compiled once for the CLI, its
 # tests, the io fuzzer's replay, the test support and the benchmarks.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Reading and writing a COLMAP database with libsqlite3 (colmap_db.h). */
 #include "colmap_db.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * A COLMAP database (SQLite) as the input and output of geometric
  * verification: keypoints and raw matches in, two_view_geometries out.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # docs/parameters.md must be exactly the output of `epipolar params --markdown`
 # (regenerate it with that command when a parameter table changes).
 #   cmake -DEXE=<epipolar> -DDOC=docs/parameters.md -DOUT=<scratch file> -P check_params_doc.cmake

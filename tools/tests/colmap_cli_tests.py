@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """epipolar colmap-verify on synthetic COLMAP databases (ctest cli_colmap_verify;
 standard library only): the rows it writes, resumption, and hostile
 databases, which must be left byte-identical with exit code 3 and a message

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # The Java binding must not depend on the layout of include/epipolar.h: a
 # copy of the source tree whose header went through clang-format (STYLE, a
 # clang-format style: Google, LLVM, ...) builds the library and the Java

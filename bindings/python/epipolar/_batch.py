@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Many independent problems in one call (``epi_fmat_estimate_batch``).
 
 The C call takes flat arrays with offsets: pair k is the correspondences

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Camera matrices as input to the reconstruction (``epi_recon_set_cameras``).
 
 A camera matrix is OpenCV's cameraMatrix: a (3, 3) array-like (or its 9

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The essential matrix with known cameras: :func:`find_essential` and
 :class:`EssentialEstimator` over the C ``epi_emat`` handle.
 

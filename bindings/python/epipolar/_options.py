@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Options and result keys.
 
 Options are what the library reports of each handle's parameters

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Geometric verification of a COLMAP database (docs/scale.md).
 
 :func:`verify_database` reads the keypoints and raw matches of a COLMAP

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Geometric verification of many pairs on a Dask cluster (``epipolar[dask]``).
 
 Each partition is verified by one :func:`~epipolar.find_fundamental_many`

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """find_fundamental_many (epi_fmat_estimate_batch): each pair is the single
 call with seed + k, bit for bit, for any thread count; a bad pair is an
 EpipolarError in its place; the GIL is released during the call."""

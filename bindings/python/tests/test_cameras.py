@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Camera matrices as input to the reconstruction: ``K1=``, ``K2=`` on
 reconstruct and Reconstructor (epi_recon_set_cameras)."""
 from __future__ import annotations

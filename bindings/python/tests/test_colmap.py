@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """epipolar.colmap on synthetic COLMAP databases (sqlite3 only, no pycolmap):
 the rows it writes, resumption, and hostile databases, which must be left
 unchanged byte for byte with a clear ColmapDatabaseError."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """epipolar.dask on a real dask.distributed LocalCluster: a scheduler and two
 worker processes on the loopback interface. Its results are those of one
 find_fundamental_many call in this process, bit for bit (the python_dask

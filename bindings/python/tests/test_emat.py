@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """find_essential / EssentialEstimator: exact pose, robustness to
 mismatches, the threshold reported, covariance against the KCR bound,
 bad input, warnings, options."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Every point-array form users have: (N, 2), OpenCV's (N, 1, 2) and
 (1, N, 2), homogeneous (N, 3), any real dtype, lists; and the arrays that
 OpenCV's own functions return."""

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Degeneracy guard (DEGENSAC, Chum, Werner & Matas 2005): when five or more
  * of the seven sample points lie on one plane, the sample's F is consistent

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The final refit (epi__rs_refit): widening, and for hard problems an inner
  * resampling, against bent basins; plain refits until the set within t is

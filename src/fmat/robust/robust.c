@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Robust estimation, the outer loop: the points in a random order and in
  * the normalised frame, the search for the best hypothesis (search.c), the

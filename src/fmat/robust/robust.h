@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Robust estimation: which correspondences are mismatches (outliers)?
  * The state shared by the stages of src/fmat/robust/:

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Scoring of hypotheses: the oriented epipolar constraint on a sample,
  * Wald's sequential test, the scores of RANSAC, MSAC and LMedS, inlier

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The search. The points are visited in a random order; a hypothesis whose
  * own sample violates the oriented epipolar constraint is dropped unscored,
