@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # CI stage: cross-build the library and the C test suite for arm64 with
 # Debian's cross compiler and multiarch LAPACKE, and run the C tests (ctest)
 # under qemu-user. ARCHES="arm64 armhf" adds armhf when its LAPACKE exists

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The API reference: the C reference by Doxygen from the comments of
 # include/epipolar.h and the Python reference by Sphinx autodoc from the
 # docstrings, into build/docs/html (c/ and python/); warnings are errors.

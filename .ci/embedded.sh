@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # CI stage: the library for small targets (docs/embedded.md). Builds it with
 # gcc and with clang at -Os (MinSizeRel), warnings as errors, runs the C
 # tests of each build (the stack budget is checked on the gcc build, the

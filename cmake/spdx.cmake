@@ -12,6 +12,7 @@ cmake_minimum_required(VERSION 3.20)
 if(NOT ROOT OR NOT MODE MATCHES "^(check|apply)$")
   message(FATAL_ERROR "usage: cmake -DROOT=DIR -DMODE=check|apply -P spdx.cmake")
 endif()
+get_filename_component(ROOT "${ROOT}" ABSOLUTE) # "." would defeat the exclusions below
 set(_id "SPDX-License-Identifier: BSD-3-Clause")
 
 # the comment syntax of each kind of file

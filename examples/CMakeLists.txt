@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The runnable C examples (examples/c/*.c), each a ctest fed the demo's
 # correspondences (`epipolar demo` writes epipolar-demo.txt); the Python
 # examples are ctests of bindings/python.

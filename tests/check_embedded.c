@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Caller-supplied allocators (docs/embedded.md): every handle is created on
  * a counting arena and every public entry point is called; all memory comes
  * from the arena (with glibc, malloc itself is interposed here and must not

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """PoseLib on the data bench/homography saved (homography --dump DIR).
 
     python3 bench/homography/poselib_h.py DIR

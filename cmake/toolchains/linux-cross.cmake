@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Cross-compiling libepipolar for another Linux architecture with Debian's
 # cross compilers and multiarch libraries (docs/embedded.md):
 #

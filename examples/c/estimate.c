@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Estimate F and reconstruct two views from `x1 y1 x2 y2` lines on standard
  * input (e.g. the epipolar-demo.txt that `epipolar demo` writes):
  *

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Estimate F, E and a reconstruction from a synthetic two-view scene and
 read every result attribute with its declared type. Runnable
 (`python examples/python/typed_results.py`) and checked with

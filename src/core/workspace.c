@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* A handle's workspace: one block from the handle's allocator, kept between
  * calls and handed out in LIFO slices (internal.h). The library's buffers
  * are strictly nested (allocated, used, released in reverse order inside

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The k <= 2 smallest eigenpairs of a symmetric matrix from a starting
  * guess of their span: block inverse iteration on a Cholesky factor of

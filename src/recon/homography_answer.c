@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The answers of section 4.6 to its two failure modes, "it is possible to
  * compute 3-D structure and motion by exploiting the geometry of

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Usage: check_modes.sh INCLUDE_DIR WORK_DIR
 #
 # include/epipolar.h compiles, warnings as errors, in every language mode a

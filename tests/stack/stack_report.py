@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Worst-case stack use of every public entry point of libepipolar.
 
 Usage: stack_report.py --header include/epipolar.h --budget BYTES OBJDIR...

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* The progress line: on a terminal, an input that takes more than a second
  * shows "epipolar: <stage> (N.N s)" on stderr, redrawn every quarter
  * second by an interval timer and erased before the results are printed.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The CLI's progress line: an input that takes more than a second shows
 "epipolar: reading ... (N.N s)" on stderr when stderr is a terminal (a
 pseudo-terminal here), and nothing with --quiet or when stderr is a pipe.

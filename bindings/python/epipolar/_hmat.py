@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Homography estimation (the epi_hmat handle) and the motion from a homography.
 
 Conventions (those of the C library):

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Homography estimation and the motion from it through the Pythonic layer."""
 from __future__ import annotations
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Messages speak the caller's language: no message of the library (which
 the Python, Java and CLI front ends pass on) names a C function, a C
 constant, a numeric parameter key or a method number. Every status's

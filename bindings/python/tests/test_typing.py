@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The result classes' declared attributes are the runtime ones: every
 annotation and typed property exists on a real result with a value of the
 declared type, every attribute a result has at run time (info keys

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Sphinx configuration of the Python reference: autodoc reads the
 # docstrings of the installed epipolar package (.ci/docs.sh builds it with
 # -W, warnings are errors).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 package org.epipolar;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
