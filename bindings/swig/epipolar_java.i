@@ -251,7 +251,7 @@ public final class"
     jsize epi_len = (*jenv)->GetArrayLength(jenv, $input);
     if (epi_swig_n == (size_t)-1)
       SWIG_JavaThrowException(jenv, SWIG_JavaIllegalArgumentException,
-                              "$symname: epipolar.h gives $1_name no size, so Java cannot pass it safely");
+                              "the array argument $1_name has no size in the header, so Java cannot pass it safely");
     else if ((size_t)epi_len != (size_t)PER * epi_swig_n)
       epi_swig_java_badlen(jenv, "$1_name", epi_len, "", (long long)(PER * epi_swig_n));
     else
