@@ -73,9 +73,10 @@ int epi_colmap_parse_matches(int64_t rows, int64_t cols, const void *blob, size_
         memcpy(m, blob, len);
     for (i = 0; i < rows; i++)
         if (m[2 * i] >= n1 || m[2 * i + 1] >= n2) {
+            const unsigned a = m[2 * i], b = m[2 * i + 1];
             free(m);
-            return fail(err, errlen, "match %lld (%u, %u) is beyond the keypoints (%zu and %zu)", (long long)i,
-                        m[2 * i], m[2 * i + 1], n1, n2);
+            return fail(err, errlen, "match %lld (%u, %u) is beyond the keypoints (%zu and %zu)", (long long)i, a,
+                        b, n1, n2);
         }
     *m_out = m;
     return 0;
