@@ -74,6 +74,24 @@ def test_message_table_of_the_sources(tree: str) -> None:
     assert not bad, "\n".join(bad)
 
 
+def test_java_binding_messages() -> None:
+    """The Java binding's own texts: the string literals of its classes and
+    of the SWIG typemaps (whose C fragments end up in the JNI library)."""
+    files = glob.glob(os.path.join(ROOT, "bindings", "java", "src", "**", "*.java"), recursive=True)
+    files += glob.glob(os.path.join(ROOT, "bindings", "swig", "*.i"))
+    if not files:
+        pytest.skip("the Java binding's sources are not next to the package")
+    bad = []
+    for path in files:
+        for s in _format_strings(path):
+            # library and class names, typemap type strings, format specifiers
+            if re.fullmatch(r"[\w./%$@:;\[\]-]*", s):
+                continue
+            if c_speak(s):
+                bad.append("%s: %r" % (os.path.relpath(path, ROOT), s))
+    assert not bad, "\n".join(bad)
+
+
 def _message_of(call: Callable[[], object]) -> str:
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
