@@ -130,7 +130,8 @@ static epi_status epi__emat_refit(epi_emat *est, const epi__emat_search *s, int 
             m_new = epi__emat_drop_behind(R, t, s->y1, s->y2, s->n, m2);
         for (k = 0; k < s->n; k++)
             same &= m2[k] == mask[k];
-        if (same || m_new < 5)
+        /* the last round keeps the set it fitted: mask, *m and *J describe one fit */
+        if (same || m_new < 5 || r + 1 == EPI__EMAT_REFITS)
             break;
         memcpy(mask, m2, s->n);
     }
