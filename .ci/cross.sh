@@ -48,7 +48,8 @@ for a in $ARCHES; do
   # Check's per-test time limits are for native speed: qemu-user is several times slower.
   st=0
   CK_TIMEOUT_MULTIPLIER=${CK_TIMEOUT_MULTIPLIER:-10} \
-  ctest --test-dir "$b" -j"$JOBS" --output-on-failure -E '^consumer$' || st=$?
+  # bitid fingerprints the x86-64 reference build: another architecture rounds differently
+  ctest --test-dir "$b" -j"$JOBS" --output-on-failure -E '^(consumer|bitid)$' || st=$?
   t2=$(date +%s)
   echo "cross $a: build $((t1 - t0)) s, ctest under $(basename "$(grep -m1 '^EPI_QEMU:' "$b/CMakeCache.txt" | cut -d= -f2)") $((t2 - t1)) s, total $((t2 - t0)) s$([ "$st" -eq 0 ] || echo ", FAILED")"
   [ "$st" -eq 0 ] || exit "$st"

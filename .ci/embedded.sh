@@ -16,7 +16,9 @@ for cc in gcc clang; do
   CC=$cc cmake -S . -B "$b" -DCMAKE_BUILD_TYPE=MinSizeRel -DEPI_WERROR=ON -DEPI_BUILD_TOOLS=OFF \
         -DEPI_BUILD_BENCH=OFF -DEPI_BUILD_FUZZ=OFF -DEPI_BUILD_PYTHON=OFF -DEPI_BUILD_JAVA=OFF > /dev/null
   cmake --build "$b" -j"$JOBS" > /dev/null
-  ctest --test-dir "$b" -j"$JOBS" --output-on-failure
+  # bitid fingerprints the reference build (gcc, RelWithDebInfo, x86-64): other compilers and
+  # options round differently
+  ctest --test-dir "$b" -j"$JOBS" --output-on-failure -E '^bitid$'
   lib=$(find "$b" -maxdepth 1 -name 'libepipolar.a')
   so=$(find "$b" -maxdepth 1 -name 'libepipolar.so.*.*.*')
   totals=$(size -t "$lib" | tail -1)

@@ -228,6 +228,10 @@ epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size
         (void)epi__fail(&est->msg, st, "the refit reached %d iterations", iter);
         out = st;
     }
+    if (!isfinite(J)) { /* hostile data: never a non-finite residual as a success */
+        st = epi__fail(&est->msg, EPI_E_NUMERICAL, "the residual of the result is not finite");
+        goto done;
+    }
     /* results */
     epi__emat_e_from_pose(R, t, est->E);
     epi__emat_canonical(est->E);
