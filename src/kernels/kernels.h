@@ -260,4 +260,16 @@ int epi__u_accept(double u[9], double un[9], double tol);
 /** k-th smallest (0-based, k < n, n >= 1) of v[0..n); v is reordered. */
 double epi__select(double *v, size_t n, size_t k);
 
+/* ---------------------------------------------------------------------
+ * Model selection (gric.c)
+ * --------------------------------------------------------------------- */
+
+/** Torr's GRIC of a model with manifold dimension @p d (3: F or E, 2: H) and
+ *  @p k parameters (F 7, E 5, H 8, rotation 3) from the n squared residuals
+ *  @p e2 (px^2, the squared distance of each correspondence from the model
+ *  in R^4, e.g. its Sampson error) at noise level @p sigma (px, > 0). The
+ *  smaller value wins; residuals above 2 (4 - d) sigma^2 (and NaN) count as
+ *  mismatches at that constant. */
+double epi__gric(const double *e2, size_t n, double sigma, int d, int k);
+
 #endif /* EPI_KERNELS_H */

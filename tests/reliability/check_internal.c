@@ -7,6 +7,7 @@
  * buffer. Links the static library (internal declarations).
  */
 #include <float.h>
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 
@@ -345,6 +346,29 @@ START_TEST(utilities_internal_paths)
 }
 END_TEST
 
+START_TEST(gric_prefers_the_model_the_data_obey)
+{
+    /* 100 correspondences, 50 on a plane (residual 0.5 sigma under both
+     * models), 50 off it (0.5 sigma under F, 20 sigma under H): F must win
+     * (it does from about 37% off the plane: each such point costs H
+     * 4 - 0.25 more, each point costs F ln 4 more). On the plane alone, H
+     * (2-dimensional manifold) must win over F. */
+    double eF[100], eH[100], g;
+    int i;
+    for (i = 0; i < 100; i++) {
+        eF[i] = 0.25;
+        eH[i] = i < 50 ? 0.25 : 400.0;
+    }
+    ck_assert(epi__gric(eF, 100, 1.0, 3, 7) < epi__gric(eH, 100, 1.0, 2, 8));
+    ck_assert(epi__gric(eH, 50, 1.0, 2, 8) < epi__gric(eF, 50, 1.0, 3, 7));
+    /* the robust cap: a mismatch costs 2 (4 - d), a NaN residual as much */
+    g = epi__gric(eH + 70, 1, 1.0, 2, 8); /* one mismatch: cap + ln 4 d + ln(4) k */
+    eH[71] = NAN;
+    ck_assert(fabs(epi__gric(eH + 71, 1, 1.0, 2, 8) - g) < 1e-12);
+    ck_assert(fabs(g - (4.0 + log(4.0) * 2.0 + log(4.0) * 8.0)) < 1e-12);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("internal");
@@ -372,6 +396,7 @@ int main(void)
     tcase_add_test(tc, distance_up_to_sign);
     tcase_add_test(tc, allocator_failure_from_below);
     tcase_add_test(tc, utilities_internal_paths);
+    tcase_add_test(tc, gric_prefers_the_model_the_data_obey);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);
