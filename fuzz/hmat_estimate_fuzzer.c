@@ -2,7 +2,8 @@
 /*
  * Fuzz target: epi_hmat_estimate, the calls that read its results, and the
  * motion from the H it returns (epi_hmat_decompose, epi_hmat_rotation,
- * epi_hmat_fit_rotation, epi_hmat_rotation_focal).
+ * epi_hmat_fit_rotation, epi_hmat_rotation_focal), and the choice between
+ * it and an F compatible with it (epi_model_select).
  *
  * Input layout (fuzz_input.h): choices from the tail, in this order:
  *   method 0..2, robust 0..3 (none, RANSAC, MSAC, LO-RANSAC), payload mode
@@ -107,6 +108,26 @@ static void motion(const double H[9], const double *x1, const double *x2, size_t
     EPI_FZ_ASSERT(epi_fz_status_in(st, motion_statuses, EPI_FZ_COUNT(motion_statuses)), "rotation_focal %d", st);
     if (st >= 0)
         EPI_FZ_ASSERT(f > 0.0 && isfinite(f) && sd >= 0.0 && isfinite(sd), "f %g sd %g", f, sd);
+    {
+        /* F = [e]x H is compatible with H for any epipole e */
+        const double e[3] = { 0.3, -0.2, 1.0 };
+        double F[9], g[2];
+        int model = -1;
+        for (k = 0; k < 3; k++) {
+            F[k] = -e[2] * H[3 + k] + e[1] * H[6 + k];
+            F[3 + k] = e[2] * H[k] - e[0] * H[6 + k];
+            F[6 + k] = -e[1] * H[k] + e[0] * H[3 + k];
+        }
+        st = epi_model_select(x1, x2, n, F, 7, H, 1.0, &model, g);
+        EPI_FZ_ASSERT(epi_fz_status_in(st, motion_statuses, EPI_FZ_COUNT(motion_statuses)) && st <= 0,
+                      "model_select %d", st);
+        if (st == EPI_OK)
+            EPI_FZ_ASSERT((model == EPI_RECON_MODEL_FUNDAMENTAL || model == EPI_RECON_MODEL_HOMOGRAPHY) &&
+                              isfinite(g[0]) && isfinite(g[1]),
+                          "model %d gric %g %g", model, g[0], g[1]);
+        else
+            EPI_FZ_ASSERT(model == -1, "model_out written on failure");
+    }
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);

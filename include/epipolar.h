@@ -246,6 +246,8 @@ EPI_API const char *epi_status_name(epi_status s);
  *   epi_hmat_rotation_focal .......... OK, W_NOT_CONVERGED, INVALID_ARG,
  *       NONFINITE, OVERFLOW, NUMERICAL, ALIASING, TOO_FEW_POINTS,
  *       DEGENERATE
+ *   epi_model_select ................. OK, INVALID_ARG, NONFINITE, OVERFLOW,
+ *       NUMERICAL, ALIASING, TOO_FEW_POINTS, DEGENERATE
  * ---------------------------------------------------------------------- */
 
 /* ======================================================================
@@ -1260,6 +1262,32 @@ EPI_API epi_status epi_hmat_fit_rotation(const double *x1, const double *x2, siz
  *  EPI_E_NUMERICAL. */
 EPI_API epi_status epi_hmat_rotation_focal(const double *x1, const double *x2, size_t n, const double pp[2],
                                            double *f_out, double *sd_out, double R_out[9]);
+
+/** Which model explains the correspondences, an epipolar one (F, or E with
+ *  known cameras) or a homography, by Torr's geometric robust information
+ *  criterion GRIC @since 1.1 (Torr, IJCV 50(1), 2002, eq. 18):
+ *      GRIC = sum_i min(e_i^2 / sigma^2, 2 (4 - d)) + d n ln 4 + k ln(4 n),
+ *  e_i the Sampson error of correspondence i in px (first-order distance
+ *  from the model's manifold), d = 3 for F and E and 2 for H, k the
+ *  model's degrees of freedom: @p epipolar_dof = 7 for F, 5 for E (pass
+ *  F = K2^-T E K1^-1), 8 for H. The smaller GRIC wins, a tie goes to the
+ *  epipolar model. On a plane or under pure rotation H wins (F is not
+ *  determined there); with mismatches among the points it wins until about
+ *  a third of the correspondences are off the plane, where F's parallax
+ *  starts to pay for its extra dimension.
+ *  @param F x2^T F x1 = 0, row-major; @param H x2 ~ H x1, row-major.
+ *  @param sigma noise level, px (> 0), e.g. EPI_FMAT_INFO_SIGMA.
+ *  @param model_out EPI_RECON_MODEL_FUNDAMENTAL (epipolar_dof 7),
+ *         EPI_RECON_MODEL_ESSENTIAL (5) or EPI_RECON_MODEL_HOMOGRAPHY.
+ *  @param gric_out NULL, or 2 doubles: the GRIC of the epipolar model and of H.
+ *  n >= 4. Outputs are untouched on failure.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL, epipolar_dof not 5 or 7, sigma
+ *  not positive and finite), EPI_E_TOO_FEW_POINTS, EPI_E_OVERFLOW,
+ *  EPI_E_NONFINITE, EPI_E_ALIASING, EPI_E_DEGENERATE (F = 0 or H = 0, or
+ *  all points coincide), EPI_E_NUMERICAL. */
+EPI_API epi_status epi_model_select(const double *x1, const double *x2, size_t n, const double F[9],
+                                    int epipolar_dof, const double H[9], double sigma, int *model_out,
+                                    double gric_out[2]);
 
 #ifdef __cplusplus
 }

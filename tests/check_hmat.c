@@ -427,6 +427,63 @@ START_TEST(not_converged_is_a_warning)
 }
 END_TEST
 
+/* Move every other point of the planar scene off the plane (depth times
+ * 1.6 along its ray in camera 1) and reproject it into camera 2. */
+static void lift_off_plane(void)
+{
+    size_t i;
+    for (i = 1; i < ps.n; i += 2) {
+        const double *X = ps.X + 3 * i;
+        double Y[3], Z[3];
+        int k;
+        for (k = 0; k < 3; k++)
+            Y[k] = 1.6 * X[k];
+        for (k = 0; k < 3; k++)
+            Z[k] = ps.R[3 * k] * Y[0] + ps.R[3 * k + 1] * Y[1] + ps.R[3 * k + 2] * Y[2] + ps.t[k];
+        nx2[2 * i] = ps.K2[0] * Z[0] / Z[2] + ps.K2[2];
+        nx2[2 * i + 1] = ps.K2[4] * Z[1] / Z[2] + ps.K2[5];
+    }
+}
+
+START_TEST(model_selection)
+{
+    double F[9], H[9], g[2], Z[9] = { 0 };
+    double f[2], pp[2];
+    int model = -1;
+    make_noisy(30, mot_t, 0.5, 41, 200);
+    f[0] = f[1] = ps.f;
+    pp[0] = ps.K1[2];
+    pp[1] = ps.K1[5];
+    ck_assert_int_eq(epi_fundamental_from_pose(ps.R, ps.t, f, pp, pp, F), EPI_OK);
+    ck_assert_int_eq(fit(EPI_HMAT_METHOD_OPTIMAL, nx1, nx2, 200, H, NULL, NULL), EPI_OK);
+    /* a plane: both models fit to the noise, H's manifold is smaller */
+    ck_assert_int_eq(epi_model_select(nx1, nx2, 200, F, 7, H, 0.5, &model, g), EPI_OK);
+    ck_assert_int_eq(model, EPI_RECON_MODEL_HOMOGRAPHY);
+    ck_assert_double_lt(g[1], g[0]);
+    /* half the points off the plane: F (or E) explains them, H cannot */
+    lift_off_plane();
+    ck_assert_int_eq(fit(EPI_HMAT_METHOD_OPTIMAL, nx1, nx2, 200, H, NULL, NULL), EPI_OK);
+    ck_assert_int_eq(epi_model_select(nx1, nx2, 200, F, 7, H, 0.5, &model, g), EPI_OK);
+    ck_assert_int_eq(model, EPI_RECON_MODEL_FUNDAMENTAL);
+    ck_assert_int_eq(epi_model_select(nx1, nx2, 200, F, 5, H, 0.5, &model, NULL), EPI_OK);
+    ck_assert_int_eq(model, EPI_RECON_MODEL_ESSENTIAL);
+    /* bad input: a clear status, model_out and gric_out untouched */
+    model = -1;
+    g[0] = g[1] = -7;
+    ck_assert_int_eq(epi_model_select(NULL, nx2, 200, F, 7, H, 0.5, &model, g), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_model_select(nx1, nx2, 200, F, 6, H, 0.5, &model, g), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_model_select(nx1, nx2, 200, F, 7, H, 0.0, &model, g), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_model_select(nx1, nx2, 200, F, 7, H, NAN, &model, g), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_model_select(nx1, nx2, 3, F, 7, H, 0.5, &model, g), EPI_E_TOO_FEW_POINTS);
+    ck_assert_int_eq(epi_model_select(nx1, nx2, 200, Z, 7, H, 0.5, &model, g), EPI_E_DEGENERATE);
+    ck_assert_int_eq(epi_model_select(nx1, nx2, 200, F, 7, H, 0.5, &model, (double *)nx1), EPI_E_ALIASING);
+    nx1[7] = INFINITY;
+    ck_assert_int_eq(epi_model_select(nx1, nx2, 200, F, 7, H, 0.5, &model, g), EPI_E_NONFINITE);
+    ck_assert_int_eq(model, -1);
+    ck_assert(g[0] == -7 && g[1] == -7);
+}
+END_TEST
+
 static Suite *hmat_suite(void)
 {
     Suite *s = suite_create("hmat");
@@ -439,6 +496,7 @@ static Suite *hmat_suite(void)
     tcase_add_loop_test(core, robust_finds_the_inliers, 0, 3);
     tcase_add_loop_test(core, decomposition, 0, 3);
     tcase_add_test(core, pure_rotation);
+    tcase_add_test(core, model_selection);
     tcase_add_test(lim, bad_arguments);
     tcase_add_test(lim, nonfinite_and_degenerate_input);
     tcase_add_test(lim, not_converged_is_a_warning);

@@ -23,7 +23,7 @@
  *                   double *err_out (n), double *X_out (3n), unsigned char *in_front_out (n)
  *   fixed: const double F[9], double F_out[9], cov_out[81], ... (the C size)
  *   single outputs: double *value_out, *lo_out, *hi_out, *default_out, *f_out, *sd_out, *E_out (double[],
- *                   length >= 1), int *count_out, *key_out, *kind_out (int[], length >= 1),
+ *                   length >= 1), int *count_out, *key_out, *kind_out, *model_out (int[], length >= 1),
  *                   const char **name_out, **doc_out (String[], length >= 1)
  *   const double *cov_F: 81 doubles or null.
  * The header names its parameters by these rules; a pointer no rule covers
@@ -348,6 +348,7 @@ public final class"
 %epi_int_out(int *count_out)
 %epi_int_out(int *kind_out)
 %epi_int_out(int *key_out)
+%epi_int_out(int *model_out)
 %epi_fixed(double *default_out, 1, 1, 1)
 
 /* A static string output (const char **name_out): String[] of length >= 1. */

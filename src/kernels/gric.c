@@ -21,16 +21,23 @@
 
 #include <math.h>
 
+double epi__gric_rho(double e2, double sigma, int d)
+{
+    const double cap = 2.0 * (4.0 - (double)d); /* lambda3 (r - d) */
+    const double x = e2 / (sigma * sigma);
+    return (x < cap) ? x : cap; /* a NaN residual counts as a mismatch */
+}
+
+double epi__gric_penalty(size_t n, int d, int k)
+{
+    return log(4.0) * (double)d * (double)n + log(4.0 * (double)n) * (double)k;
+}
+
 double epi__gric(const double *e2, size_t n, double sigma, int d, int k)
 {
-    const double r = 4.0;
-    const double cap = 2.0 * (r - (double)d); /* lambda3 (r - d) */
-    const double s2 = sigma * sigma;
     double fit = 0.0;
     size_t i;
-    for (i = 0; i < n; i++) {
-        double x = e2[i] / s2;
-        fit += (x < cap) ? x : cap; /* a NaN residual counts as a mismatch */
-    }
-    return fit + log(r) * (double)d * (double)n + log(r * (double)n) * (double)k;
+    for (i = 0; i < n; i++)
+        fit += epi__gric_rho(e2[i], sigma, d);
+    return fit + epi__gric_penalty(n, d, k);
 }

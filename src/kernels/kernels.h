@@ -271,5 +271,13 @@ double epi__select(double *v, size_t n, size_t k);
  *  smaller value wins; residuals above 2 (4 - d) sigma^2 (and NaN) count as
  *  mismatches at that constant. */
 double epi__gric(const double *e2, size_t n, double sigma, int d, int k);
+/** One correspondence's term of GRIC's fit: min(e2 / sigma^2, 2 (4 - d)). */
+double epi__gric_rho(double e2, double sigma, int d);
+/** GRIC's penalty for n points on a d-manifold and k parameters. */
+double epi__gric_penalty(size_t n, int d, int k);
+/** Sampson error (000 eq. 80, px^2) of one correspondence (q1, q2 in px)
+ *  for a user F; HUGE_VAL where F q1 and F^T q2 have no image component
+ *  but q2^T F q1 != 0 (sampson.c). */
+double epi__sampson_px(const double F[9], const double q1[2], const double q2[2]);
 
 #endif /* EPI_KERNELS_H */

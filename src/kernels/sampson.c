@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /* Sampson errors of correspondences for a user F (000 eq. 80, in pixels):
- * the public epi_sampson_errors. */
+ * the public epi_sampson_errors and the per-point form of model selection. */
 #include "kernels.h"
 
 /* eq. (80) in pixels: e = p2^T F p1 and den = |(F p1)_12|^2 + |(F^T p2)_12|^2 */
@@ -12,6 +12,15 @@ static void epi__sampson_terms(const double F[9], const double *q1, const double
     l1y = F[1] * p2[0] + F[4] * p2[1] + F[7];
     *e = epi__dot3(p2, l2);
     *den = l2[0] * l2[0] + l2[1] * l2[1] + l1x * l1x + l1y * l1y;
+}
+
+double epi__sampson_px(const double F[9], const double q1[2], const double q2[2])
+{
+    double e, den;
+    epi__sampson_terms(F, q1, q2, &e, &den);
+    if (den > 0.0)
+        return e * e / den;
+    return e == 0.0 ? 0.0 : HUGE_VAL;
 }
 
 epi_status epi_sampson_errors(const double F[9], const double *x1, const double *x2, size_t n, double *err_out)

@@ -107,6 +107,7 @@ src_c="$work/caller.c"
   echo '    s += epi_hmat_rotation(F, d, d + 9, E);'
   echo '    s += epi_hmat_rotation_focal(d, d, n, d, d, d + 1, E);'
   echo '    s += epi_hmat_fit_rotation(d, d, n, d, d + 9, E);'
+  echo '    s += epi_model_select(d, d, n, F, 7, F, 1.0, &k, E);'
   echo '    s += epi_fmat_param_key(0, &k) + (int)epi_fmat_param_count();'
   echo '    s += epi_fmat_param_info(EPI_FMAT_METHOD, &cs, &k, d, d, d, &cs);'
   echo '    s += epi_fmat_param_choice(EPI_FMAT_METHOD, 0, &cs, d, &cs);'
