@@ -14,7 +14,7 @@ Conventions (those of the C library):
 """
 from __future__ import annotations
 
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, NamedTuple, Optional, Tuple
 
 import numpy as np
 
@@ -31,6 +31,8 @@ __all__ = [
     "rotation_from_homography",
     "fit_rotation",
     "rotation_focal",
+    "ModelChoice",
+    "select_model",
 ]
 
 HMAT = ParamSpace("hmat")
@@ -210,3 +212,33 @@ def rotation_focal(x1: Any, x2: Any, pp: Any) -> Tuple[float, float, np.ndarray]
     if st > 0:
         warn_status(st, "", 2)
     return float(out[0]), float(out[1]), R
+
+
+_MODEL_NAMES: Dict[int, str] = {v: k for k, v in enum_names("enum epi_recon_model", "EPI_RECON_MODEL_").items()}
+
+
+class ModelChoice(NamedTuple):
+    """The result of :func:`select_model`: ``model`` is "fundamental",
+    "essential" or "homography"; the GRIC values, smaller wins."""
+
+    model: str
+    gric_epipolar: float
+    gric_homography: float
+
+
+def select_model(x1: Any, x2: Any, F: Any, H: Any, sigma: float, *, essential: bool = False) -> ModelChoice:
+    """F (or E, ``essential=True``: pass F = K2^-T E K1^-1) or the homography
+    H for the same correspondences, by Torr's GRIC from the Sampson errors at
+    the noise level ``sigma`` (px): H wins on a plane or a pure rotation and
+    loses once enough points are off the plane. ``H`` may be a result of
+    :func:`find_homography`, ``F`` one of :func:`find_fundamental`."""
+    a, b = _arrays.point_pair(x1, x2)
+    Fm = _arrays.matrix3(getattr(F, "F", F), "F")
+    Hm = _arrays.matrix3(getattr(H, "H", H), "H")
+    model = ffi.new("int *")
+    g = ffi.new("double[2]")
+    st = lib.epi_model_select(_arrays.c_in(a), _arrays.c_in(b), a.shape[0], _arrays.c_in(Fm), 5 if essential else 7,
+                              _arrays.c_in(Hm), float(sigma), model, g)
+    if st < 0:
+        raise_error(st, None, "select_model")
+    return ModelChoice(_MODEL_NAMES[int(model[0])], float(g[0]), float(g[1]))

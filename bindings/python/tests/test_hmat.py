@@ -99,3 +99,23 @@ def test_errors():
         r = epipolar.find_homography(xn1, xn2, max_iter=1)
     assert r.status == epipolar.lib.EPI_W_NOT_CONVERGED and any(
         issubclass(x.category, epipolar.NotConvergedWarning) for x in w)
+
+
+def test_select_model_prefers_H_on_a_plane_and_F_off_it():
+    x1, x2, H, R, t, nv, *_ = plane_scene(n=200, noise=0.5, seed=3)
+    Kinv = np.linalg.inv(K)
+    tx = np.array([[0, -t[2], t[1]], [t[2], 0, -t[0]], [-t[1], t[0], 0]])
+    F = Kinv.T @ tx @ R @ Kinv
+    Hfit = epipolar.find_homography(x1, x2)
+    on = epipolar.select_model(x1, x2, F, Hfit, 0.5)
+    assert on.model == "homography" and on.gric_homography < on.gric_epipolar
+    # half the points lifted off the plane (depth x 1.6 along the ray of camera 1)
+    y = np.c_[(x1 - 300) / 600, np.ones(len(x1))]
+    depth = 1.6 / (y @ nv)
+    X2 = (y * depth[:, None]) @ R.T + t
+    x2b = x2.copy()
+    x2b[1::2] = (600 * X2[:, :2] / X2[:, 2:] + 300)[1::2]
+    off = epipolar.select_model(x1, x2b, F, epipolar.find_homography(x1, x2b), 0.5, essential=True)
+    assert off.model == "essential"
+    with pytest.raises(epipolar.EpipolarError):
+        epipolar.select_model(x1, x2, F, H, 0.0)
