@@ -63,3 +63,6 @@ endif()
 
 # many pairs in one call (bench/batch)
 add_subdirectory(batch)
+
+# focal lengths: closed forms, joint ML, AUTO's model selection (bench/focal)
+add_subdirectory(focal)

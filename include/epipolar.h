@@ -101,6 +101,11 @@ enum epi_status_code {
     /** A robust search found a model but its refit on the inliers could not
      *  be trusted: the best consistent hypothesis is returned (@since 1.1). */
     EPI_W_UNREFINED = 7,
+    /** The equal-focal and the free focal-length models fit the data about
+     *  equally well but their focal lengths disagree beyond their standard
+     *  deviations: the reported standard deviations are widened to cover
+     *  both, and the focal lengths are unreliable (@since 1.1). */
+    EPI_W_FOCAL_AMBIGUOUS = 8,
 
     /** NULL pointer, unknown key, or a value outside its bounds. */
     EPI_E_INVALID_ARG = -1,
@@ -200,6 +205,7 @@ EPI_API const char *epi_status_name(epi_status s);
  *   epi_recon_set_cameras ........... OK, INVALID_ARG, INVALID_CAMERA
  *   epi_recon_run ................... OK, W_NOT_CONVERGED, W_HOMOGRAPHY,
  *       W_FOCAL_UNCERTAIN, W_POINTS_BEHIND, W_PLANAR_SCENE, W_PURE_ROTATION, INVALID_ARG, NO_MEMORY,
+ *       W_FOCAL_AMBIGUOUS,
  *       NONFINITE, OVERFLOW, NUMERICAL, TOO_FEW_POINTS, DEGENERATE,
  *       NO_PRINCIPAL_POINT, FOCAL_IMAGINARY, FIXATING, SYMMETRIC,
  *       PURE_ROTATION, PLANAR_SCENE, PURE_TRANSLATION, ADVANCING_CAMERA
@@ -768,11 +774,21 @@ typedef struct epi_recon epi_recon;
 
 /** How focal lengths are obtained (values of EPI_RECON_FOCAL_METHOD). */
 enum epi_focal_method {
-    EPI_FOCAL_AUTO = 0,      /* EQUALISED and FIXED, the smaller reprojection error wins (4.5.2); default */
+    EPI_FOCAL_AUTO = 0,      /* FREE against f1 = f2 (EQUALISED and FIXED refined by maximum likelihood) by
+                                EPI_RECON_FOCAL_CRITERION on the reprojection error; default */
     EPI_FOCAL_FREE = 1,      /* modified Bougnoux formula, eqs. (4.29)-(4.30): f1 != f2 allowed */
     EPI_FOCAL_EQUALISED = 2, /* FREE, then f1 = f2 minimising the increase of K, eqs. (4.31)-(4.33) */
     EPI_FOCAL_FIXED = 3,     /* fixed focal length method f1 = f2, eqs. (4.34)-(4.39) */
     EPI_FOCAL_KNOWN = 4      /* the user gives f1, f2 (EPI_RECON_F1, EPI_RECON_F2): the calibrated case */
+};
+
+/** Model-selection criterion of EPI_FOCAL_AUTO (values of
+ *  EPI_RECON_FOCAL_CRITERION, @since 1.1): Kanatani's geometric MDL or
+ *  geometric AIC of the reprojection error, free (7 parameters) against
+ *  f1 = f2 (6 parameters); docs/reconstruction.md. */
+enum epi_focal_criterion {
+    EPI_GEOMETRIC_MDL = 0, /* geometric MDL: f1 = f2 unless E_eq - E_free > 2 sigma^2 log(L / sigma) (default) */
+    EPI_GEOMETRIC_AIC = 1  /* geometric AIC: f1 = f2 unless E_eq - E_free > 2 sigma^2 */
 };
 
 /** Scale of the output (values of EPI_RECON_SCALE), section 4.5.3. */
@@ -808,11 +824,22 @@ typedef enum epi_recon_param {
     EPI_RECON_REFINE_POSE = 315,    /* 1 = with fixed focal lengths (all methods but FREE), refine the
                                        closed-form pose of (4.40)-(4.42) to the minimum of the
                                        reprojection error (4.52) (default); 0 = the chapter's pose */
-    EPI_RECON_HOMOGRAPHY_ANSWER = 316 /* 1 = when the planar or rotation test fires, reconstruct through the
+    EPI_RECON_HOMOGRAPHY_ANSWER = 316, /* 1 = when the planar or rotation test fires, reconstruct through the
                                          homography (EPI_W_PLANAR_SCENE, EPI_W_PURE_ROTATION; docs/homography.md)
                                          (default, @since 1.1); 0 = fail with EPI_E_PLANAR_SCENE or
                                          EPI_E_PURE_ROTATION */
-    /* 350..399 reserved; 1000..1999 for experiments */
+    /* focal lengths by maximum likelihood (@since 1.1; docs/reconstruction.md) */
+    EPI_RECON_FOCAL_CRITERION = 340,  /* enum epi_focal_criterion of EPI_FOCAL_AUTO, default MDL */
+    EPI_RECON_FOCAL_ML = 341,         /* 1 = refine (f, R, t) jointly by the reprojection error for the f1 = f2
+                                         model (AUTO, EQUALISED, FIXED) and with priors (default); 0 = the
+                                         closed-form focal lengths */
+    EPI_RECON_FOCAL_AMBIGUITY_Z = 342, /* f1 = f2 chosen while a free focal length differs from it by more
+                                          than Z combined sd: EPI_W_FOCAL_AMBIGUOUS, sd widened; default 2 */
+    EPI_RECON_FOCAL_PRIOR_F1 = 343,   /* Gaussian prior on f1: mean, px (0 = no prior, default) */
+    EPI_RECON_FOCAL_PRIOR_SD1 = 344,  /* its sd, px; 0 with PRIOR_F1 > 0: f1 known exactly (one-known model) */
+    EPI_RECON_FOCAL_PRIOR_F2 = 345,   /* the same for f2 */
+    EPI_RECON_FOCAL_PRIOR_SD2 = 346
+    /* 360..399 reserved; 1000..1999 for experiments */
 } epi_recon_param;
 
 /** Results of the last successful epi_recon_run (epi_recon_get_info). */
@@ -837,7 +864,19 @@ typedef enum epi_recon_info {
     EPI_RECON_INFO_PLANE_NX = 415,            /* MODEL_HOMOGRAPHY: unit normal of the plane n . X1 = d in
                                                  camera 1, pointing away from it; 0 otherwise (@since 1.1) */
     EPI_RECON_INFO_PLANE_NY = 416,
-    EPI_RECON_INFO_PLANE_NZ = 417
+    EPI_RECON_INFO_PLANE_NZ = 417,
+    /* the focal-length model selection and maximum likelihood (@since 1.1) */
+    EPI_RECON_INFO_FOCAL_CRITERION_FREE = 440,  /* criterion value of the free model, px^2 (AUTO; 0 otherwise) */
+    EPI_RECON_INFO_FOCAL_CRITERION_EQUAL = 441, /* ... of the f1 = f2 model, px^2; the smaller wins */
+    EPI_RECON_INFO_FOCAL_LR = 442,              /* (E_equal - E_free) / sigma^2: likelihood-ratio statistic,
+                                                   ~ chi^2(1) when f1 = f2 */
+    EPI_RECON_INFO_FOCAL_F1_FREE = 443,         /* f1 of the free model, px (AUTO; 0 if it failed) */
+    EPI_RECON_INFO_FOCAL_F2_FREE = 444,         /* f2 of the free model, px */
+    EPI_RECON_INFO_FOCAL_F_EQUAL = 445,         /* f of the f1 = f2 model, px (0 if it failed) */
+    EPI_RECON_INFO_FOCAL_F1_SD_NOISE = 446,     /* sd of f1 from the noise alone, px (F1_SD may be widened) */
+    EPI_RECON_INFO_FOCAL_F2_SD_NOISE = 447,     /* the same for f2 */
+    EPI_RECON_INFO_FOCAL_COV12 = 448,           /* covariance of f1 and f2, px^2 (f1 = f2: F1_SD^2) */
+    EPI_RECON_INFO_FOCAL_ML = 449               /* 1 if the focal lengths are the joint ML (MAP) estimate */
 } epi_recon_info;
 
 /** Values of EPI_RECON_INFO_MODEL (@since 1.1). */
@@ -964,7 +1003,9 @@ EPI_API epi_status epi_recon_set_cameras(epi_recon *rec, const double K1[9], con
  *          EPI_W_HOMOGRAPHY (only with EPI_RECON_HOMOGRAPHY_TEST off),
  *          EPI_W_FOCAL_UNCERTAIN, EPI_W_POINTS_BEHIND, EPI_W_PLANAR_SCENE and
  *          EPI_W_PURE_ROTATION (answered through the homography, see
- *          EPI_RECON_HOMOGRAPHY_ANSWER) (the most serious is returned,
+ *          EPI_RECON_HOMOGRAPHY_ANSWER), EPI_W_FOCAL_AMBIGUOUS (@since 1.1:
+ *          f1 = f2 chosen by AUTO while the free focal lengths disagree;
+ *          the sd are widened) (the most serious is returned,
  *          EPI_RECON_INFO_WARNINGS has them all);
  *          failures (the handle then holds no result): EPI_E_INVALID_ARG
  *          (NULL; EPI_FOCAL_KNOWN without F1, F2; POINT_I/J out of range),

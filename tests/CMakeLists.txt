@@ -8,7 +8,8 @@ set(EPI_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "VGG data 
 
 add_library(epi_test_support STATIC
   support/synth.c
-  support/planar.c)
+  support/planar.c
+  support/vgg_truth.c)
 target_include_directories(epi_test_support PUBLIC support)
 target_compile_options(epi_test_support PRIVATE ${EPI_WARNINGS})
 target_link_libraries(epi_test_support PUBLIC epi_io m)

@@ -1069,7 +1069,8 @@ static int known_status(epi_status st)
                               EPI_E_OVERFLOW, EPI_E_NUMERICAL, EPI_E_ALIASING, EPI_E_TOO_FEW_POINTS,
                               EPI_E_DEGENERATE, EPI_E_FOCAL_IMAGINARY, EPI_E_FIXATING, EPI_E_SYMMETRIC,
                               EPI_E_PURE_ROTATION, EPI_E_PLANAR_SCENE, EPI_E_PURE_TRANSLATION,
-                              EPI_E_ADVANCING_CAMERA, EPI_W_PLANAR_SCENE, EPI_W_PURE_ROTATION };
+                              EPI_E_ADVANCING_CAMERA, EPI_W_PLANAR_SCENE, EPI_W_PURE_ROTATION,
+                              EPI_W_FOCAL_AMBIGUOUS };
     size_t k;
     for (k = 0; k < sizeof ok / sizeof ok[0]; k++)
         if (st == ok[k])

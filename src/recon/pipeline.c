@@ -4,9 +4,11 @@
  * diagnosis of a planar scene or a pure rotation (section 4.6), focal
  * lengths (4.4), motion (4.5.1), optimal triangulation (4.5.2), 3-D points,
  * cheirality and scale (4.5.3), the world frame (4.60). With
- * EPI_FOCAL_AUTO both the equalised and the fixed focal lengths are carried
- * through the triangulation and the smaller reprojection error wins (end
- * of 4.5.2).
+ * EPI_FOCAL_AUTO the equalised and the fixed focal lengths are carried
+ * through the triangulation (end of 4.5.2), each refined to the ML
+ * estimate of f1 = f2 (focal_ml.c), the better one is compared with the
+ * free focal lengths by a geometric model-selection criterion
+ * (focal_select.c).
  */
 #include "recon.h"
 
@@ -19,7 +21,8 @@
 typedef struct epi__cand {
     epi_status st;   /* < 0: this hypothesis failed (msg says why) */
     int method;
-    double f[2], sd[2];
+    double f[2], sd[2], cov12;
+    int ml;          /* 1 if f, R, t are the joint ML (MAP) estimate */
     double K1[9], K2[9]; /* the cameras of this hypothesis */
     double R[9], t[3];
     double E;        /* reprojection error (4.52), px^2 */
@@ -46,6 +49,8 @@ typedef struct epi__rp {
     /* focal hypotheses */
     epi__cand cand[2];
     int ncand, best;
+    int has_choice;          /* AUTO: the model selection ran */
+    epi__focal_choice choice;
     /* points */
     size_t nfront;
     double scale;
@@ -157,6 +162,26 @@ static epi_status epi__rp_solve(const epi__rp *p, epi__cand *c)
         if (epi__refine_pose(&d, c->K1, c->K2, cfg->max_iter, c->R, c->t, &E) < 0)
             return epi__fail(&c->msg, EPI_E_NUMERICAL, "pose refinement: the reprojection error is not finite");
     }
+    if (cfg->focal_ml && c->method != EPI_FOCAL_KNOWN && !cfg->has_cam) {
+        /* the ML focal lengths of the constrained model; the closed form
+         * stays when the refinement fails */
+        int model = epi__focal_ml_model(c->method != EPI_FOCAL_FREE, &cfg->prior);
+        double f[2] = { c->f[0], c->f[1] }, R[9], t[3], sd[2], cov;
+        memcpy(R, c->R, sizeof R);
+        memcpy(t, c->t, sizeof t);
+        if (model != EPI__REF_FOCAL_NONE &&
+            epi__focal_ml(&d, model, cfg->pp1, cfg->pp2, &cfg->prior, p->sigma, cfg->max_iter, f, R, t, sd, &cov) ==
+                EPI_OK) {
+            memcpy(c->f, f, sizeof f);
+            memcpy(c->sd, sd, sizeof sd);
+            c->cov12 = cov;
+            memcpy(c->R, R, sizeof R);
+            memcpy(c->t, t, sizeof t);
+            c->ml = 1;
+            epi__camera_ideal(c->f[0], cfg->pp1, c->K1);
+            epi__camera_ideal(c->f[1], cfg->pp2, c->K2);
+        }
+    }
     /* step (1) of 4.5.2: recompute E = t x R, i.e. F for these focal lengths */
     epi__fmat_from_pose(c->R, c->t, c->K1, c->K2, FE);
     epi__frame_F_to_u_cov(&fr, FE, NULL, uE, NULL);
@@ -180,18 +205,15 @@ static int epi__failure_rank(epi_status s)
     }
 }
 
-/* ---- focal lengths (4.4), motion (4.5.1), triangulation (4.5.2) */
-static epi_status epi__rp_focal(epi__rp *p, double *scratch)
+/* One hypothesis of focal method @p method through motion and
+ * triangulation, in the buffers of slot k. */
+static void epi__rp_cand(epi__rp *p, int k, int method, double *scratch)
 {
     const epi__recon_config *cfg = p->cfg;
-    const int method = cfg->focal_method;
-    int k;
-    p->ncand = method == EPI_FOCAL_AUTO ? 2 : 1;
-    p->best = -1;
-    for (k = 0; k < p->ncand; k++) {
-        epi__cand *c = &p->cand[k];
+    epi__cand *c = &p->cand[k];
+    {
         memset(c, 0, sizeof *c);
-        c->method = method == EPI_FOCAL_AUTO ? (k == 0 ? EPI_FOCAL_EQUALISED : EPI_FOCAL_FIXED) : method;
+        c->method = method;
         c->tilde = scratch + (size_t)k * 5 * p->n;
         c->err = c->tilde + 4 * p->n;
         if (c->method == EPI_FOCAL_KNOWN) {
@@ -211,11 +233,62 @@ static epi_status epi__rp_focal(epi__rp *p, double *scratch)
             epi__camera_ideal(c->f[0], cfg->pp1, c->K1);
             epi__camera_ideal(c->f[1], cfg->pp2, c->K2);
         }
+        if (c->method == EPI_FOCAL_EQUALISED || c->method == EPI_FOCAL_FIXED)
+            c->cov12 = c->sd[0] * c->sd[1];
         if (c->st >= 0)
             c->st = epi__rp_solve(p, c);
-        if (c->st >= 0 && (p->best < 0 || c->E < p->cand[p->best].E))
+    }
+}
+
+/* AUTO: the free hypothesis in the slot of the worse f1 = f2 one, then the
+ * model selection (focal_select.c). @return 1 if a hypothesis is chosen. */
+static int epi__rp_auto(epi__rp *p, double *scratch)
+{
+    epi__focal_hyp h[3];
+    epi__cand saved;
+    int k, w;
+    for (k = 0; k < 2; k++) {
+        const epi__cand *c = &p->cand[k];
+        h[k].ok = c->st >= 0;
+        h[k].equal = 1;
+        memcpy(h[k].f, c->f, sizeof h[k].f);
+        memcpy(h[k].sd, c->sd, sizeof h[k].sd);
+        h[k].E = c->E;
+    }
+    w = (!h[1].ok || (h[0].ok && h[1].E >= h[0].E)) ? 1 : 0;
+    saved = p->cand[w];
+    epi__rp_cand(p, w, EPI_FOCAL_FREE, scratch);
+    h[2].ok = p->cand[w].st >= 0;
+    h[2].equal = 0;
+    memcpy(h[2].f, p->cand[w].f, sizeof h[2].f);
+    memcpy(h[2].sd, p->cand[w].sd, sizeof h[2].sd);
+    h[2].E = p->cand[w].E;
+    h[w].ok = 0; /* its slot now holds the free hypothesis */
+    if (epi__focal_select(h, 3, p->n, p->f0g, p->cfg->focal_criterion, p->cfg->focal_amb_z, &p->choice) < 0) {
+        p->cand[w] = saved; /* every hypothesis failed: report the f1 = f2 ones */
+        return 0;
+    }
+    p->has_choice = 1;
+    p->best = p->choice.best == 2 ? w : p->choice.best;
+    memcpy(p->cand[p->best].sd, p->choice.sd, sizeof p->choice.sd);
+    return 1;
+}
+
+/* ---- focal lengths (4.4), motion (4.5.1), triangulation (4.5.2) */
+static epi_status epi__rp_focal(epi__rp *p, double *scratch)
+{
+    const int method = p->cfg->focal_method;
+    int k;
+    p->ncand = method == EPI_FOCAL_AUTO ? 2 : 1;
+    p->best = -1;
+    for (k = 0; k < p->ncand; k++) {
+        epi__rp_cand(p, k, method == EPI_FOCAL_AUTO ? (k == 0 ? EPI_FOCAL_EQUALISED : EPI_FOCAL_FIXED) : method,
+                     scratch);
+        if (p->cand[k].st >= 0 && (p->best < 0 || p->cand[k].E < p->cand[p->best].E))
             p->best = k;
     }
+    if (method == EPI_FOCAL_AUTO && epi__rp_auto(p, scratch))
+        return EPI_OK;
     if (p->best >= 0)
         return EPI_OK;
     if (p->ncand == 1)
@@ -311,6 +384,24 @@ static void epi__rp_results(const epi__rp *p)
     info[EPI_RECON_INFO_FMAT_RESIDUAL] = p->J_F;
     info[EPI_RECON_INFO_MODEL] = c->method == EPI_FOCAL_KNOWN ? EPI_RECON_MODEL_ESSENTIAL : EPI_RECON_MODEL_FUNDAMENTAL;
     info[EPI_RECON_INFO_PLANE_NX] = info[EPI_RECON_INFO_PLANE_NY] = info[EPI_RECON_INFO_PLANE_NZ] = 0.0;
+    for (k = EPI_RECON_INFO_FOCAL_CRITERION_FREE; k <= EPI_RECON_INFO_FOCAL_ML; k++)
+        info[k] = 0.0;
+    if (p->has_choice) {
+        info[EPI_RECON_INFO_FOCAL_CRITERION_FREE] = p->choice.crit_free;
+        info[EPI_RECON_INFO_FOCAL_CRITERION_EQUAL] = p->choice.crit_equal;
+        info[EPI_RECON_INFO_FOCAL_LR] = p->choice.lr;
+        info[EPI_RECON_INFO_FOCAL_F1_FREE] = p->choice.f_free[0];
+        info[EPI_RECON_INFO_FOCAL_F2_FREE] = p->choice.f_free[1];
+        info[EPI_RECON_INFO_FOCAL_F_EQUAL] = p->choice.f_equal;
+    }
+    info[EPI_RECON_INFO_FOCAL_F1_SD_NOISE] = c->sd[0];
+    info[EPI_RECON_INFO_FOCAL_F2_SD_NOISE] = c->sd[1];
+    info[EPI_RECON_INFO_FOCAL_COV12] = c->cov12;
+    info[EPI_RECON_INFO_FOCAL_ML] = c->ml;
+    if (p->has_choice && p->choice.ambiguous) {
+        info[EPI_RECON_INFO_FOCAL_F1_SD_NOISE] = p->choice.sd_noise[0];
+        info[EPI_RECON_INFO_FOCAL_F2_SD_NOISE] = p->choice.sd_noise[1];
+    }
 }
 
 #define EPI__RP_WARN(w) (1 << ((w) - 1))
@@ -333,12 +424,21 @@ static epi_status epi__rp_warnings(const epi__rp *p)
             (epi_fmat_get_info(p->fm, EPI_FMAT_INFO_HOMOGRAPHY_PREFERRED, &pref) == EPI_OK && pref != 0.0))
             warnings |= EPI__RP_WARN(EPI_W_HOMOGRAPHY);
     }
+    if (p->has_choice && p->choice.ambiguous)
+        warnings |= EPI__RP_WARN(EPI_W_FOCAL_AMBIGUOUS);
     if (p->nfront < n)
         warnings |= EPI__RP_WARN(EPI_W_POINTS_BEHIND);
     if (p->st_f == EPI_W_NOT_CONVERGED || !c->tri_conv)
         warnings |= EPI__RP_WARN(EPI_W_NOT_CONVERGED);
     p->out->info[EPI_RECON_INFO_WARNINGS - EPI_RECON_INFO_F1] = warnings;
 
+    if (warnings & EPI__RP_WARN(EPI_W_FOCAL_AMBIGUOUS))
+        return epi__fail(p->msg, EPI_W_FOCAL_AMBIGUOUS,
+                         "focal lengths: f1 = f2 = %.6g px fits as well as the free %.6g, %.6g px (criterion "
+                         "%.4g against %.4g px^2) but they disagree beyond their standard deviations; the sd "
+                         "is widened to %.3g, %.3g px (give the focal lengths, or priors, if you know them)",
+                         p->choice.f_equal, p->choice.f_free[0], p->choice.f_free[1], p->choice.crit_equal,
+                         p->choice.crit_free, c->sd[0], c->sd[1]);
     if (warnings & EPI__RP_WARN(EPI_W_FOCAL_UNCERTAIN))
         return epi__fail(p->msg, EPI_W_FOCAL_UNCERTAIN,
                          "focal lengths %.6g +- %.3g px, %.6g +- %.3g px: relative standard deviation above "

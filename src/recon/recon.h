@@ -103,6 +103,81 @@ int epi__is_rotation(const double R[9], double tol);
 epi_status epi__refine_pose(const epi__data *d, const double K1[9], const double K2[9], int max_iter, double R[9],
                             double t[3], double *E_out);
 
+/** The state of the joint refinement (refine.c): pose, cameras and which
+ *  focal lengths move with it. With focal parameters the cameras K1, K2
+ *  have their fx (and fy, skew in proportion) set to f[0], f[1]. */
+enum { EPI__REF_FOCAL_NONE = 0, EPI__REF_FOCAL_EQUAL = 1, EPI__REF_FOCAL_FIRST = 2, EPI__REF_FOCAL_SECOND = 3,
+       EPI__REF_FOCAL_BOTH = 4 };
+typedef struct epi__refine_model {
+    double R[9], t[3];         /* public pose, |t| = 1; updated */
+    double K1[9], K2[9];       /* the cameras (their focal lengths are f when focal != NONE) */
+    int focal;                 /* EPI__REF_FOCAL_*: NONE, f1 = f2, f1 alone, f2 alone, both */
+    double f[2];               /* current f1, f2, px; updated */
+    double prior_mu[2], prior_sd[2]; /* Gaussian priors (sd 0: none) */
+    double prior_w;            /* sigma, px: the prior residual is prior_w (f - mu) / sd */
+} epi__refine_model;
+
+/** Parameters of m: 5 (pose) plus its focal parameters (log f). */
+int epi__refine_npar(const epi__refine_model *m);
+
+/** Levenberg-Marquardt on the reprojection error (4.52), points eliminated
+ *  by the optimal triangulation, plus the prior residuals; m is updated.
+ *  JtJ_out (npar^2, may be NULL): the Gauss-Newton normal matrix at the
+ *  result, parameters (w, a, b, log f...). @return EPI_OK or
+ *  EPI_E_NUMERICAL (m unchanged in pose only when the first cost fails). */
+epi_status epi__refine_model_run(const epi__data *d, epi__refine_model *m, int max_iter, double *E_out,
+                                 double *JtJ_out);
+
+/* --- focal lengths by maximum likelihood (focal_ml.c) ------------------- */
+
+/** Gaussian priors on f1, f2 (px): mu 0 = none; sd 0 with mu > 0 = known. */
+typedef struct epi__focal_prior {
+    double mu[2], sd[2];
+} epi__focal_prior;
+
+/** The focal model of the joint refinement for a hypothesis of f1 = f2
+ *  (@p equal) or free focal lengths under the priors; EPI__REF_FOCAL_NONE
+ *  when the closed form is already the ML estimate (free, no prior). */
+int epi__focal_ml_model(int equal, const epi__focal_prior *pr);
+
+/** Refine (f, R, t) of model @p model (EPI__REF_FOCAL_*) jointly from the
+ *  start f, R, t (ideal cameras at the principal points pp1, pp2): the ML
+ *  estimate, or MAP with the priors, weighted by the noise level sigma
+ *  (px). f, R, t updated; sd_out (2), *cov12_out: first-order covariance
+ *  of f1, f2 from the Gauss-Newton matrix and the model's own residual
+ *  (0 for a known focal length). @return EPI_OK or EPI_E_NUMERICAL (no
+ *  output changed). */
+epi_status epi__focal_ml(const epi__data *d, int model, const double pp1[2], const double pp2[2],
+                         const epi__focal_prior *pr, double sigma, int max_iter, double f[2], double R[9],
+                         double t[3], double sd_out[2], double *cov12_out);
+
+/* --- model selection of EPI_FOCAL_AUTO (focal_select.c) ----------------- */
+
+/** One hypothesis: f1 = f2 (equal) or free, its focal lengths, their sd
+ *  and the reprojection error E (4.52) of its pose. */
+typedef struct epi__focal_hyp {
+    int ok, equal;
+    double f[2], sd[2], E;
+} epi__focal_hyp;
+
+/** What the selection found (the info keys FOCAL_*). */
+typedef struct epi__focal_choice {
+    int best;                 /* index of the chosen hypothesis */
+    double crit_free, crit_equal, lr;
+    double f_free[2], f_equal;
+    double sd[2];             /* the chosen hypothesis's sd, widened when ambiguous */
+    double sd_noise[2];       /* ... before widening */
+    int ambiguous;
+} epi__focal_choice;
+
+/** Choose among nh hypotheses (the best f1 = f2 one against the free one)
+ *  by @p criterion (enum epi_focal_criterion) for n points, image scale
+ *  L (px); noise from the free model. A free estimate more than amb_z
+ *  combined sd from a chosen f1 = f2 is an ambiguity. @return 0, or -1 if
+ *  no hypothesis is ok. */
+int epi__focal_select(const epi__focal_hyp *h, int nh, size_t n, double L, int criterion, double amb_z,
+                      epi__focal_choice *out);
+
 /* --- homography diagnosis (homography_diagnosis.c) ---------------------- */
 
 typedef struct epi__homog_result {
@@ -149,12 +224,16 @@ typedef struct epi__recon_config {
     double Rc[9], tc[3];
     int has_cam;             /* epi_recon_set_cameras: KNOWN, f_known = fx, pp1, pp2 those of K1, K2 */
     double K1[9], K2[9];
+    int focal_criterion;     /* EPI_RECON_FOCAL_CRITERION */
+    int focal_ml;            /* EPI_RECON_FOCAL_ML */
+    double focal_amb_z;      /* EPI_RECON_FOCAL_AMBIGUITY_Z */
+    epi__focal_prior prior;  /* EPI_RECON_FOCAL_PRIOR_* */
 } epi__recon_config;
 
 /** Where the pipeline writes: the handle's result arrays (X 3n, c1 and c2
  *  2n, err n, front n bytes), F, R, t, and info[EPI__RECON_NINFO] indexed
  *  by key - EPI_RECON_INFO_F1. */
-#define EPI__RECON_INFO_LAST EPI_RECON_INFO_PLANE_NZ /* the last key of enum epi_recon_info */
+#define EPI__RECON_INFO_LAST EPI_RECON_INFO_FOCAL_ML /* the last key of enum epi_recon_info */
 #define EPI__RECON_NINFO (EPI__RECON_INFO_LAST - EPI_RECON_INFO_F1 + 1)
 typedef struct epi__recon_out {
     double *X, *c1, *c2, *err;

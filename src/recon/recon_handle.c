@@ -247,6 +247,13 @@ static void epi__recon_config_of(const epi_recon *rec, epi__recon_config *c)
     c->refine_pose = (int)EPI__RP(rec, EPI_RECON_REFINE_POSE);
     c->dg.z = EPI__RP(rec, EPI_RECON_DEGENERACY_Z);
     c->dg.tol = EPI__RP(rec, EPI_RECON_DEGENERACY_TOL);
+    c->focal_criterion = (int)EPI__RP(rec, EPI_RECON_FOCAL_CRITERION);
+    c->focal_ml = (int)EPI__RP(rec, EPI_RECON_FOCAL_ML);
+    c->focal_amb_z = EPI__RP(rec, EPI_RECON_FOCAL_AMBIGUITY_Z);
+    c->prior.mu[0] = EPI__RP(rec, EPI_RECON_FOCAL_PRIOR_F1);
+    c->prior.sd[0] = EPI__RP(rec, EPI_RECON_FOCAL_PRIOR_SD1);
+    c->prior.mu[1] = EPI__RP(rec, EPI_RECON_FOCAL_PRIOR_F2);
+    c->prior.sd[1] = EPI__RP(rec, EPI_RECON_FOCAL_PRIOR_SD2);
     memcpy(c->pp1, rec->pp1, sizeof c->pp1);
     memcpy(c->pp2, rec->pp2, sizeof c->pp2);
     c->has_world = rec->has_world;
@@ -373,7 +380,8 @@ epi_status epi_recon_run(epi_recon *rec, const double *x1, const double *x2, siz
 epi_status epi_recon_get_info(const epi_recon *rec, epi_recon_info key, double *value_out)
 {
     long long k = (long long)key - (long long)EPI_RECON_INFO_F1; /* in long long: no overflow for any key */
-    if (rec == NULL || value_out == NULL || k < 0 || k >= EPI__RNINFO)
+    if (rec == NULL || value_out == NULL || k < 0 || k >= EPI__RNINFO ||
+        (key > EPI_RECON_INFO_PLANE_NZ && key < EPI_RECON_INFO_FOCAL_CRITERION_FREE)) /* unassigned keys */
         return EPI_E_INVALID_ARG;
     if (!rec->has_result)
         return EPI_E_NO_RESULT;

@@ -43,6 +43,7 @@ __all__ = [
     "PlanarSceneWarning",
     "PureRotationWarning",
     "UnrefinedWarning",
+    "FocalAmbiguousWarning",
     "status_message",
 ]
 
@@ -197,6 +198,11 @@ class UnrefinedWarning(EpipolarWarning):
     consistent hypothesis of the robust search is returned."""
 
 
+class FocalAmbiguousWarning(EpipolarWarning):
+    """EPI_W_FOCAL_AMBIGUOUS: the equal-focal and free models fit about equally
+    well but disagree beyond their standard deviations (widened to cover both)."""
+
+
 # C name -> class. Looked up by name so that the table needs no numbers;
 # tests/test_cdef.py checks that every EPI_E_* / EPI_W_* of the header has
 # its own class here (a new status in the header fails that test).
@@ -226,6 +232,7 @@ _BY_NAME: Dict[str, type] = {
     "EPI_W_PLANAR_SCENE": PlanarSceneWarning,
     "EPI_W_PURE_ROTATION": PureRotationWarning,
     "EPI_W_UNREFINED": UnrefinedWarning,
+    "EPI_W_FOCAL_AMBIGUOUS": FocalAmbiguousWarning,
 }
 
 STATUS_NAMES: Dict[int, str] = {  # the library's names (epi_status_name) of the header's codes

@@ -152,6 +152,16 @@ class Reconstruction:
     plane_nx: float
     plane_ny: float
     plane_nz: float
+    focal_criterion_free: float
+    focal_criterion_equal: float
+    focal_lr: float
+    focal_f1_free: float
+    focal_f2_free: float
+    focal_f_equal: float
+    focal_f1_sd_noise: float
+    focal_f2_sd_noise: float
+    focal_cov12: float
+    focal_ml: float
     info: Dict[str, Any]
     principal_points: Tuple[NDArray[np.float64], NDArray[np.float64]]
 
@@ -206,8 +216,8 @@ class Reconstructor:
         principal_point: (cx, cy) for both images, or [(cx1, cy1), (cx2, cy2)], px.
         focal_lengths: None (estimate them), or f / (f1, f2) in px, which
             selects ``focal_method="known"``.
-        focal_method: "auto" (equalised and fixed, the smaller reprojection
-            error wins), "free" (f1 != f2), "equalised", "fixed", "known".
+        focal_method: "auto" (free against f1 = f2 by geometric MDL on the
+            reprojection error), "free" (f1 != f2), "equalised", "fixed", "known".
         image_size: (width, height) in px instead of principal_point: the
             principal points are put at ((width - 1) / 2, (height - 1) / 2).
         K1, K2: optional (3, 3) camera matrices ``[[fx, s, cx], [0, fy, cy],
@@ -223,7 +233,12 @@ class Reconstructor:
             ``distance``, ``focal_sd_warn``, ``homography_test`` (bool),
             ``degeneracy_z``, ``degeneracy_tol``, ``refine_pose`` (bool:
             with fixed focal lengths, refine the closed-form pose to the
-            minimum of the reprojection error (4.52)).
+            minimum of the reprojection error (4.52)), ``focal_criterion``
+            ("mdl", "aic"), ``focal_ml`` (bool: joint ML of f with the pose),
+            ``focal_ambiguity_z``; the focal prior ``focal_prior_f1``,
+            ``focal_prior_sd1``, ``focal_prior_f2``, ``focal_prior_sd2`` (px;
+            a Gaussian prior per camera, e.g. from EXIF, for a MAP estimate;
+            sd 0 with f > 0: that focal length is known, the other estimated).
 
     Threads: as for FundamentalEstimator, the GIL is released during C
     calls; one Reconstructor per thread runs in parallel.

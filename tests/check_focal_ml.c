@@ -1,0 +1,270 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* Focal lengths by maximum likelihood and AUTO's model selection
+ * (src/recon/focal_ml.c, focal_select.c): AUTO picks the true model, the
+ * joint refinement lowers the reprojection error, its sd matches the Monte
+ * Carlo spread, an undecided choice warns and widens the sd, priors and a
+ * known focal length act as documented. Scene: tests/support/synth.c's
+ * random box, camera 2 beside camera 1 and turned towards the scene. */
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "epipolar.h"
+#include "synth.h"
+
+static epi_synth_scene sc;
+static double y1[2 * 512], y2[2 * 512];
+
+/* the random box with focal lengths f1, f2 (synth.c's pose) */
+static void scene(double f1, double f2)
+{
+    const double rot[3] = { 0.02, 0.25, 0.03 };
+    double t[3];
+    epi_synth_make(&sc, EPI_SYNTH_RANDOM, f1);
+    memcpy(t, sc.t, sizeof t);
+    sc.f2 = f2;
+    epi_synth_project(&sc, rot, t);
+}
+
+static double info(const epi_recon *r, epi_recon_info k)
+{
+    double v = NAN;
+    ck_assert_int_eq(epi_recon_get_info(r, k, &v), EPI_OK);
+    return v;
+}
+
+static epi_recon *recon(int method, int ml)
+{
+    epi_recon *r = epi_recon_create();
+    ck_assert_ptr_nonnull(r);
+    ck_assert_int_eq(epi_recon_set_principal_points(r, sc.pp1, sc.pp2), EPI_OK);
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_METHOD, method), EPI_OK);
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_ML, ml), EPI_OK);
+    return r;
+}
+
+static void noisy(epi_synth_rng *g, double sigma)
+{
+    epi_synth_noisy(&sc, g, sigma, y1, y2);
+}
+
+static int has_warning(const epi_recon *r, int w)
+{
+    return ((int)info(r, EPI_RECON_INFO_WARNINGS) >> (w - 1)) & 1;
+}
+
+START_TEST(auto_picks_the_true_model)
+{
+    /* _i = 0: f1 = f2; 1: f2 = 1.25 f1. Geometric MDL: the equal model is
+     * rejected by chance with probability ~1e-3, the 25% difference is far
+     * beyond the noise at sigma = 0.5 px */
+    const int equal = _i == 0;
+    epi_synth_rng g;
+    epi_recon *r;
+    int k, right = 0, ran = 0;
+    scene(800, equal ? 800 : 1000);
+    r = recon(EPI_FOCAL_AUTO, 1);
+    epi_synth_seed(&g, 7 + (uint64_t)_i);
+    for (k = 0; k < 40; k++) {
+        double used, cf, ce, lr;
+        noisy(&g, 0.5);
+        if (epi_recon_run(r, y1, y2, sc.n) < 0)
+            continue;
+        ran++;
+        used = info(r, EPI_RECON_INFO_FOCAL_METHOD_USED);
+        cf = info(r, EPI_RECON_INFO_FOCAL_CRITERION_FREE);
+        ce = info(r, EPI_RECON_INFO_FOCAL_CRITERION_EQUAL);
+        lr = info(r, EPI_RECON_INFO_FOCAL_LR);
+        /* the evidence is in the result and decides the choice */
+        ck_assert(cf > 0 && ce > 0);
+        ck_assert_int_eq(used == EPI_FOCAL_FREE, cf < ce);
+        ck_assert_double_ge(lr, -1e-6); /* the equal model cannot fit better than the free one */
+        right += equal ? used != EPI_FOCAL_FREE : used == EPI_FOCAL_FREE;
+    }
+    ck_assert_int_ge(ran, 38);
+    ck_assert_msg(right >= ran - 1, "AUTO picked the true model in %d of %d trials", right, ran);
+    epi_recon_free(r);
+}
+END_TEST
+
+START_TEST(joint_ml_lowers_the_reprojection_error)
+{
+    epi_synth_rng g;
+    epi_recon *a, *b;
+    int k;
+    scene(800, 800);
+    a = recon(EPI_FOCAL_EQUALISED, 0);
+    b = recon(EPI_FOCAL_EQUALISED, 1);
+    epi_synth_seed(&g, 3);
+    for (k = 0; k < 5; k++) {
+        double Ea, Eb;
+        noisy(&g, 1.0);
+        ck_assert_int_ge(epi_recon_run(a, y1, y2, sc.n), 0);
+        ck_assert_int_ge(epi_recon_run(b, y1, y2, sc.n), 0);
+        Ea = info(a, EPI_RECON_INFO_REPROJECTION_ERROR);
+        Eb = info(b, EPI_RECON_INFO_REPROJECTION_ERROR);
+        ck_assert_double_le(Eb, Ea * (1 + 1e-9));
+        ck_assert(info(a, EPI_RECON_INFO_FOCAL_ML) == 0 && info(b, EPI_RECON_INFO_FOCAL_ML) == 1);
+        ck_assert(info(b, EPI_RECON_INFO_F1) == info(b, EPI_RECON_INFO_F2));
+        /* f1 = f2: the covariance of f1, f2 is the variance */
+        ck_assert_double_eq_tol(info(b, EPI_RECON_INFO_FOCAL_COV12),
+                                info(b, EPI_RECON_INFO_F1_SD) * info(b, EPI_RECON_INFO_F1_SD),
+                                1e-9 * info(b, EPI_RECON_INFO_FOCAL_COV12));
+    }
+    epi_recon_free(a);
+    epi_recon_free(b);
+}
+END_TEST
+
+START_TEST(joint_ml_sd_matches_monte_carlo)
+{
+    epi_synth_rng g;
+    epi_recon *r;
+    double se = 0, sv = 0;
+    int k, ok = 0;
+    scene(800, 800);
+    r = recon(EPI_FOCAL_EQUALISED, 1);
+    epi_synth_seed(&g, 11);
+    for (k = 0; k < 150; k++) {
+        double e, s;
+        noisy(&g, 0.2); /* sd ~4% of f: the first-order regime */
+        if (epi_recon_run(r, y1, y2, sc.n) < 0)
+            continue;
+        ok++;
+        e = info(r, EPI_RECON_INFO_F1) - 800;
+        s = info(r, EPI_RECON_INFO_F1_SD);
+        se += e * e;
+        sv += s * s;
+    }
+    ck_assert_int_ge(ok, 145);
+    printf("joint ML: RMS focal error %.3f px, RMS reported sd %.3f px (ratio %.3f)\n", sqrt(se / ok), sqrt(sv / ok),
+           sqrt(sv / se));
+    /* 150 trials: the Monte Carlo RMS itself is uncertain by ~6% */
+    ck_assert_double_le(fabs(sqrt(sv / se) - 1), 0.2);
+    epi_recon_free(r);
+}
+END_TEST
+
+START_TEST(undecided_choice_warns_and_widens)
+{
+    epi_synth_rng g;
+    epi_recon *r;
+    double f, ff1, ff2, sd1, sdn1, sd2, sdn2;
+    epi_status st;
+    scene(800, 800);
+    r = recon(EPI_FOCAL_AUTO, 1);
+    /* noise-free: the models agree, nothing to warn about */
+    ck_assert_int_eq(epi_recon_run(r, sc.x1, sc.x2, sc.n), EPI_OK);
+    ck_assert(!has_warning(r, EPI_W_FOCAL_AMBIGUOUS));
+    /* with noise and a zero tolerance every disagreement is "beyond" it */
+    epi_synth_seed(&g, 5);
+    noisy(&g, 0.2);
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_AMBIGUITY_Z, 0), EPI_OK);
+    st = epi_recon_run(r, y1, y2, sc.n);
+    ck_assert_msg(st == EPI_W_FOCAL_AMBIGUOUS, "status %d: %s", st, epi_recon_last_message(r));
+    ck_assert(has_warning(r, EPI_W_FOCAL_AMBIGUOUS));
+    ck_assert(info(r, EPI_RECON_INFO_FOCAL_METHOD_USED) != EPI_FOCAL_FREE);
+    f = info(r, EPI_RECON_INFO_F1);
+    ck_assert(f == info(r, EPI_RECON_INFO_FOCAL_F_EQUAL));
+    ff1 = info(r, EPI_RECON_INFO_FOCAL_F1_FREE);
+    ff2 = info(r, EPI_RECON_INFO_FOCAL_F2_FREE);
+    sd1 = info(r, EPI_RECON_INFO_F1_SD);
+    sd2 = info(r, EPI_RECON_INFO_F2_SD);
+    sdn1 = info(r, EPI_RECON_INFO_FOCAL_F1_SD_NOISE);
+    sdn2 = info(r, EPI_RECON_INFO_FOCAL_F2_SD_NOISE);
+    /* the sd covers the other model's estimate */
+    ck_assert_double_ge(sd1, fabs(ff1 - f) * (1 - 1e-12));
+    ck_assert_double_ge(sd2, fabs(ff2 - f) * (1 - 1e-12));
+    ck_assert_double_eq_tol(sd1 * sd1, sdn1 * sdn1 + (ff1 - f) * (ff1 - f), 1e-9 * sd1 * sd1);
+    ck_assert_double_eq_tol(sd2 * sd2, sdn2 * sdn2 + (ff2 - f) * (ff2 - f), 1e-9 * sd2 * sd2);
+    /* the default tolerance on the same data: no warning, sd = the noise's */
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_AMBIGUITY_Z, 2), EPI_OK);
+    st = epi_recon_run(r, y1, y2, sc.n);
+    if (info(r, EPI_RECON_INFO_FOCAL_LR) <= 2) {
+        ck_assert_int_eq(st, EPI_OK);
+        ck_assert(info(r, EPI_RECON_INFO_F1_SD) == info(r, EPI_RECON_INFO_FOCAL_F1_SD_NOISE));
+    }
+    epi_recon_free(r);
+}
+END_TEST
+
+START_TEST(priors_and_a_known_focal_length)
+{
+    epi_synth_rng g;
+    epi_recon *r;
+    double f_free, sd;
+    epi_synth_seed(&g, 9);
+    /* one known focal length: f1 = 800 exactly, f2 estimated (6 DOF) */
+    scene(800, 1000);
+    noisy(&g, 0.5);
+    r = recon(EPI_FOCAL_FREE, 1);
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_PRIOR_F1, 800), EPI_OK);
+    ck_assert_int_ge(epi_recon_run(r, y1, y2, sc.n), 0);
+    ck_assert(info(r, EPI_RECON_INFO_F1) == 800);
+    ck_assert(info(r, EPI_RECON_INFO_F1_SD) == 0);
+    ck_assert(info(r, EPI_RECON_INFO_FOCAL_ML) == 1);
+    sd = info(r, EPI_RECON_INFO_F2_SD);
+    ck_assert(sd > 0 && sd < 50);
+    ck_assert_double_le(fabs(info(r, EPI_RECON_INFO_F2) - 1000), 4 * sd);
+    epi_recon_free(r);
+
+    /* f1 = f2 = 800: a tight wrong prior wins, a vague one changes nothing */
+    scene(800, 800);
+    noisy(&g, 0.2);
+    r = recon(EPI_FOCAL_EQUALISED, 1);
+    ck_assert_int_ge(epi_recon_run(r, y1, y2, sc.n), 0);
+    f_free = info(r, EPI_RECON_INFO_F1);
+    sd = info(r, EPI_RECON_INFO_F1_SD);
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_PRIOR_F1, 700), EPI_OK);
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_PRIOR_SD1, 0.01), EPI_OK);
+    ck_assert_int_ge(epi_recon_run(r, y1, y2, sc.n), 0);
+    ck_assert_double_le(fabs(info(r, EPI_RECON_INFO_F1) - 700), 0.1);
+    ck_assert_double_le(info(r, EPI_RECON_INFO_F1_SD), 0.011); /* the posterior sd <= the prior's */
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_PRIOR_SD1, 1e6), EPI_OK);
+    ck_assert_int_ge(epi_recon_run(r, y1, y2, sc.n), 0);
+    ck_assert_double_le(fabs(info(r, EPI_RECON_INFO_F1) - f_free), 0.01 * sd);
+    /* a prior as wide as the data's sd: the posterior is between, its sd smaller */
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_PRIOR_F1, f_free + 2 * sd), EPI_OK);
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_PRIOR_SD1, sd), EPI_OK);
+    ck_assert_int_ge(epi_recon_run(r, y1, y2, sc.n), 0);
+    ck_assert_double_le(fabs(info(r, EPI_RECON_INFO_F1) - (f_free + sd)), 0.2 * sd);
+    ck_assert_double_le(info(r, EPI_RECON_INFO_F1_SD), 0.8 * sd);
+    epi_recon_free(r);
+}
+END_TEST
+
+START_TEST(new_keys_and_bounds)
+{
+    epi_recon *r = epi_recon_create();
+    double v;
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_PRIOR_SD1, -1), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_CRITERION, 2), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_CRITERION, EPI_GEOMETRIC_AIC), EPI_OK);
+    ck_assert_int_eq(epi_recon_get_info(r, EPI_RECON_INFO_FOCAL_LR, &v), EPI_E_NO_RESULT);
+    ck_assert_int_eq(epi_recon_get_info(r, (epi_recon_info)439, &v), EPI_E_INVALID_ARG);
+    ck_assert_str_eq(epi_status_name(EPI_W_FOCAL_AMBIGUOUS), "EPI_W_FOCAL_AMBIGUOUS");
+    epi_recon_free(r);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("focal_ml");
+    TCase *tc = tcase_create("core");
+    SRunner *sr;
+    int nf;
+    tcase_set_timeout(tc, 300);
+    tcase_add_loop_test(tc, auto_picks_the_true_model, 0, 2);
+    tcase_add_test(tc, joint_ml_lowers_the_reprojection_error);
+    tcase_add_test(tc, joint_ml_sd_matches_monte_carlo);
+    tcase_add_test(tc, undecided_choice_warns_and_widens);
+    tcase_add_test(tc, priors_and_a_known_focal_length);
+    tcase_add_test(tc, new_keys_and_bounds);
+    suite_add_tcase(s, tc);
+    sr = srunner_create(s);
+    srunner_run_all(sr, CK_NORMAL);
+    nf = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return nf == 0 ? 0 : 1;
+}
