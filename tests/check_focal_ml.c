@@ -234,6 +234,43 @@ START_TEST(priors_and_a_known_focal_length)
 }
 END_TEST
 
+START_TEST(prior_starts_where_the_closed_form_fails)
+{
+    /* fixating, not isosceles: camera 2 at 6 (sin th, 0, -cos th) from the
+     * point (0, 0, 10) that camera 1's axis meets, aimed at it. The free
+     * and equalised closed forms fail (EPI_E_FIXATING); with priors the
+     * joint MAP estimate starts at their means */
+    const double th = 0.35, rot[3] = { 0, 0.35, 0 };
+    double C[3] = { 6 * sin(th), 0, 10 - 6 * cos(th) }, R[9], t[3], f, sd;
+    epi_synth_rng g;
+    epi_recon *r;
+    epi_status st;
+    int a;
+    epi_synth_make(&sc, EPI_SYNTH_RANDOM, 800);
+    epi_synth_project(&sc, rot, C); /* for R only */
+    memcpy(R, sc.R, sizeof R);
+    for (a = 0; a < 3; a++)
+        t[a] = -(R[3 * a] * C[0] + R[3 * a + 1] * C[1] + R[3 * a + 2] * C[2]);
+    epi_synth_project(&sc, rot, t);
+    epi_synth_seed(&g, 21);
+    noisy(&g, 0.3);
+    r = recon(EPI_FOCAL_EQUALISED, 1);
+    st = epi_recon_run(r, y1, y2, sc.n);
+    ck_assert_msg(st == EPI_E_FIXATING, "status %d: %s", st, epi_recon_last_message(r));
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_PRIOR_F1, 900), EPI_OK);
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_PRIOR_SD1, 160), EPI_OK);
+    st = epi_recon_run(r, y1, y2, sc.n);
+    ck_assert_msg(st >= 0, "status %d: %s", st, epi_recon_last_message(r));
+    ck_assert(info(r, EPI_RECON_INFO_FOCAL_ML) == 1);
+    f = info(r, EPI_RECON_INFO_F1);
+    sd = info(r, EPI_RECON_INFO_F1_SD);
+    printf("fixating with a prior 900 +- 160: f = %.1f +- %.1f (truth 800)\n", f, sd);
+    ck_assert(sd > 0 && sd <= 160);
+    ck_assert_double_le(fabs(f - 800), 3 * sd);
+    epi_recon_free(r);
+}
+END_TEST
+
 START_TEST(new_keys_and_bounds)
 {
     epi_recon *r = epi_recon_create();
@@ -260,6 +297,7 @@ int main(void)
     tcase_add_test(tc, joint_ml_sd_matches_monte_carlo);
     tcase_add_test(tc, undecided_choice_warns_and_widens);
     tcase_add_test(tc, priors_and_a_known_focal_length);
+    tcase_add_test(tc, prior_starts_where_the_closed_form_fails);
     tcase_add_test(tc, new_keys_and_bounds);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);

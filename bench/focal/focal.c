@@ -32,6 +32,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "epipolar.h"
 #include "synth.h"
@@ -39,17 +40,19 @@
 #include "vgg_truth.h"
 
 #define MAXN 512
-#define NMETH 5
+#define NMETH 5 /* synthetic scenes: the methods without a prior */
+#define NMETH_VGG 6
 
 typedef struct method {
     const char *name;
     int focal_method, ml;
+    int prior; /* 1: AUTO with a Gaussian prior per camera, mean 1.1 f_true, sd 0.2 f_true (an EXIF-like guess) */
 } method;
 
-static const method methods[NMETH] = {
-    { "free", EPI_FOCAL_FREE, 0 },     { "equalised", EPI_FOCAL_EQUALISED, 0 },
-    { "fixed", EPI_FOCAL_FIXED, 0 },   { "joint-ML", EPI_FOCAL_EQUALISED, 1 },
-    { "auto", EPI_FOCAL_AUTO, 1 },
+static const method methods[NMETH_VGG] = {
+    { "free", EPI_FOCAL_FREE, 0, 0 },     { "equalised", EPI_FOCAL_EQUALISED, 0, 0 },
+    { "fixed", EPI_FOCAL_FIXED, 0, 0 },   { "joint-ML", EPI_FOCAL_EQUALISED, 1, 0 },
+    { "auto", EPI_FOCAL_AUTO, 1, 0 },     { "auto+prior", EPI_FOCAL_AUTO, 1, 1 },
 };
 
 typedef struct outcome {
@@ -58,11 +61,15 @@ typedef struct outcome {
 } outcome;
 
 static void run_method(epi_recon *r, const method *m, const double *x1, const double *x2, size_t n,
-                       outcome *o)
+                       const double ftrue[2], outcome *o)
 {
     memset(o, 0, sizeof *o);
     epi_recon_set_param(r, EPI_RECON_FOCAL_METHOD, m->focal_method);
     epi_recon_set_param(r, EPI_RECON_FOCAL_ML, m->ml);
+    epi_recon_set_param(r, EPI_RECON_FOCAL_PRIOR_F1, m->prior ? 1.1 * ftrue[0] : 0.0);
+    epi_recon_set_param(r, EPI_RECON_FOCAL_PRIOR_SD1, m->prior ? 0.2 * ftrue[0] : 0.0);
+    epi_recon_set_param(r, EPI_RECON_FOCAL_PRIOR_F2, m->prior ? 1.1 * ftrue[1] : 0.0);
+    epi_recon_set_param(r, EPI_RECON_FOCAL_PRIOR_SD2, m->prior ? 0.2 * ftrue[1] : 0.0);
     o->st = epi_recon_run(r, x1, x2, n);
     if (o->st < 0)
         return;
@@ -171,8 +178,8 @@ static void make_scene(epi_synth_rng *g, double f1, double f2, size_t n, double 
 /* ------------------------------------------------------------- synth */
 
 typedef struct acc {
-    double se, sd2, bound2, *abs;
-    size_t m, ok, picked, runs;
+    double se, sd2, bound2, *abs, cpu;
+    size_t m, ok, picked, runs, nd_ok, nd_picked;
 } acc;
 
 static void synth(int trials, size_t n)
@@ -190,8 +197,11 @@ static void synth(int trials, size_t n)
     epi_recon_set_principal_points(r, pp, pp);
     printf("synthetic scenes: %d trials, n = %zu, image %.0f x %.0f px, principal point known\n", trials, n, IMG_W,
            IMG_H);
-    printf("%6s %5s %5s %-10s %8s %8s %8s %8s %6s %7s\n", "f1", "sigma", "f2/f1", "method", "rms%", "bound%",
-           "sd/rms", "median%", "ok%", "pick%");
+    printf("pick%%: AUTO chose the true model (f1 = f2 or free), in the trials it answered; pick-nd%%: in the "
+           "non-degenerate ones (the free method's sd < 10%% of f), their count in parentheses\n");
+    printf("ms: CPU time of one epi_recon_run (this machine, shared: compare methods within a run)\n");
+    printf("%6s %5s %5s %-10s %8s %8s %8s %8s %6s %6s %7s %7s\n", "f1", "sigma", "f2/f1", "method", "rms%", "bound%",
+           "sd/rms", "median%", "ok%", "ms", "pick%", "pick-nd%");
     for (a = 0; a < 3; a++)
         for (c = 0; c < 2; c++)
             for (b = 0; b < 3; b++) {
@@ -203,6 +213,7 @@ static void synth(int trials, size_t n)
                 epi_synth_seed(&g, 1000u + 100u * (unsigned)a + 10u * (unsigned)c + (unsigned)b);
                 for (tr = 0; tr < trials; tr++) {
                     double f1 = fs[a], f2 = fs[a] * ratios[c];
+                    int nondegenerate = 0; /* the free method answers with sd < 10% for both */
                     size_t i;
                     make_scene(&g, f1, f2, n, x1, x2);
                     for (i = 0; i < 2 * n; i++) {
@@ -211,16 +222,22 @@ static void synth(int trials, size_t n)
                     }
                     for (k = 0; k < NMETH; k++) {
                         outcome o;
-                        double ft[2] = { f1, f2 };
+                        const double ft[2] = { f1, f2 };
                         int j, nf = (methods[k].focal_method == EPI_FOCAL_FREE || c == 0) ? 2 : 0;
-                        run_method(r, &methods[k], y1, y2, n, &o);
+                        clock_t t0 = clock();
+                        run_method(r, &methods[k], y1, y2, n, ft, &o);
+                        ac[k].cpu += (double)(clock() - t0) / CLOCKS_PER_SEC;
                         ac[k].runs++;
                         if (o.st < 0)
                             continue;
                         ac[k].ok++;
+                        if (k == 0)
+                            nondegenerate = o.sd[0] < 0.1 * o.f[0] && o.sd[1] < 0.1 * o.f[1];
                         if (methods[k].focal_method == EPI_FOCAL_AUTO) {
-                            int eq = o.used != EPI_FOCAL_FREE;
-                            ac[k].picked += (c == 0) ? eq : !eq;
+                            int eq = o.used != EPI_FOCAL_FREE, right = (c == 0) ? eq : !eq;
+                            ac[k].picked += right;
+                            ac[k].nd_ok += nondegenerate;
+                            ac[k].nd_picked += nondegenerate && right;
                             nf = 2;
                         }
                         /* the f1 = f2 models have no error to report on unequal scenes */
@@ -241,12 +258,14 @@ static void synth(int trials, size_t n)
                         printf("%6.0f %5.1f %5.2f %-10s %8s %8s %8s %8s %6.1f\n", fs[a], sigmas[b], ratios[c],
                                methods[k].name, "-", "-", "-", "-", 100.0 * (double)ac[k].ok / (double)ac[k].runs);
                     } else {
-                        printf("%6.0f %5.1f %5.2f %-10s %8.3f %8.3f %8.3f %8.3f %6.1f", fs[a], sigmas[b], ratios[c],
-                               methods[k].name, 100 * sqrt(ac[k].se / m), 100 * sqrt(ac[k].bound2 / m),
+                        printf("%6.0f %5.1f %5.2f %-10s %8.3f %8.3f %8.3f %8.3f %6.1f %6.2f", fs[a], sigmas[b],
+                               ratios[c], methods[k].name, 100 * sqrt(ac[k].se / m), 100 * sqrt(ac[k].bound2 / m),
                                sqrt(ac[k].sd2 / ac[k].se), 100 * median(ac[k].abs, ac[k].m),
-                               100.0 * (double)ac[k].ok / (double)ac[k].runs);
+                               100.0 * (double)ac[k].ok / (double)ac[k].runs, 1e3 * ac[k].cpu / (double)ac[k].runs);
                         if (methods[k].focal_method == EPI_FOCAL_AUTO)
-                            printf(" %7.1f", ac[k].ok ? 100.0 * (double)ac[k].picked / (double)ac[k].ok : 0.0);
+                            printf(" %7.1f %7.1f (%zu)", ac[k].ok ? 100.0 * (double)ac[k].picked / (double)ac[k].ok : 0.0,
+                                   ac[k].nd_ok ? 100.0 * (double)ac[k].nd_picked / (double)ac[k].nd_ok : 0.0,
+                                   ac[k].nd_ok);
                         printf("\n");
                     }
                     free(ac[k].abs);
@@ -287,11 +306,15 @@ static void vgg(const char *save)
 {
     static const struct { const char *set; int views, mirror; } sets[2] = {
         { "merton_college_1", 3, 0 }, { "model_house", 10, 1 } };
-    double *err[NMETH];
-    size_t nerr[NMETH] = { 0 }, covered[NMETH] = { 0 }, nruns[NMETH] = { 0 }, npairs = 0;
+    double *err[NMETH_VGG], *serr[2][NMETH_VGG];
+    size_t nerr[NMETH_VGG] = { 0 }, covered[NMETH_VGG] = { 0 }, nruns[NMETH_VGG] = { 0 }, npairs = 0;
+    size_t nserr[2][NMETH_VGG] = { { 0 } };
     int s, vi, vj, k;
-    for (k = 0; k < NMETH; k++)
+    for (k = 0; k < NMETH_VGG; k++) {
         err[k] = malloc(2 * 64 * sizeof(double));
+        serr[0][k] = malloc(2 * 64 * sizeof(double));
+        serr[1][k] = malloc(2 * 64 * sizeof(double));
+    }
     printf("VGG pairs, each image mapped to its ideal square-pixel camera; per method: e1, e2 = focal errors (%%), "
            "z = max |error| / sd, W = a focal warning\n");
     for (s = 0; s < 2; s++)
@@ -324,9 +347,9 @@ static void vgg(const char *save)
                     epi_recon_set_principal_points(r, pp1, pp2);
                     printf("%s (%d,%d) n %3zu:", sets[s].set, vi, vj, p.n);
                     npairs++;
-                    for (k = 0; k < NMETH; k++) {
+                    for (k = 0; k < NMETH_VGG; k++) {
                         outcome o;
-                        run_method(r, &methods[k], p.x1, p.x2, p.n, &o);
+                        run_method(r, &methods[k], p.x1, p.x2, p.n, ft, &o);
                         nruns[k]++;
                         if (o.st < 0) {
                             printf(" | %s fail %d", methods[k].name, o.st);
@@ -338,6 +361,8 @@ static void vgg(const char *save)
                             int w = warned(&o);
                             err[k][nerr[k]++] = fabs(e1);
                             err[k][nerr[k]++] = fabs(e2);
+                            serr[s][k][nserr[s][k]++] = fabs(e1);
+                            serr[s][k][nserr[s][k]++] = fabs(e2);
                             covered[k] += (z <= 3.0 || w);
                             printf(" | %s %+.1f %+.1f z %.1f%s", methods[k].name, 100 * e1, 100 * e2, z,
                                    w ? " W" : "");
@@ -358,12 +383,16 @@ static void vgg(const char *save)
                 }
                 epi_vgg_free(&p);
             }
-    printf("%zu pairs\n%-10s %9s %9s %14s\n", npairs, "method", "median%", "ok", "3sd-or-warn");
-    for (k = 0; k < NMETH; k++) {
+    printf("%zu pairs; medians over both cameras of the pairs a method answered\n%-10s %9s %9s %9s %9s %14s\n",
+           npairs, "method", "median%", "Merton%", "House%", "ok", "3sd-or-warn");
+    for (k = 0; k < NMETH_VGG; k++) {
         size_t ok = nerr[k] / 2;
-        printf("%-10s %9.2f %5zu/%-3zu %8zu/%-3zu\n", methods[k].name, 100 * median(err[k], nerr[k]), ok, nruns[k],
-               covered[k], ok);
+        printf("%-10s %9.2f %9.2f %9.2f %5zu/%-3zu %8zu/%-3zu\n", methods[k].name, 100 * median(err[k], nerr[k]),
+               100 * median(serr[0][k], nserr[0][k]), 100 * median(serr[1][k], nserr[1][k]), ok, nruns[k], covered[k],
+               ok);
         free(err[k]);
+        free(serr[0][k]);
+        free(serr[1][k]);
     }
 }
 

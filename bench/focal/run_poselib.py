@@ -67,6 +67,7 @@ def main():
         return 2
     files = sorted(glob.glob(os.path.join(sys.argv[1], "*.txt")))
     errs = {"bougnoux": [], "iterative": [], "shared": []}
+    per_set = {"merton": {k: [] for k in errs}, "model_house": {k: [] for k in errs}}
     for path in files:
         pp1, pp2, ftrue, F, x1, x2 = load(path)
         res = methods(pp1, pp2, F, x1, x2)
@@ -77,12 +78,18 @@ def main():
                 continue
             e = np.array(f) / ftrue - 1.0
             errs[name].extend(np.abs(e))
+            per_set["merton" if "merton" in path else "model_house"][name].extend(np.abs(e))
             line.append("%s %+.1f %+.1f" % (name, 100 * e[0], 100 * e[1]))
         print(" | ".join(line))
     print("%d pairs" % len(files))
-    print("%-10s %9s %6s" % ("method", "median%", "ok"))
+    print("%-10s %9s %9s %9s %6s" % ("method", "median%", "Merton%", "House%", "ok"))
+
+    def med(v):
+        return 100 * np.median(v) if v else float("nan")
+
     for name, v in errs.items():
-        print("%-10s %9.2f %6d" % (name, 100 * np.median(v) if v else float("nan"), len(v) // 2))
+        print("%-10s %9.2f %9.2f %9.2f %6d" % (name, med(v), med(per_set["merton"][name]),
+                                              med(per_set["model_house"][name]), len(v) // 2))
     return 0
 
 

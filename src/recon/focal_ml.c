@@ -37,6 +37,20 @@ int epi__focal_ml_model(int equal, const epi__focal_prior *pr)
     return prior ? EPI__REF_FOCAL_BOTH : EPI__REF_FOCAL_NONE;
 }
 
+int epi__focal_prior_start(int equal, const epi__focal_prior *pr, double f[2])
+{
+    const double *mu = pr->mu;
+    if (mu[0] > 0.0 && mu[1] > 0.0) {
+        f[0] = equal ? sqrt(mu[0] * mu[1]) : mu[0];
+        f[1] = equal ? f[0] : mu[1];
+        return 1;
+    }
+    if (!equal || !(mu[0] > 0.0 || mu[1] > 0.0))
+        return 0;
+    f[0] = f[1] = mu[0] > 0.0 ? mu[0] : mu[1];
+    return 1;
+}
+
 epi_status epi__focal_ml(const epi__data *d, int model, const double pp1[2], const double pp2[2],
                          const epi__focal_prior *pr, double sigma, int max_iter, double f[2], double R[9],
                          double t[3], double sd_out[2], double *cov12_out)

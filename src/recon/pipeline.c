@@ -225,6 +225,12 @@ static void epi__rp_cand(epi__rp *p, int k, int method, double *scratch)
                                        p->f0g, &cfg->dg, c->f, c->sd);
             if (!p->has_cov)
                 c->sd[0] = c->sd[1] = HUGE_VAL;
+            if ((c->st == EPI_E_FOCAL_IMAGINARY || c->st == EPI_E_FIXATING || c->st == EPI_E_ADVANCING_CAMERA) &&
+                cfg->focal_ml && !cfg->has_cam &&
+                epi__focal_prior_start(c->method != EPI_FOCAL_FREE, &cfg->prior, c->f)) {
+                c->st = EPI_OK; /* no closed form: the joint MAP estimate starts at the priors */
+                c->sd[0] = c->sd[1] = HUGE_VAL;
+            }
         }
         if (cfg->has_cam) {
             memcpy(c->K1, cfg->K1, sizeof c->K1);

@@ -140,6 +140,11 @@ typedef struct epi__focal_prior {
  *  when the closed form is already the ML estimate (free, no prior). */
 int epi__focal_ml_model(int equal, const epi__focal_prior *pr);
 
+/** A start for the joint refinement when the closed form has none: the
+ *  prior means (f1 = f2: their geometric mean, or the one given; free:
+ *  both needed). @return 1 and f written, or 0. */
+int epi__focal_prior_start(int equal, const epi__focal_prior *pr, double f[2]);
+
 /** Refine (f, R, t) of model @p model (EPI__REF_FOCAL_*) jointly from the
  *  start f, R, t (ideal cameras at the principal points pp1, pp2): the ML
  *  estimate, or MAP with the priors, weighted by the noise level sigma
