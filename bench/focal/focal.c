@@ -142,7 +142,8 @@ static int project(const double R[9], const double t[3], double f, const double 
 static void make_scene(epi_synth_rng *g, double f1, double f2, size_t n, double *x1, double *x2)
 {
     const double pp[2] = { IMG_W / 2, IMG_H / 2 }, I[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }, zero[3] = { 0, 0, 0 };
-    double th = (20.0 + 15.0 * epi_synth_uniform(g)) * 3.14159265358979323846 / 180.0 * (epi_synth_uniform(g) < 0.5 ? -1 : 1);
+    const double deg = 3.14159265358979323846 / 180.0;
+    double th = (20.0 + 15.0 * epi_synth_uniform(g)) * deg * (epi_synth_uniform(g) < 0.5 ? -1 : 1);
     double off = (0.1 + 0.1 * epi_synth_uniform(g)) * DIST * (epi_synth_uniform(g) < 0.5 ? -1 : 1);
     double roll = (epi_synth_uniform(g) - 0.5) * 0.6, C[3], z[3], xa[3], ya[3], up[3] = { 0, 1, 0 }, R[9], t[3];
     double hw = 0.8 * DIST * (IMG_W / 2) / f1, hh = 0.8 * DIST * (IMG_H / 2) / f1;
@@ -263,7 +264,8 @@ static void synth(int trials, size_t n)
                                sqrt(ac[k].sd2 / ac[k].se), 100 * median(ac[k].abs, ac[k].m),
                                100.0 * (double)ac[k].ok / (double)ac[k].runs, 1e3 * ac[k].cpu / (double)ac[k].runs);
                         if (methods[k].focal_method == EPI_FOCAL_AUTO)
-                            printf(" %7.1f %7.1f (%zu)", ac[k].ok ? 100.0 * (double)ac[k].picked / (double)ac[k].ok : 0.0,
+                            printf(" %7.1f %7.1f (%zu)",
+                                   ac[k].ok ? 100.0 * (double)ac[k].picked / (double)ac[k].ok : 0.0,
                                    ac[k].nd_ok ? 100.0 * (double)ac[k].nd_picked / (double)ac[k].nd_ok : 0.0,
                                    ac[k].nd_ok);
                         printf("\n");
