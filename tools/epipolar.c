@@ -175,7 +175,7 @@ static const char epi_cli_help_reconstruct[] =
     "                    and skew: the calibrated case, instead of --focal and\n"
     "                    --principal-point\n"
     "  --K2 ...          camera matrix of image 2 (default: that of --K1)\n"
-    "  --focal-method M  auto (default: the better of equalised and fixed), free,\n"
+    "  --focal-method M  auto (default: free or f1 = f2, by geometric MDL), free,\n"
     "                    equalised, fixed, known\n"
     "  --baseline L      scale the result so that |t| = L\n"
     "  --focal-sd-warn R warn when a focal length's relative sd exceeds R (default 0.1)\n"
