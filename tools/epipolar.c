@@ -45,6 +45,7 @@ static const epi_cli_optdef epi_cli_optdefs[] = {
     { "K2", 1, C_R },
     { "baseline", 1, C_R },
     { "focal-sd-warn", 1, C_R },
+    { "focal-prior", 1, C_R },
     { "sigma", 1, C_D },
     { "seed", 1, C_ALL },
     { "trials", 1, C_D },
@@ -179,6 +180,9 @@ static const char epi_cli_help_reconstruct[] =
     "                    equalised, fixed, known\n"
     "  --baseline L      scale the result so that |t| = L\n"
     "  --focal-sd-warn R warn when a focal length's relative sd exceeds R (default 0.1)\n"
+    "  --focal-prior F,SD[,F2,SD2]  Gaussian prior on the focal lengths in pixels\n"
+    "                    (one for both images or one per image, e.g. from EXIF): the\n"
+    "                    MAP estimate; SD 0 = that focal length known\n"
     "  --method M        method of the F step (default gold-standard); see fundamental\n"
     "  --max-iter N, --tol T   iteration limit and tolerance\n"
     "  --robust R, --threshold PX, --confidence P, --max-trials K, --seed S,\n"
@@ -405,6 +409,16 @@ static int epi_cli_set(epi_cli_opts *o, int cmd, const char *name, const char *v
     } else if (strcmp(name, "baseline") == 0) {
         if (epi_cli_parse_double(val, &o->baseline) < 0 || !(o->baseline > 0))
             return epi_cli_bad_value(name, val, "expected a positive length");
+    } else if (strcmp(name, "focal-prior") == 0) {
+        double p[5];
+        k = epi_cli_parse_list(val, ',', p, 5);
+        if ((k != 2 && k != 4) || !(p[0] > 0) || !(p[1] >= 0) || (k == 4 && (!(p[2] > 0) || !(p[3] >= 0))))
+            return epi_cli_bad_value(name, val, "expected F,SD or F1,SD1,F2,SD2 in pixels (F > 0, SD >= 0)");
+        o->prior[0] = p[0];
+        o->prior[1] = p[1];
+        o->prior[2] = k == 4 ? p[2] : p[0];
+        o->prior[3] = k == 4 ? p[3] : p[1];
+        o->n_prior = k;
     } else if (strcmp(name, "focal-sd-warn") == 0) {
         if (epi_cli_parse_double(val, &o->focal_sd_warn) < 0 || !(o->focal_sd_warn > 0))
             return epi_cli_bad_value(name, val, "expected a positive ratio");

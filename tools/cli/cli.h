@@ -56,6 +56,8 @@ typedef struct epi_cli_opts {
     double K[18];         /* K1, K2 row-major (--K1 alone: both images) */
     double baseline;      /* > 0: EPI_SCALE_BASELINE */
     double focal_sd_warn; /* < 0: default */
+    int n_prior;          /* 0, 2 or 4 numbers of --focal-prior */
+    double prior[4];      /* f1, sd1, f2, sd2, px (2 numbers: both cameras) */
     /* demo */
     double sigma;
     unsigned long seed;

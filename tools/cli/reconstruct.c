@@ -34,7 +34,7 @@ static int epi_cli_recon_setup(const epi_cli_opts *o, size_t n, const double pp1
         epi_recon_param p;
         double v;
         const char *name;
-    } set[10];
+    } set[14];
     int k = 0, i;
     memset(r, 0, sizeof *r);
     r->n = n;
@@ -59,6 +59,12 @@ static int epi_cli_recon_setup(const epi_cli_opts *o, size_t n, const double pp1
     }
     if (o->focal_sd_warn > 0) {
         set[k].p = EPI_RECON_FOCAL_SD_WARN; set[k].v = o->focal_sd_warn; set[k++].name = "--focal-sd-warn";
+    }
+    if (o->n_prior > 0) {
+        set[k].p = EPI_RECON_FOCAL_PRIOR_F1; set[k].v = o->prior[0]; set[k++].name = "--focal-prior";
+        set[k].p = EPI_RECON_FOCAL_PRIOR_SD1; set[k].v = o->prior[1]; set[k++].name = "--focal-prior";
+        set[k].p = EPI_RECON_FOCAL_PRIOR_F2; set[k].v = o->prior[2]; set[k++].name = "--focal-prior";
+        set[k].p = EPI_RECON_FOCAL_PRIOR_SD2; set[k].v = o->prior[3]; set[k++].name = "--focal-prior";
     }
     for (i = 0; i < k; i++) {
         epi_status st = epi_recon_set_param(rec, set[i].p, set[i].v);

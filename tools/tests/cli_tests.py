@@ -584,6 +584,14 @@ def test_reconstruct():
     check(vec_angle_deg(js["t"], s.t_unit) < 2.0, "t is %g deg from the truth" % vec_angle_deg(js["t"], s.t_unit))
     check(abs(math.sqrt(sum(v * v for v in js["t"])) - 1) < 1e-9 and js["scale"] == 1, "|t| != 1")
     check(abs(js["axis_angle"]["degrees"] - 30.0) < 1.5, "axis-angle %g deg (truth 30)" % js["axis_angle"]["degrees"])
+    # --focal-prior: f1 known (sd 0), f2 by the joint estimate; a malformed prior is a usage error
+    jp, _ = run_json(["reconstruct", "--principal-point", "320,240", "--focal-method", "free",
+                      "--focal-prior", "800,0,800,1e6", path])
+    fp = jp["focal"]
+    check(fp["f1"] == 800 and fp["f1_sd"] == 0 and 0 < fp["f2_sd"] < fp["f2"] and abs(fp["f2"] - 800) < 4 * fp["f2_sd"],
+          "--focal-prior with f1 known: %s" % fp)
+    rc, _, err = run(["reconstruct", "--principal-point", "320,240", "--focal-prior", "800", path])
+    check(rc == 2 and "--focal-prior" in err, "--focal-prior 800: exit %d, %s" % (rc, err))
     ax = js["axis_angle"]["axis"]
     check(vec_angle_deg(ax, [0.1, 1.0, 0.05]) < 2.0, "rotation axis %s (truth (0.1, 1, 0.05))" % ax)
     check(js["n_in_front"] == 80 and all(js["in_front"]), "%d points in front" % js["n_in_front"])
