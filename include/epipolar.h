@@ -187,6 +187,8 @@ EPI_API const char *epi_status_name(epi_status s);
  *   epi_fmat_covariance ............. OK, INVALID_ARG, NUMERICAL, NO_RESULT
  *   epi_fmat_reserve, epi_recon_reserve
  *       ............................. OK, INVALID_ARG, NO_MEMORY, OVERFLOW
+ *   epi_emat_reserve, epi_hmat_reserve
+ *       ............................. OK, INVALID_ARG, NO_MEMORY, OVERFLOW
  *   epi_kcr_bound ................... OK, INVALID_ARG, NONFINITE, OVERFLOW,
  *       NUMERICAL, ALIASING, TOO_FEW_POINTS, DEGENERATE
  *   epi_sampson_errors .............. OK, INVALID_ARG, NONFINITE, OVERFLOW,
@@ -667,6 +669,28 @@ typedef enum epi_emat_info {
 EPI_API epi_emat *epi_emat_create(void);
 /** Free the handle; NULL is a no-op. @since 1.1 */
 EPI_API void epi_emat_free(epi_emat *est);
+/** Create an estimator whose memory all comes from the caller's allocator:
+ *  the handle, its workspace, its inlier mask and every buffer of every call
+ *  on it; the arguments are those of epi_fmat_create_with_allocator
+ *  (docs/embedded.md).
+ *  @return the handle, or NULL (alloc_fn or free_fn NULL, or out of
+ *  memory). Free with epi_emat_free, which uses free_fn. @since 1.1 */
+EPI_API epi_emat *epi_emat_create_with_allocator(void *(*alloc_fn)(void *user, size_t size),
+                                                 void (*free_fn)(void *user, void *ptr), void *user);
+/** Pre-size @p est for estimates with up to @p n correspondences, with any
+ *  parameters: afterwards no epi_emat_estimate with n or fewer points
+ *  allocates. Calls with more points grow it again (kept). Leaves the
+ *  parameters alone and drops the result.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL), EPI_E_OVERFLOW,
+ *  EPI_E_NO_MEMORY. @since 1.1 */
+EPI_API epi_status epi_emat_reserve(epi_emat *est, size_t n);
+/** Bytes that an epi_emat handle asks its allocator for, at most, counting
+ *  everything it holds at once (handle, workspace, inlier mask), over any
+ *  sequence of calls with up to @p n correspondences (any parameters; n = 0:
+ *  the handle alone). The allocator's own overhead per block is not
+ *  included (at most 3 blocks are live).
+ *  @return the bound, or 0 when it overflows size_t. @since 1.1 */
+EPI_API size_t epi_emat_memory_bound(size_t n);
 /** Set parameter @p p. @return EPI_OK, or EPI_E_INVALID_ARG (NULL handle,
  *  unknown key, NaN, value out of bounds, not an integer or a choice where
  *  one is needed); the old value is kept on failure. @since 1.1 */
@@ -1154,6 +1178,28 @@ typedef enum epi_hmat_info {
 EPI_API epi_hmat *epi_hmat_create(void);
 /** Free @p est (NULL allowed) @since 1.1. */
 EPI_API void epi_hmat_free(epi_hmat *est);
+/** Create an estimator whose memory all comes from the caller's allocator:
+ *  the handle, its workspace, its inlier mask and every buffer of every call
+ *  on it; the arguments are those of epi_fmat_create_with_allocator
+ *  (docs/embedded.md).
+ *  @return the handle, or NULL (alloc_fn or free_fn NULL, or out of
+ *  memory). Free with epi_hmat_free, which uses free_fn. @since 1.1 */
+EPI_API epi_hmat *epi_hmat_create_with_allocator(void *(*alloc_fn)(void *user, size_t size),
+                                                 void (*free_fn)(void *user, void *ptr), void *user);
+/** Pre-size @p est for estimates with up to @p n correspondences, with any
+ *  method and robust setting: afterwards no epi_hmat_estimate with n or
+ *  fewer points allocates. Calls with more points grow it again (kept).
+ *  Leaves the parameters alone and drops the result.
+ *  @return EPI_OK, EPI_E_INVALID_ARG (NULL), EPI_E_OVERFLOW,
+ *  EPI_E_NO_MEMORY. @since 1.1 */
+EPI_API epi_status epi_hmat_reserve(epi_hmat *est, size_t n);
+/** Bytes that an epi_hmat handle asks its allocator for, at most, counting
+ *  everything it holds at once (handle, workspace, inlier mask), over any
+ *  sequence of calls with up to @p n correspondences (any method, robust or
+ *  not; n = 0: the handle alone). The allocator's own overhead per block is
+ *  not included (at most 3 blocks are live).
+ *  @return the bound, or 0 when it overflows size_t. @since 1.1 */
+EPI_API size_t epi_hmat_memory_bound(size_t n);
 /** Set a parameter @since 1.1.
  *  @return EPI_OK, or EPI_E_INVALID_ARG (NULL handle, unknown key, NaN, out of
  *  bounds, non-integer for an integer parameter, not a choice of an enum). */

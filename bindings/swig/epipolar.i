@@ -91,6 +91,8 @@ struct H {};
  * (a binding's memory is its runtime's; docs/embedded.md) */
 %ignore epi_fmat_create_with_allocator;
 %ignore epi_recon_create_with_allocator;
+%ignore epi_emat_create_with_allocator;
+%ignore epi_hmat_create_with_allocator;
 /* The batch entry point takes flat arrays with offsets and per-pair
  * outputs that no typemap covers; Java callers verify many pairs with one
  * handle per thread (docs/scale.md). */

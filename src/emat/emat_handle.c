@@ -2,28 +2,85 @@
 /* The epi_emat handle: life cycle, parameters, argument checks of the
  * estimate, and the results users read back. The pipeline itself is in
  * estimate_e.c. */
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "emat_handle.h"
 
-epi_emat *epi_emat_create(void)
+static epi_emat *epi__emat_new(const epi__allocator *a)
 {
-    epi_emat *est = (epi_emat *)epi__alloc_array(&epi__default_allocator, 1, sizeof(epi_emat));
+    epi_emat *est = (epi_emat *)epi__alloc_array(a, 1, sizeof(epi_emat));
     if (est == NULL)
         return NULL;
     memset(est, 0, sizeof *est);
-    est->alloc = epi__default_allocator;
+    est->alloc = *a;
+    epi__ws_init(&est->ws, &est->alloc);
     epi__emat_param_defaults(est->param);
     return est;
 }
 
+epi_emat *epi_emat_create(void)
+{
+    return epi__emat_new(&epi__default_allocator);
+}
+
+epi_emat *epi_emat_create_with_allocator(void *(*alloc_fn)(void *user, size_t size),
+                                         void (*free_fn)(void *user, void *ptr), void *user)
+{
+    epi__allocator a;
+    if (epi__allocator_make(&a, alloc_fn, free_fn, user) < 0)
+        return NULL;
+    return epi__emat_new(&a);
+}
+
 void epi_emat_free(epi_emat *est)
 {
+    epi__allocator a;
     if (est == NULL)
         return;
-    epi__release(&est->alloc, est->mask);
-    epi__release(&est->alloc, est);
+    a = est->alloc;
+    epi__ws_free(&est->ws);
+    epi__release(&a, est->mask);
+    epi__release(&a, est);
+}
+
+size_t epi_emat_memory_bound(size_t n)
+{
+    size_t b;
+    if (n > SIZE_MAX / (8 * sizeof(double)))
+        return 0;
+    /* the handle, the inlier mask, the workspace */
+    b = epi__size_add(sizeof(epi_emat) + n, epi__emat_ws_need(n));
+    return b == SIZE_MAX ? 0 : b;
+}
+
+/* Grow the inlier mask (kept by the handle) and the workspace for n points;
+ * the handle holds no result. The old blocks go first: the peak is the new
+ * size only. */
+static epi_status epi__emat_grow(epi_emat *est, size_t n)
+{
+    if (est->mask_cap < n) {
+        epi__release(&est->alloc, est->mask);
+        est->mask_cap = 0;
+        est->mask = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
+        EPI_FAIL_IF(est->mask == NULL, &est->msg, EPI_E_NO_MEMORY, "out of memory (inlier mask of %zu)", n);
+        est->mask_cap = n;
+    }
+    EPI_FAIL_IF(epi__ws_reserve(&est->ws, epi__emat_ws_need(n)) < 0, &est->msg, EPI_E_NO_MEMORY,
+                "out of memory (work arrays for %zu points)", n);
+    return EPI_OK;
+}
+
+epi_status epi_emat_reserve(epi_emat *est, size_t n)
+{
+    if (est == NULL)
+        return EPI_E_INVALID_ARG;
+    epi__msg_clear(&est->msg);
+    est->has_result = 0; /* growing the mask loses the result's */
+    EPI_FAIL_IF(n > SIZE_MAX / (8 * sizeof(double)), &est->msg, EPI_E_OVERFLOW,
+                "n = %zu correspondences: array sizes overflow", n);
+    return epi__emat_grow(est, n);
 }
 
 epi_status epi_emat_set_param(epi_emat *est, epi_emat_param p, double value)
@@ -78,13 +135,7 @@ epi_status epi_emat_estimate(epi_emat *est, const double *x1, const double *x2, 
     EPI_FAIL_IF(epi__overlaps(E_out, eb, x1, pb) || epi__overlaps(E_out, eb, x2, pb) ||
                     epi__overlaps(E_out, eb, K1, eb) || epi__overlaps(E_out, eb, K2, eb),
                 &est->msg, EPI_E_ALIASING, "E_out overlaps an input");
-    if (est->mask_cap < n) {
-        unsigned char *m = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
-        EPI_FAIL_IF(m == NULL, &est->msg, EPI_E_NO_MEMORY, "out of memory (inlier mask of %zu)", n);
-        epi__release(&est->alloc, est->mask);
-        est->mask = m;
-        est->mask_cap = n;
-    }
+    EPI_TRY(epi__emat_grow(est, n));
     st = epi__emat_run(est, x1, x2, n, Ki1, Ki2);
     if (st < 0) {
         est->has_result = 0;

@@ -10,7 +10,8 @@
 #define EPI__EMAT_NINFO 9 /* EPI_EMAT_INFO_RESIDUAL .. EPI_EMAT_INFO_IN_FRONT */
 
 struct epi_emat {
-    epi__allocator alloc;
+    epi__allocator alloc; /* the caller's, or malloc/free */
+    epi__workspace ws;    /* per-call scratch, kept between calls (internal.h) */
     epi__msg msg;
     double param[EPI__EMAT_NPARAM]; /* indexed by epi__emat_param_index */
     /* the last successful estimate */
@@ -29,7 +30,12 @@ int epi__emat_param_index(int key);
 void epi__emat_param_defaults(double *values);
 epi_status epi__emat_param_set(double *values, int key, double value, epi__msg *msg);
 
-/** The pipeline on checked arguments; writes the result into est.
+/** Workspace bytes of one estimate with n points (estimate_e.c's work
+ *  arrays); SIZE_MAX when it overflows. */
+size_t epi__emat_ws_need(size_t n);
+
+/** The pipeline on checked arguments; writes the result into est; its
+ *  buffers come from est->ws, reserved for n points by the caller.
  *  @return a status of epi_emat_estimate. */
 epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size_t n, const double Ki1[9],
                          const double Ki2[9]);

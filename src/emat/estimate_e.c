@@ -20,8 +20,16 @@
 typedef struct epi__emat_work {
     double *y;          /* 4n: y1 (2n) then y2 (2n) */
     size_t *idx;        /* n */
-    unsigned char *m2;  /* n */
+    unsigned char *m2;  /* 2n: a refit's inliers, then the search's */
 } epi__emat_work;
+
+size_t epi__emat_ws_need(size_t n)
+{
+    /* the slices of epi__emat_work, as epi__emat_run takes them */
+    size_t b = epi__ws_bytes(4 * n, sizeof(double));
+    b = epi__size_add(b, epi__ws_bytes(n, sizeof(size_t)));
+    return epi__size_add(b, epi__ws_bytes(2 * n, 1));
+}
 
 /* E of unit norm with its largest entry positive */
 static void epi__emat_canonical(double E[9])
@@ -141,6 +149,7 @@ static epi_status epi__emat_refit(epi_emat *est, const epi__emat_search *s, int 
 epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size_t n, const double Ki1[9],
                          const double Ki2[9])
 {
+    const epi__allocator *al = epi__ws_allocator(&est->ws);
     epi__emat_search s;
     epi__emat_work w;
     double Eh[9], R[9], t[3], Rh[9], th[3], J = 0.0, thr = EPI__EMAT_P(est, EPI_EMAT_ROBUST_THRESHOLD);
@@ -150,9 +159,9 @@ epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size
     int iter = 0, refined = 1;
     epi_status st, out = EPI_OK;
 
-    w.y = (double *)epi__alloc_array(&est->alloc, 4 * n, sizeof(double));
-    w.idx = (size_t *)epi__alloc_array(&est->alloc, n, sizeof(size_t));
-    w.m2 = (unsigned char *)epi__alloc_array(&est->alloc, 2 * n, 1);
+    w.y = (double *)epi__alloc_array(al, 4 * n, sizeof(double));
+    w.idx = (size_t *)epi__alloc_array(al, n, sizeof(size_t));
+    w.m2 = (unsigned char *)epi__alloc_array(al, 2 * n, 1);
     if (w.y == NULL || w.idx == NULL || w.m2 == NULL) {
         st = epi__fail(&est->msg, EPI_E_NO_MEMORY, "out of memory (work arrays for %zu points)", n);
         goto done;
@@ -260,8 +269,9 @@ epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size
     est->info[EPI_EMAT_INFO_IN_FRONT - EPI_EMAT_INFO_RESIDUAL] = (double)front;
     st = out;
 done:
-    epi__release(&est->alloc, w.y);
-    epi__release(&est->alloc, w.idx);
-    epi__release(&est->alloc, w.m2);
+    /* workspace slices go back in reverse order (LIFO) */
+    epi__release(al, w.m2);
+    epi__release(al, w.idx);
+    epi__release(al, w.y);
     return st;
 }

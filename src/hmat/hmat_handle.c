@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /* The epi_hmat handle: parameters (hmat_params.def), argument checks, the
  * method, robust estimation around it, and the results users read back. */
+#include <stdint.h>
 #include <stdlib.h>
 
 #include "hmat.h"
@@ -17,7 +18,8 @@ static int epi__hmat_param_index(int key) { return epi__param_index(&epi__hmat_p
 /* --- the handle ------------------------------------------------------------ */
 
 struct epi_hmat {
-    epi__allocator alloc;
+    epi__allocator alloc; /* the caller's, or malloc/free */
+    epi__workspace ws;    /* per-call scratch, kept between calls (internal.h) */
     epi__msg msg;
     double param[EPI__HNPARAM];
     int has_result;
@@ -33,15 +35,30 @@ struct epi_hmat {
 #define EPI__P(est, key) ((est)->param[epi__hmat_param_index(key)])
 #define EPI__INFO(est, key) ((est)->info[(key) - EPI_HMAT_INFO_RESIDUAL])
 
-epi_hmat *epi_hmat_create(void)
+static epi_hmat *epi__hmat_new(const epi__allocator *a)
 {
-    epi_hmat *est = (epi_hmat *)epi__alloc_array(&epi__default_allocator, 1, sizeof(epi_hmat));
+    epi_hmat *est = (epi_hmat *)epi__alloc_array(a, 1, sizeof(epi_hmat));
     if (est == NULL)
         return NULL;
     memset(est, 0, sizeof *est);
-    est->alloc = epi__default_allocator;
+    est->alloc = *a;
+    epi__ws_init(&est->ws, &est->alloc);
     epi__param_defaults(&epi__hmat_param_table, est->param);
     return est;
+}
+
+epi_hmat *epi_hmat_create(void)
+{
+    return epi__hmat_new(&epi__default_allocator);
+}
+
+epi_hmat *epi_hmat_create_with_allocator(void *(*alloc_fn)(void *user, size_t size),
+                                         void (*free_fn)(void *user, void *ptr), void *user)
+{
+    epi__allocator a;
+    if (epi__allocator_make(&a, alloc_fn, free_fn, user) < 0)
+        return NULL;
+    return epi__hmat_new(&a);
 }
 
 void epi_hmat_free(epi_hmat *est)
@@ -50,8 +67,54 @@ void epi_hmat_free(epi_hmat *est)
     if (est == NULL)
         return;
     a = est->alloc;
+    epi__ws_free(&est->ws);
     epi__release(&a, est->mask);
     epi__release(&a, est);
+}
+
+/* Workspace bytes of one estimate: 8n doubles (the inliers' coordinates 4n,
+ * the Gold Standard's corrections 4n; epi__hmat_estimate) */
+static size_t epi__hmat_ws_need(size_t n)
+{
+    return epi__ws_bytes(8 * n, sizeof(double));
+}
+
+size_t epi_hmat_memory_bound(size_t n)
+{
+    size_t b;
+    if (n > SIZE_MAX / (8 * sizeof(double)))
+        return 0;
+    /* the handle, the inlier mask, the workspace */
+    b = epi__size_add(sizeof(epi_hmat) + n, epi__hmat_ws_need(n));
+    return b == SIZE_MAX ? 0 : b;
+}
+
+/* Grow the inlier mask (kept by the handle) and the workspace for n points;
+ * the handle holds no result. The old blocks go first: the peak is the new
+ * size only. */
+static epi_status epi__hmat_grow(epi_hmat *est, size_t n)
+{
+    if (est->mask_cap < n) {
+        epi__release(&est->alloc, est->mask);
+        est->mask_cap = 0;
+        est->mask = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
+        EPI_FAIL_IF(est->mask == NULL, &est->msg, EPI_E_NO_MEMORY, "out of memory (%lu bytes)", (unsigned long)n);
+        est->mask_cap = n;
+    }
+    EPI_FAIL_IF(epi__ws_reserve(&est->ws, epi__hmat_ws_need(n)) < 0, &est->msg, EPI_E_NO_MEMORY,
+                "out of memory (%lu doubles)", (unsigned long)(8 * n));
+    return EPI_OK;
+}
+
+epi_status epi_hmat_reserve(epi_hmat *est, size_t n)
+{
+    if (est == NULL)
+        return EPI_E_INVALID_ARG;
+    epi__msg_clear(&est->msg);
+    est->has_result = 0; /* growing the mask loses the result's */
+    EPI_FAIL_IF(n > SIZE_MAX / (8 * sizeof(double)), &est->msg, EPI_E_OVERFLOW,
+                "n = %lu correspondences overflow the buffer sizes", (unsigned long)n);
+    return epi__hmat_grow(est, n);
 }
 
 epi_status epi_hmat_param_bounds(epi_hmat_param p, double *lo_out, double *hi_out)
@@ -254,17 +317,11 @@ epi_status epi_hmat_estimate(epi_hmat *est, const double *x1, const double *x2, 
     epi__msg_clear(&est->msg);
     est->has_result = 0;
     EPI_TRY(epi__hmat_check(est, x1, x2, n, H_out));
-    if (est->mask_cap < n) {
-        unsigned char *m = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
-        EPI_FAIL_IF(m == NULL, &est->msg, EPI_E_NO_MEMORY, "out of memory (%lu bytes)", (unsigned long)n);
-        epi__release(&est->alloc, est->mask);
-        est->mask = m;
-        est->mask_cap = n;
-    }
-    buf = (double *)epi__alloc_array(&est->alloc, 8 * n, sizeof(double));
+    EPI_TRY(epi__hmat_grow(est, n));
+    buf = (double *)epi__alloc_array(epi__ws_allocator(&est->ws), 8 * n, sizeof(double));
     EPI_FAIL_IF(buf == NULL, &est->msg, EPI_E_NO_MEMORY, "out of memory (%lu doubles)", (unsigned long)(8 * n));
     st = epi__hmat_estimate(est, x1, x2, n, buf, H);
-    epi__release(&est->alloc, buf);
+    epi__release(epi__ws_allocator(&est->ws), buf);
     if (st < 0)
         return st;
     memcpy(H_out, H, sizeof H);
