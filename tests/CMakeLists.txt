@@ -23,6 +23,9 @@ foreach(src IN LISTS EPI_CHECK_SOURCES)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endforeach()
+# check_embedded's calls of every entry point (tests/embedded)
+target_sources(check_embedded PRIVATE embedded/calls.c)
+target_include_directories(check_embedded PRIVATE embedded)
 
 # exported symbols = version script = EPI_API declarations
 add_test(NAME symbols

@@ -1,10 +1,11 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
-/* Caller-supplied allocators (docs/embedded.md): every handle is created on
- * a counting arena and every public entry point is called; all memory comes
- * from the arena (with glibc, malloc itself is interposed here and must not
- * be called at all, by the library, LAPACK or libc on its behalf), the peak
- * stays within epi_*_memory_bound(N) for N = 8, 100, 1000, and a reserved
- * handle makes no allocation in 1000 further calls. */
+/* Caller-supplied allocators (docs/embedded.md): each of the four handles is
+ * created on a counting arena and every public entry point is called
+ * (tests/embedded/calls.c); all memory comes from the arena (with glibc,
+ * malloc itself is interposed here and must not be called at all, by the
+ * library, LAPACK or libc on its behalf), the peak stays within
+ * epi_*_memory_bound(N) for N = 8, 100, 1000, and a reserved handle makes no
+ * allocation in 1000 further calls. */
 #define _POSIX_C_SOURCE 200809L /* pthread_attr_setstack */
 #include <check.h>
 #include <math.h>
@@ -13,20 +14,10 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "synth.h"
-#include "testutil.h"
+#include "calls.h"
 
-/* Check's own asserts allocate (they record the location), so the watched
- * windows below record failures here and assert after the window. */
-static char fail_msg[512];
-static int fail_count;
-#define REQUIRE(cond, ...) \
-    do { \
-        if (!(cond) && fail_count++ == 0) \
-            snprintf(fail_msg, sizeof fail_msg, __VA_ARGS__); \
-    } while (0)
-#define OK(expr) REQUIRE((expr) == EPI_OK, "line %d: %s", __LINE__, #expr)
-#define NONNEG(expr) REQUIRE((expr) >= 0, "line %d: %s", __LINE__, #expr)
+#define fail_msg emb_fail_msg
+#define fail_count emb_fail_count
 #define CHECK_NO_FAILURE() ck_assert_msg(fail_count == 0, "%d failures, the first: %s", fail_count, fail_msg)
 
 /* ------------------------------------------------------------ the arena */
@@ -120,178 +111,128 @@ void free(void *p) { sys_calls += watching && p != NULL; __libc_free(p); }
 #  define INTERPOSED 0
 #endif
 
-/* ------------------------------------------------------------ the scene */
-
-#define NMAX 1000
-
-static double X1[2 * NMAX], X2[2 * NMAX], T1[2 * NMAX], T2[2 * NMAX];
-static epi_synth_scene sc;
-
-/* n points in a box in front of both cameras of a general scene; T* true, X* with 0.5 px noise */
-static void make_scene(size_t n)
+/* The arena bytes for a handle of emat's or hmat's shape at n points: three
+ * blocks, the handle (bound(0)), the mask (n) and the workspace (the rest of
+ * the bound, a multiple of 16), each with its header and rounding. */
+#define R16(x) (((x) + HDR - 1) / HDR * HDR)
+static size_t arena_need(size_t (*bound)(size_t), size_t n)
 {
-    epi_synth_rng r;
-    size_t i;
-    epi_synth_make(&sc, EPI_SYNTH_RANDOM, 600.0);
-    epi_synth_seed(&r, 12345u + n);
-    for (i = 0; i < n; i++) {
-        double P[3], Q[3];
-        int k;
-        P[0] = 2.0 * epi_synth_uniform(&r) - 1.0;
-        P[1] = 2.0 * epi_synth_uniform(&r) - 1.0;
-        P[2] = 4.0 + 2.0 * epi_synth_uniform(&r);
-        for (k = 0; k < 3; k++)
-            Q[k] = sc.R[3 * k] * P[0] + sc.R[3 * k + 1] * P[1] + sc.R[3 * k + 2] * P[2] + sc.t[k];
-        T1[2 * i] = sc.pp1[0] + sc.f1 * P[0] / P[2];
-        T1[2 * i + 1] = sc.pp1[1] + sc.f1 * P[1] / P[2];
-        T2[2 * i] = sc.pp2[0] + sc.f2 * Q[0] / Q[2];
-        T2[2 * i + 1] = sc.pp2[1] + sc.f2 * Q[1] / Q[2];
-        X1[2 * i] = T1[2 * i] + 0.5 * epi_synth_gauss(&r);
-        X1[2 * i + 1] = T1[2 * i + 1] + 0.5 * epi_synth_gauss(&r);
-        X2[2 * i] = T2[2 * i] + 0.5 * epi_synth_gauss(&r);
-        X2[2 * i + 1] = T2[2 * i + 1] + 0.5 * epi_synth_gauss(&r);
-    }
-    for (i = 0; i < n; i += 10) { /* 10% outliers for the robust methods */
-        X2[2 * i] += 37.0;
-        X2[2 * i + 1] -= 23.0;
-    }
+    size_t h = bound(0);
+    if (n == 0)
+        return HDR + R16(h);
+    return 3 * HDR + R16(h) + R16(n) + (bound(n) - h - n);
 }
 
-/* ------------------------------------------------------------ every entry point */
+/* ------------------------------------------------------------ the handles */
 
-static double out[9 * NMAX];
-static unsigned char mask[NMAX];
+/* Each handle as the tests see it: create on the arena, free, the bound,
+ * pre-size, and every setting of every entry point at n points. */
+typedef struct handle_kind {
+    const char *name;
+    void *(*create)(arena *a);
+    void (*destroy)(void *h);
+    size_t (*bound)(size_t n);
+    epi_status (*reserve)(void *h, size_t n);
+    void (*all)(void *h, size_t n);
+} handle_kind;
 
-static void fmat_calls(epi_fmat *e, size_t n, int method, int robust)
-{
-    double F[9], v, lo, hi, cov[81];
-    epi_status st;
-    OK(epi_fmat_set_param(e, EPI_FMAT_METHOD, method));
-    OK(epi_fmat_set_param(e, EPI_FMAT_ROBUST, robust));
-    OK(epi_fmat_get_param(e, EPI_FMAT_METHOD, &v));
-    OK(epi_fmat_param_bounds(EPI_FMAT_METHOD, &lo, &hi));
-    st = epi_fmat_estimate(e, robust ? X1 : T1, robust ? X2 : T2, n, F);
-    REQUIRE(st >= 0, "method %d robust %d n %zu: %s", method, robust, n, epi_fmat_last_message(e));
-    OK(epi_fmat_get_info(e, EPI_FMAT_INFO_RESIDUAL, &v));
-    OK(epi_fmat_covariance(e, cov));
-    OK(epi_fmat_inliers(e, mask, n));
-    (void)epi_fmat_last_message(e);
-}
+static void *fmat_new(arena *a) { return epi_fmat_create_with_allocator(arena_alloc, arena_free, a); }
+static void *recon_new(arena *a) { return epi_recon_create_with_allocator(arena_alloc, arena_free, a); }
+static void *emat_new(arena *a) { return epi_emat_create_with_allocator(arena_alloc, arena_free, a); }
+static void *hmat_new(arena *a) { return epi_hmat_create_with_allocator(arena_alloc, arena_free, a); }
+static void fmat_del(void *h) { epi_fmat_free((epi_fmat *)h); }
+static void recon_del(void *h) { epi_recon_free((epi_recon *)h); }
+static void emat_del(void *h) { epi_emat_free((epi_emat *)h); }
+static void hmat_del(void *h) { epi_hmat_free((epi_hmat *)h); }
+static epi_status fmat_res(void *h, size_t n) { return epi_fmat_reserve((epi_fmat *)h, n); }
+static epi_status recon_res(void *h, size_t n) { return epi_recon_reserve((epi_recon *)h, n); }
+static epi_status emat_res(void *h, size_t n) { return epi_emat_reserve((epi_emat *)h, n); }
+static epi_status hmat_res(void *h, size_t n) { return epi_hmat_reserve((epi_hmat *)h, n); }
+static void fmat_all(void *h, size_t n) { emb_fmat_all((epi_fmat *)h, n); }
+static void recon_all(void *h, size_t n) { emb_recon_all((epi_recon *)h, n); }
+static void emat_all(void *h, size_t n) { emb_emat_all((epi_emat *)h, n); }
+static void hmat_all(void *h, size_t n) { emb_hmat_all((epi_hmat *)h, n); }
 
-static void utility_calls(size_t n)
-{
-    double f[2] = { sc.f1, sc.f2 }, fe, sd, R[9], t[3], E;
-    int count;
-    OK(epi_kcr_bound(T1, T2, n, sc.F, 0.5, out));
-    OK(epi_sampson_errors(sc.F, X1, X2, n, out));
-    OK(epi_seven_point(T1, T2, out, &count));
-    (void)epi_focal_free(sc.F, sc.pp1, sc.pp2, NULL, out, NULL);
-    (void)epi_focal_equalised(sc.F, sc.pp1, sc.pp2, NULL, &fe, &sd);
-    (void)epi_focal_fixed(sc.F, sc.pp1, sc.pp2, NULL, &fe, &sd);
-    OK(epi_motion_from_fmat(sc.F, f, sc.pp1, sc.pp2, T1, T2, n, R, t));
-    NONNEG(epi_triangulate_optimal(sc.F, X1, X2, n, out, out + 2 * n, out + 4 * n, &E));
-    NONNEG(epi_triangulate_points(sc.R, sc.t, f, sc.pp1, sc.pp2, T1, T2, n, out, mask));
-    OK(epi_fundamental_from_pose(sc.R, sc.t, f, sc.pp1, sc.pp2, out));
-    (void)epi_status_message(EPI_E_NO_MEMORY);
-    (void)epi_version_string();
-    (void)epi_version_number();
-}
-
-static void recon_calls(epi_recon *r, size_t n, int focal, int fmethod)
-{
-    double v, lo, hi, pp1[2], pp2[2], F[9], R[9], t[3];
-    static const double I[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }, z[3] = { 0, 0, 0 };
-    epi_status st;
-    OK(epi_recon_set_param(r, EPI_RECON_FOCAL_METHOD, focal));
-    OK(epi_recon_set_param(r, EPI_RECON_FMAT_METHOD, fmethod));
-    OK(epi_recon_set_param(r, EPI_RECON_F1, sc.f1));
-    OK(epi_recon_set_param(r, EPI_RECON_F2, sc.f2));
-    OK(epi_recon_get_param(r, EPI_RECON_FOCAL_METHOD, &v));
-    OK(epi_recon_param_bounds(EPI_RECON_FOCAL_METHOD, &lo, &hi));
-    OK(epi_recon_set_image_size(r, 600, 600));
-    OK(epi_recon_set_principal_points(r, sc.pp1, sc.pp2));
-    OK(epi_recon_get_principal_points(r, pp1, pp2));
-    OK(epi_recon_set_world_frame(r, I, z));
-    st = epi_recon_run(r, T1, T2, n);
-    REQUIRE(st >= 0, "recon focal %d F %d n %zu: %s", focal, fmethod, n, epi_recon_last_message(r));
-    OK(epi_recon_get_info(r, EPI_RECON_INFO_F1, &v));
-    OK(epi_recon_fundamental(r, F));
-    OK(epi_recon_pose(r, R, t));
-    OK(epi_recon_points(r, out, n));
-    OK(epi_recon_corrected_points(r, out, out + 2 * n, n));
-    OK(epi_recon_errors(r, out, n));
-    OK(epi_recon_in_front(r, mask, n));
-    (void)epi_recon_last_message(r);
-}
+#define NKINDS 4
+static const handle_kind kinds[NKINDS] = {
+    { "fmat ", fmat_new, fmat_del, epi_fmat_memory_bound, fmat_res, fmat_all },
+    { "recon", recon_new, recon_del, epi_recon_memory_bound, recon_res, recon_all },
+    { "emat ", emat_new, emat_del, epi_emat_memory_bound, emat_res, emat_all },
+    { "hmat ", hmat_new, hmat_del, epi_hmat_memory_bound, hmat_res, hmat_all },
+};
 
 static const size_t sizes[3] = { 8, 100, 1000 };
 
-/* every method x robust setting (a subset at N = 1000), every entry point */
-START_TEST(fmat_arena)
+/* handle _i / 3 at N = sizes[_i % 3]: every setting of every entry point
+ * (a subset of the F methods at N = 1000), then the functions without a
+ * handle, which must take nothing */
+START_TEST(handle_arena)
 {
-    const size_t n = sizes[_i];
+    const handle_kind *hk = &kinds[_i / 3];
+    const size_t n = sizes[_i % 3];
     arena a;
-    epi_fmat *e;
-    int method, robust;
-    make_scene(n);
+    void *h;
+    emb_make_scenes(n);
     arena_init(&a);
     sys_calls = 0;
     watching = 1;
-    e = epi_fmat_create_with_allocator(arena_alloc, arena_free, &a);
-    if (e == NULL) {
+    h = hk->create(&a);
+    if (h == NULL) {
         watching = 0;
-        ck_abort_msg("cannot create the handle on the arena");
+        ck_abort_msg("cannot create the %s handle on the arena", hk->name);
     }
-    for (robust = 0; robust <= EPI_FMAT_ROBUST_LO_RANSAC; robust++)
-        for (method = 0; method <= EPI_FMAT_METHOD_GOLD_STANDARD; method++) {
-            if (n > 100 && method != EPI_FMAT_METHOD_EFNS && method != EPI_FMAT_METHOD_GOLD_STANDARD)
-                continue;
-            if (n < 50 && robust != 0) /* 8 points with outliers: no consensus to find */
-                continue;
-            fmat_calls(e, n, method, robust);
-        }
-    utility_calls(n);
-    epi_fmat_free(e);
+    hk->all(h, n);
+    emb_utility_calls(n);
+    hk->destroy(h);
     watching = 0;
     CHECK_NO_FAILURE();
-    printf("fmat  N = %4zu: peak %7zu bytes, bound %7zu, %ld allocations, %ld malloc calls%s\n", n, a.peak,
-           epi_fmat_memory_bound(n), a.allocs, sys_calls, INTERPOSED ? "" : " (not counted: no interposition)");
+    printf("%s N = %4zu: peak %7zu bytes, bound %7zu, %ld allocations, %ld malloc calls%s\n", hk->name, n, a.peak,
+           hk->bound(n), a.allocs, sys_calls, INTERPOSED ? "" : " (not counted: no interposition)");
     ck_assert_int_eq(sys_calls, 0);
-    ck_assert_msg(a.peak <= epi_fmat_memory_bound(n), "peak %zu > bound %zu", a.peak, epi_fmat_memory_bound(n));
-    ck_assert_msg(a.peak > epi_fmat_memory_bound(n) / 2, "the bound %zu is loose (peak %zu)",
-                  epi_fmat_memory_bound(n), a.peak);
+    ck_assert_msg(a.peak <= hk->bound(n), "%s: peak %zu > bound %zu", hk->name, a.peak, hk->bound(n));
+    ck_assert_msg(a.peak > hk->bound(n) / 2, "%s: the bound %zu is loose (peak %zu)", hk->name, hk->bound(n),
+                  a.peak);
     ck_assert_int_eq(a.live, 0);
     ck_assert_int_eq(a.allocs, a.frees);
 }
 END_TEST
 
-START_TEST(recon_arena)
+/* epi_fmat_estimate_batch (threads = 1: the arena is not thread-safe) takes
+ * its workers from the handle's allocator and nothing from malloc; each
+ * worker's blocks (at most 8, each within epi_fmat_memory_bound of the
+ * largest pair) are released before it returns */
+START_TEST(batch_arena)
 {
-    const size_t n = sizes[_i];
+    static double B1[2 * 3 * 100], B2[2 * 3 * 100], F[27], res[3];
+    static unsigned char bm[300];
+    static const size_t off[4] = { 0, 100, 140, 300 }; /* pairs of 100, 40 and 160 points */
+    epi_status st[3], bst;
+    size_t k, bound;
     arena a;
-    epi_recon *r;
-    int focal;
-    make_scene(n);
+    epi_fmat *e;
+    emb_make_scenes(300);
+    memcpy(B1, emb_X1, sizeof B1);
+    memcpy(B2, emb_X2, sizeof B2);
     arena_init(&a);
+    e = epi_fmat_create_with_allocator(arena_alloc, arena_free, &a);
+    ck_assert_ptr_nonnull(e);
+    ck_assert_int_eq(epi_fmat_set_param(e, EPI_FMAT_ROBUST, EPI_FMAT_ROBUST_LO_RANSAC), EPI_OK);
     sys_calls = 0;
     watching = 1;
-    r = epi_recon_create_with_allocator(arena_alloc, arena_free, &a);
-    if (r == NULL) {
-        watching = 0;
-        ck_abort_msg("cannot create the handle on the arena");
-    }
-    for (focal = 0; focal <= EPI_FOCAL_KNOWN; focal++)
-        recon_calls(r, n, focal, focal == EPI_FOCAL_FREE ? EPI_FMAT_METHOD_EFNS : EPI_FMAT_METHOD_GOLD_STANDARD);
-    epi_recon_free(r);
+    bst = epi_fmat_estimate_batch(e, B1, B2, off, 3, 1, F, st, bm, res);
     watching = 0;
-    CHECK_NO_FAILURE();
-    printf("recon N = %4zu: peak %7zu bytes, bound %7zu, %ld allocations, %ld malloc calls\n", n, a.peak,
-           epi_recon_memory_bound(n), a.allocs, sys_calls);
+    ck_assert_int_eq(bst, EPI_OK);
+    for (k = 0; k < 3; k++)
+        ck_assert_int_ge(st[k], 0);
+    bound = epi_fmat_memory_bound(0) + 1024 + 8 * epi_fmat_memory_bound(160);
+    printf("batch of 3 pairs (100, 40, 160 points), 1 worker: peak %zu bytes, %ld allocations, %ld malloc calls; "
+           "handle + 1 KiB + 8 x epi_fmat_memory_bound(160) = %zu\n", a.peak, a.allocs, sys_calls, bound);
     ck_assert_int_eq(sys_calls, 0);
-    ck_assert_msg(a.peak <= epi_recon_memory_bound(n), "peak %zu > bound %zu", a.peak, epi_recon_memory_bound(n));
-    ck_assert_msg(a.peak > epi_recon_memory_bound(n) / 2, "the bound %zu is loose (peak %zu)",
-                  epi_recon_memory_bound(n), a.peak);
+    ck_assert_uint_le(a.peak, bound);
+    ck_assert_uint_gt(a.peak, epi_fmat_memory_bound(160)); /* the worker's memory is the arena's */
+    epi_fmat_free(e);
     ck_assert_int_eq(a.live, 0);
+    ck_assert_int_eq(a.allocs, a.frees);
 }
 END_TEST
 
@@ -300,38 +241,42 @@ START_TEST(reserved_steady_state)
 {
     const size_t n = 100;
     arena a;
-    epi_fmat *e;
-    epi_recon *r;
+    void *h[NKINDS];
     long before;
     int k;
-    make_scene(n);
+    emb_make_scenes(n);
     arena_init(&a);
-    e = epi_fmat_create_with_allocator(arena_alloc, arena_free, &a);
-    r = epi_recon_create_with_allocator(arena_alloc, arena_free, &a);
-    ck_assert_ptr_nonnull(e);
-    ck_assert_ptr_nonnull(r);
-    ck_assert_int_eq(epi_fmat_reserve(e, n), EPI_OK);
-    ck_assert_int_eq(epi_recon_reserve(r, n), EPI_OK);
+    for (k = 0; k < NKINDS; k++) {
+        h[k] = kinds[k].create(&a);
+        ck_assert_ptr_nonnull(h[k]);
+        ck_assert_int_eq(kinds[k].reserve(h[k], n), EPI_OK);
+    }
     before = a.allocs;
     sys_calls = 0;
     watching = 1;
     for (k = 0; k < 1000; k++) {
         size_t m = n - (size_t)(k % 3) * 40; /* 100, 60, 20 points */
         if (k % 10 == 9)
-            recon_calls(r, m, k % 5, (k / 10) % 9);
+            emb_recon_calls((epi_recon *)h[1], m, k % 5, (k / 10) % 9);
         else if (k % 10 == 8)
-            utility_calls(m);
+            emb_utility_calls(m);
+        else if (k % 10 == 7)
+            emb_emat_calls((epi_emat *)h[2], m, (k / 10) % 3 == 2 ? EPI_EMAT_ROBUST_LO_RANSAC : (k / 10) % 3);
+        else if (k % 10 == 6)
+            emb_hmat_calls((epi_hmat *)h[3], m, (k / 10) % 3, (k / 30) % 3 == 2 ? EPI_HMAT_ROBUST_LO_RANSAC
+                                                                                : (k / 30) % 3);
         else
-            fmat_calls(e, m, k % 9, (k / 9) % 5);
+            emb_fmat_calls((epi_fmat *)h[0], m, k % 9, (k / 9) % 5);
     }
     watching = 0;
     CHECK_NO_FAILURE();
-    printf("reserved N = %zu: %ld allocations and %ld malloc calls in 1000 calls (peak %zu bytes, bounds %zu + %zu)\n",
-           n, a.allocs - before, sys_calls, a.peak, epi_fmat_memory_bound(n), epi_recon_memory_bound(n));
+    printf("reserved N = %zu: %ld allocations and %ld malloc calls in 1000 calls (peak %zu bytes, bounds %zu + %zu + "
+           "%zu + %zu)\n", n, a.allocs - before, sys_calls, a.peak, epi_fmat_memory_bound(n),
+           epi_recon_memory_bound(n), epi_emat_memory_bound(n), epi_hmat_memory_bound(n));
     ck_assert_int_eq(a.allocs - before, 0);
     ck_assert_int_eq(sys_calls, 0);
-    epi_fmat_free(e);
-    epi_recon_free(r);
+    for (k = 0; k < NKINDS; k++)
+        kinds[k].destroy(h[k]);
     ck_assert_int_eq(a.live, 0);
 }
 END_TEST
@@ -339,40 +284,89 @@ END_TEST
 /* the arena is really used, and refusing memory is a clean failure */
 START_TEST(arena_limits)
 {
+    static const double I[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
     arena a;
     epi_fmat *e;
-    double F[9];
-    make_scene(100);
+    epi_emat *em;
+    epi_hmat *hm;
+    double F[9], out81[81];
+    int k;
+    emb_make_scenes(100);
     ck_assert_ptr_null(epi_fmat_create_with_allocator(NULL, arena_free, &a));
     ck_assert_ptr_null(epi_recon_create_with_allocator(arena_alloc, NULL, &a));
+    ck_assert_ptr_null(epi_emat_create_with_allocator(NULL, arena_free, &a));
+    ck_assert_ptr_null(epi_hmat_create_with_allocator(arena_alloc, NULL, &a));
     arena_init(&a);
     a.cap = epi_fmat_memory_bound(0) + HDR; /* room for the handle only */
     e = epi_fmat_create_with_allocator(arena_alloc, arena_free, &a);
     ck_assert_ptr_nonnull(e);
     ck_assert_int_eq(a.allocs, 1);
     ck_assert_int_eq(epi_fmat_set_param(e, EPI_FMAT_METHOD, EPI_FMAT_METHOD_GOLD_STANDARD), EPI_OK);
-    ck_assert_int_eq(epi_fmat_estimate(e, T1, T2, 100, F), EPI_E_NO_MEMORY);
+    ck_assert_int_eq(epi_fmat_estimate(e, emb_T1, emb_T2, 100, F), EPI_E_NO_MEMORY);
     ck_assert_int_eq(epi_fmat_reserve(e, 100), EPI_E_NO_MEMORY);
     ck_assert_int_eq(epi_fmat_reserve(e, SIZE_MAX / 2), EPI_E_OVERFLOW);
     ck_assert_int_eq(epi_fmat_set_param(e, EPI_FMAT_METHOD, EPI_FMAT_METHOD_EFNS), EPI_OK);
-    ck_assert_int_eq(epi_fmat_estimate(e, T1, T2, 100, F), EPI_OK); /* EFNS needs no workspace */
+    ck_assert_int_eq(epi_fmat_estimate(e, emb_T1, emb_T2, 100, F), EPI_OK); /* EFNS needs no workspace */
     epi_fmat_free(e);
     ck_assert_int_eq(a.live, 0);
-    printf("handles alone: epi_fmat %zu bytes, epi_recon %zu bytes (memory_bound(0))\n", epi_fmat_memory_bound(0),
-           epi_recon_memory_bound(0));
+    /* emat and hmat: room for the handle only, then for all of N = 100 but one byte */
+    for (k = 0; k < 2; k++) {
+        arena_init(&a);
+        a.cap = k ? arena_need(epi_emat_memory_bound, 100) - 1 : arena_need(epi_emat_memory_bound, 0);
+        em = epi_emat_create_with_allocator(arena_alloc, arena_free, &a);
+        ck_assert_ptr_nonnull(em);
+        ck_assert_int_eq(epi_emat_estimate(em, emb_T1, emb_T2, 100, I, I, F), EPI_E_NO_MEMORY);
+        ck_assert_str_ne(epi_emat_last_message(em), "");
+        ck_assert_int_eq(epi_emat_reserve(em, 100), EPI_E_NO_MEMORY);
+        ck_assert_int_eq(epi_emat_pose(em, F, F), EPI_E_NO_RESULT);
+        epi_emat_free(em);
+        ck_assert_int_eq(a.live, 0);
+        arena_init(&a);
+        a.cap = k ? arena_need(epi_hmat_memory_bound, 100) - 1 : arena_need(epi_hmat_memory_bound, 0);
+        hm = epi_hmat_create_with_allocator(arena_alloc, arena_free, &a);
+        ck_assert_ptr_nonnull(hm);
+        ck_assert_int_eq(epi_hmat_estimate(hm, emb_T1, emb_T2, 100, F), EPI_E_NO_MEMORY);
+        ck_assert_int_eq(epi_hmat_reserve(hm, 100), EPI_E_NO_MEMORY);
+        ck_assert_int_eq(epi_hmat_covariance(hm, out81), EPI_E_NO_RESULT);
+        epi_hmat_free(hm);
+        ck_assert_int_eq(a.live, 0);
+    }
+    /* exactly the bound (plus the arena's headers and rounding): enough */
+    arena_init(&a);
+    a.cap = arena_need(epi_emat_memory_bound, 100);
+    em = epi_emat_create_with_allocator(arena_alloc, arena_free, &a);
+    ck_assert_int_eq(epi_emat_reserve(em, 100), EPI_OK);
+    ck_assert_int_eq(epi_emat_reserve(em, SIZE_MAX / 2), EPI_E_OVERFLOW);
+    epi_emat_free(em);
+    arena_init(&a);
+    a.cap = arena_need(epi_hmat_memory_bound, 100);
+    hm = epi_hmat_create_with_allocator(arena_alloc, arena_free, &a);
+    ck_assert_int_eq(epi_hmat_reserve(hm, 100), EPI_OK);
+    ck_assert_int_eq(epi_hmat_reserve(hm, SIZE_MAX / 2), EPI_E_OVERFLOW);
+    epi_hmat_free(hm);
+    ck_assert_int_eq(a.live, 0);
+    printf("handles alone: epi_fmat %zu bytes, epi_recon %zu, epi_emat %zu, epi_hmat %zu (memory_bound(0))\n",
+           epi_fmat_memory_bound(0), epi_recon_memory_bound(0), epi_emat_memory_bound(0), epi_hmat_memory_bound(0));
     ck_assert_int_eq(epi_fmat_memory_bound(SIZE_MAX / 2), 0);
     ck_assert_int_eq(epi_recon_memory_bound(SIZE_MAX / 2), 0);
+    ck_assert_int_eq(epi_emat_memory_bound(SIZE_MAX / 2), 0);
+    ck_assert_int_eq(epi_hmat_memory_bound(SIZE_MAX / 2), 0);
     /* near the largest n the checks accept, the sums overflow: 0, never a wrapped value */
     ck_assert_int_eq(epi_fmat_memory_bound(SIZE_MAX / 64), 0);
     ck_assert_int_eq(epi_recon_memory_bound(SIZE_MAX / 64), 0);
+    ck_assert_int_eq(epi_hmat_memory_bound(SIZE_MAX / 64), 0);
+    ck_assert_uint_ge(epi_emat_memory_bound(SIZE_MAX / 64), 42 * (SIZE_MAX / 64));
     ck_assert_uint_ge(epi_fmat_memory_bound(SIZE_MAX / 256), 124 * (SIZE_MAX / 256));
     ck_assert_uint_ge(epi_recon_memory_bound(SIZE_MAX / 256), 177 * (SIZE_MAX / 256));
+    ck_assert_uint_ge(epi_hmat_memory_bound(SIZE_MAX / 256), 65 * (SIZE_MAX / 256));
     arena_init(&a);
     e = epi_fmat_create_with_allocator(arena_alloc, arena_free, &a);
     ck_assert_int_eq(epi_fmat_reserve(e, SIZE_MAX / 64), EPI_E_NO_MEMORY); /* the arena refuses */
     epi_fmat_free(e);
     ck_assert_int_eq(a.live, 0);
     ck_assert_int_eq(epi_fmat_reserve(NULL, 8), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_emat_reserve(NULL, 8), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_hmat_reserve(NULL, 8), EPI_E_INVALID_ARG);
     /* the interposition sees the default allocator: the zero counts above are not vacuous */
     sys_calls = 0;
     watching = 1;
@@ -389,9 +383,13 @@ END_TEST
  * Each heavy entry point runs on a thread whose stack is painted first; the
  * deepest byte it changed is its whole stack use, LAPACK and libc included
  * (tests/stack/stack_report.py bounds the library's own frames statically).
- * docs/embedded.md asks for a 32 KiB stack: this is the check. */
+ * docs/embedded.md asks for a 32 KiB stack, 48 KiB for a thread that calls
+ * epi_emat_estimate or epi_five_point (the 5-point solver's 10 x 10
+ * eigenproblem: reference LAPACK's dgeev reaches dhseqr, whose frame keeps a
+ * 49 x 49 local matrix, 19 KiB): this is the check. */
 #define STACK_BYTES (256u << 10)
 #define STACK_ASKED (32u << 10)
+#define STACK_ASKED_FIVE_POINT (48u << 10)
 static union {
     unsigned char b[STACK_BYTES];
     double align;
@@ -407,6 +405,8 @@ static void *stack_run(void *arg)
     const stack_job *j = (const stack_job *)arg;
     epi_fmat *e;
     epi_recon *r;
+    epi_emat *em;
+    epi_hmat *hm;
     double cov[81];
     switch (j->what) {
     case 0: /* every method with LO-RANSAC, then without robust estimation */
@@ -414,8 +414,8 @@ static void *stack_run(void *arg)
         if (e != NULL) {
             int m;
             for (m = 0; m <= EPI_FMAT_METHOD_GOLD_STANDARD; m++) {
-                fmat_calls(e, j->n, m, EPI_FMAT_ROBUST_LO_RANSAC);
-                fmat_calls(e, j->n, m, EPI_FMAT_ROBUST_NONE);
+                emb_fmat_calls(e, j->n, m, EPI_FMAT_ROBUST_LO_RANSAC);
+                emb_fmat_calls(e, j->n, m, EPI_FMAT_ROBUST_NONE);
                 OK(epi_fmat_covariance(e, cov));
             }
         }
@@ -426,12 +426,24 @@ static void *stack_run(void *arg)
         if (r != NULL) {
             int f;
             for (f = 0; f <= EPI_FOCAL_KNOWN; f++)
-                recon_calls(r, j->n, f, EPI_FMAT_METHOD_GOLD_STANDARD);
+                emb_recon_calls(r, j->n, f, EPI_FMAT_METHOD_GOLD_STANDARD);
         }
         epi_recon_free(r);
         break;
+    case 2:
+        em = epi_emat_create();
+        if (em != NULL)
+            emb_emat_all(em, j->n);
+        epi_emat_free(em);
+        break;
+    case 3:
+        hm = epi_hmat_create();
+        if (hm != NULL)
+            emb_hmat_all(hm, j->n);
+        epi_hmat_free(hm);
+        break;
     default:
-        utility_calls(j->n);
+        emb_utility_calls(j->n);
         break;
     }
     return NULL;
@@ -439,13 +451,16 @@ static void *stack_run(void *arg)
 
 START_TEST(stack_measured)
 {
-    static const char *names[3] = { "epi_fmat_* (every method, robust and not)", "epi_recon_* (every focal method)",
+    static const char *names[5] = { "epi_fmat_* (every method, robust and not)", "epi_recon_* (every focal method)",
+                                    "epi_emat_* (every robust mode)", "epi_hmat_* (every method and robust mode)",
                                     "the functions without a handle" };
+    static const unsigned asked[5] = { STACK_ASKED, STACK_ASKED, STACK_ASKED_FIVE_POINT, STACK_ASKED,
+                                       STACK_ASKED_FIVE_POINT };
     stack_job j;
     pthread_attr_t at;
     pthread_t th;
     size_t used, k;
-    make_scene(100);
+    emb_make_scenes(100);
     j.what = _i;
     j.n = 100;
     memset(stack_mem.b, 0xA5, sizeof stack_mem.b);
@@ -462,8 +477,8 @@ START_TEST(stack_measured)
 #ifdef SANITIZED
     used = 0; /* sanitizers enlarge every frame: the budget is for the library as shipped */
 #endif
-    ck_assert_msg(used <= STACK_ASKED, "%s used %zu bytes of stack, docs/embedded.md asks for %u", names[_i], used,
-                  STACK_ASKED);
+    ck_assert_msg(used <= asked[_i], "%s used %zu bytes of stack, docs/embedded.md asks for %u", names[_i], used,
+                  asked[_i]);
 }
 END_TEST
 
@@ -474,11 +489,11 @@ int main(void)
     SRunner *sr;
     int failed;
     tcase_set_timeout(tc, 600);
-    tcase_add_loop_test(tc, fmat_arena, 0, 3);
-    tcase_add_loop_test(tc, recon_arena, 0, 3);
+    tcase_add_loop_test(tc, handle_arena, 0, 3 * NKINDS);
+    tcase_add_test(tc, batch_arena);
     tcase_add_test(tc, reserved_steady_state);
     tcase_add_test(tc, arena_limits);
-    tcase_add_loop_test(tc, stack_measured, 0, 3);
+    tcase_add_loop_test(tc, stack_measured, 0, 5);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);
