@@ -17,25 +17,32 @@
 #include <stdlib.h>
 
 #include "internal.h"
+#include "planar.h"
 #include "rel_util.h"
 
 enum {
     S_FMAT_CREATE, S_FMAT_ESTIMATE, S_FMAT_RESULTS, S_KCR, S_SAMPSON, S_SEVEN,
     S_RECON_CREATE, S_RECON_SETUP, S_RECON_RUN, S_RECON_RESULTS,
     S_FOCAL, S_MOTION, S_TRI_OPT, S_TRI_PTS, S_FROM_POSE,
-    S_RECON_CAMERAS /* epi_recon_set_cameras, then the run */
+    S_RECON_CAMERAS, /* epi_recon_set_cameras, then the run */
+    S_EMAT_CREATE, S_EMAT_ESTIMATE, S_EMAT_RESERVE, S_HMAT_CREATE, S_HMAT_ESTIMATE, S_HMAT_RESERVE
 };
 
 typedef struct ctx {
     int scenario, variant;
     epi_fmat *e;
     epi_recon *r;
+    epi_emat *em;
+    epi_hmat *hm;
     double out[2048];     /* every output of the call, sentinel-filled */
     unsigned char mask[512];
 } ctx;
 
 static epi_synth_scene sc;
 static double nx1[1024], nx2[1024];
+static epi_planar_scene ps; /* for epi_hmat */
+static double px1[1024], px2[1024];
+static const int robust_modes[4] = { 0, 1, 2, 4 }; /* NONE, RANSAC, MSAC, LO_RANSAC of emat and hmat */
 
 static void data(void)
 {
@@ -49,6 +56,30 @@ static void data(void)
     epi_synth_noisy(&sc, &r, 0.5, nx1, nx2);
     for (k = 0; k < sc.n; k += 6) /* outliers for the robust variants */
         nx2[2 * k] += 60.0;
+    {
+        const double prot[3] = { 0.05, -0.1, 0.02 }, pt[3] = { 0.3, 0.05, 0.1 };
+        epi_planar_make(&ps, &r, 200, 30.0, prot, pt, 800.0);
+        for (k = 0; k < 2 * ps.n; k++) {
+            px1[k] = ps.x1[k] + 0.5 * epi_synth_gauss(&r);
+            px2[k] = ps.x2[k] + 0.5 * epi_synth_gauss(&r);
+        }
+        for (k = 0; k < ps.n; k += 7)
+            px2[2 * k + 1] -= 45.0;
+    }
+}
+
+/* camera matrices of the sphere scene, for epi_emat */
+static void cameras(double K1[9], double K2[9])
+{
+    memset(K1, 0, 9 * sizeof(double));
+    memset(K2, 0, 9 * sizeof(double));
+    K1[0] = K1[4] = sc.f1;
+    K1[2] = sc.pp1[0];
+    K1[5] = sc.pp1[1];
+    K2[0] = K2[4] = sc.f2;
+    K2[2] = sc.pp2[0];
+    K2[5] = sc.pp2[1];
+    K1[8] = K2[8] = 1.0;
 }
 
 /* outside the measured call: create handles, fill outputs */
@@ -58,6 +89,8 @@ static void prepare(ctx *c)
     memset(c->mask, 0xAA, sizeof c->mask);
     c->e = NULL;
     c->r = NULL;
+    c->em = NULL;
+    c->hm = NULL;
     switch (c->scenario) {
     case S_FMAT_ESTIMATE:
     case S_FMAT_RESULTS:
@@ -91,6 +124,21 @@ static void prepare(ctx *c)
     case S_RECON_CAMERAS:
         c->r = epi_recon_create();
         ck_assert_ptr_nonnull(c->r);
+        break;
+    case S_EMAT_ESTIMATE:
+    case S_EMAT_RESERVE:
+        c->em = epi_emat_create();
+        ck_assert_ptr_nonnull(c->em);
+        epi_emat_set_param(c->em, EPI_EMAT_ROBUST, robust_modes[c->variant]);
+        epi_emat_set_param(c->em, EPI_EMAT_ROBUST_MAX_TRIALS, 200);
+        break;
+    case S_HMAT_ESTIMATE:
+    case S_HMAT_RESERVE:
+        c->hm = epi_hmat_create();
+        ck_assert_ptr_nonnull(c->hm);
+        epi_hmat_set_param(c->hm, EPI_HMAT_METHOD, c->variant % 3);
+        epi_hmat_set_param(c->hm, EPI_HMAT_ROBUST, robust_modes[c->variant / 3]);
+        epi_hmat_set_param(c->hm, EPI_HMAT_ROBUST_MAX_TRIALS, 200);
         break;
     default:
         break;
@@ -176,6 +224,37 @@ static epi_status call(ctx *c)
         EPI_TRY(epi_recon_set_cameras(c->r, K1, K2));
         return epi_recon_run(c->r, nx1, nx2, sc.n);
     }
+    case S_EMAT_CREATE:
+        c->em = epi_emat_create();
+        return c->em == NULL ? EPI_E_NO_MEMORY : EPI_OK;
+    case S_EMAT_RESERVE: /* pre-sized: the estimate then allocates nothing */
+    case S_EMAT_ESTIMATE: {
+        double K1[9], K2[9];
+        if (c->scenario == S_EMAT_RESERVE)
+            EPI_TRY(epi_emat_reserve(c->em, sc.n));
+        cameras(K1, K2);
+        st = epi_emat_estimate(c->em, nx1, nx2, sc.n, K1, K2, o);
+        if (st < 0)
+            return st;
+        EPI_TRY(epi_emat_pose(c->em, o + 9, o + 18));
+        EPI_TRY(epi_emat_get_info(c->em, EPI_EMAT_INFO_RESIDUAL, o + 21));
+        EPI_TRY(epi_emat_inliers(c->em, c->mask, sc.n));
+        return st;
+    }
+    case S_HMAT_CREATE:
+        c->hm = epi_hmat_create();
+        return c->hm == NULL ? EPI_E_NO_MEMORY : EPI_OK;
+    case S_HMAT_RESERVE:
+    case S_HMAT_ESTIMATE:
+        if (c->scenario == S_HMAT_RESERVE)
+            EPI_TRY(epi_hmat_reserve(c->hm, ps.n));
+        st = epi_hmat_estimate(c->hm, px1, px2, ps.n, o);
+        if (st < 0)
+            return st;
+        EPI_TRY(epi_hmat_covariance(c->hm, o + 9));
+        EPI_TRY(epi_hmat_get_info(c->hm, EPI_HMAT_INFO_RESIDUAL, o + 90));
+        EPI_TRY(epi_hmat_inliers(c->hm, c->mask, ps.n));
+        return st;
     default:
         return EPI_E_INVALID_ARG;
     }
@@ -194,6 +273,16 @@ static void check_failed_state(ctx *c)
         ck_assert_int_eq(epi_fmat_get_info(c->e, EPI_FMAT_INFO_RESIDUAL, &v), EPI_E_NO_RESULT);
         ck_assert_str_ne(epi_fmat_last_message(c->e), "");
     }
+    if (c->scenario == S_EMAT_ESTIMATE || c->scenario == S_EMAT_RESERVE) {
+        double v;
+        ck_assert_int_eq(epi_emat_get_info(c->em, EPI_EMAT_INFO_RESIDUAL, &v), EPI_E_NO_RESULT);
+        ck_assert_str_ne(epi_emat_last_message(c->em), "");
+    }
+    if (c->scenario == S_HMAT_ESTIMATE || c->scenario == S_HMAT_RESERVE) {
+        double v;
+        ck_assert_int_eq(epi_hmat_get_info(c->hm, EPI_HMAT_INFO_RESIDUAL, &v), EPI_E_NO_RESULT);
+        ck_assert_str_ne(epi_hmat_last_message(c->hm), "");
+    }
     if (c->scenario == S_RECON_RUN || c->scenario == S_RECON_CAMERAS) {
         double v;
         ck_assert_int_eq(epi_recon_get_info(c->r, EPI_RECON_INFO_F1, &v), EPI_E_NO_RESULT);
@@ -205,8 +294,12 @@ static void cleanup(ctx *c)
 {
     epi_fmat_free(c->e);
     epi_recon_free(c->r);
+    epi_emat_free(c->em);
+    epi_hmat_free(c->hm);
     c->e = NULL;
     c->r = NULL;
+    c->em = NULL;
+    c->hm = NULL;
 }
 
 static void alloc_loop(int scenario, int variant)
@@ -253,7 +346,8 @@ static void alloc_loop(int scenario, int variant)
                           variant, k, persistent ? "and all later" : "once", st);
             check_failed_state(&c);
             /* the handle still works, and gives the reference result */
-            if (scenario != S_FMAT_CREATE && scenario != S_RECON_CREATE) {
+            if (scenario != S_FMAT_CREATE && scenario != S_RECON_CREATE && scenario != S_EMAT_CREATE &&
+                scenario != S_HMAT_CREATE) {
                 rel_fill(c.out, REL_COUNT(c.out));
                 memset(c.mask, 0xAA, sizeof c.mask);
                 st = call(&c);
@@ -301,6 +395,18 @@ END_TEST
 START_TEST(from_pose) { alloc_loop(S_FROM_POSE, 0); }
 END_TEST
 START_TEST(recon_cameras) { alloc_loop(S_RECON_CAMERAS, _i); }
+END_TEST
+START_TEST(emat_create) { alloc_loop(S_EMAT_CREATE, 0); }
+END_TEST
+START_TEST(emat_estimate) { alloc_loop(S_EMAT_ESTIMATE, _i); } /* robust_modes[_i] */
+END_TEST
+START_TEST(emat_reserve) { alloc_loop(S_EMAT_RESERVE, _i); }
+END_TEST
+START_TEST(hmat_create) { alloc_loop(S_HMAT_CREATE, 0); }
+END_TEST
+START_TEST(hmat_estimate) { alloc_loop(S_HMAT_ESTIMATE, _i); } /* method + 3 * robust mode */
+END_TEST
+START_TEST(hmat_reserve) { alloc_loop(S_HMAT_RESERVE, _i); }
 END_TEST
 
 /* The batch call (threads = 1: the injector is per thread). A failure
@@ -417,6 +523,12 @@ int main(void)
     tcase_add_test(tc, from_pose);
     tcase_add_test(tc, fmat_batch);
     tcase_add_loop_test(tc, recon_cameras, 0, 2);
+    tcase_add_test(tc, emat_create);
+    tcase_add_loop_test(tc, emat_estimate, 0, 4);
+    tcase_add_loop_test(tc, emat_reserve, 0, 4);
+    tcase_add_test(tc, hmat_create);
+    tcase_add_loop_test(tc, hmat_estimate, 0, 12);
+    tcase_add_loop_test(tc, hmat_reserve, 0, 12);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);
