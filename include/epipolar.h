@@ -412,7 +412,9 @@ EPI_API void epi_fmat_free(epi_fmat *est);
  *                   growing the workspace releases the smaller block).
  *  @param user      passed to both, untouched; may be NULL.
  *  The library never calls realloc. Both functions are called only from
- *  calls on this handle (or a recon handle that owns it), on that thread.
+ *  calls on this handle (or a recon handle that owns it), on that thread;
+ *  epi_fmat_estimate_batch with threads > 1 also calls them from its
+ *  worker threads, concurrently (the allocator must then be thread-safe).
  *  @return the handle, or NULL (alloc_fn or free_fn NULL, or out of
  *  memory). Free with epi_fmat_free, which uses free_fn.
  *  @since 1.1 */
@@ -547,7 +549,9 @@ EPI_API const char *epi_fmat_last_message(const epi_fmat *est);
  *         pair k (px^2).
  *  Memory: one handle and one workspace per worker, from the allocator of
  *  @p est, reused from pair to pair (it grows only for a pair larger than
- *  every earlier one of that worker). Afterwards @p est holds no result;
+ *  every earlier one of that worker), all released before the call
+ *  returns: per worker at most 8 blocks, each within epi_fmat_memory_bound
+ *  of the largest pair, and under 1 KiB of bookkeeping (docs/embedded.md). Afterwards @p est holds no result;
  *  its message names how many pairs failed and why the first one did.
  *  @return EPI_OK when the call was valid and every status is written
  *  (look at status_out for each pair); EPI_E_INVALID_ARG (NULL handle,

@@ -355,7 +355,8 @@ START_TEST(arena_limits)
     ck_assert_int_eq(epi_fmat_memory_bound(SIZE_MAX / 64), 0);
     ck_assert_int_eq(epi_recon_memory_bound(SIZE_MAX / 64), 0);
     ck_assert_int_eq(epi_hmat_memory_bound(SIZE_MAX / 64), 0);
-    ck_assert_uint_ge(epi_emat_memory_bound(SIZE_MAX / 64), 42 * (SIZE_MAX / 64));
+    /* emat: 4n doubles, n indices, 2n bytes and the n-byte mask */
+    ck_assert_uint_ge(epi_emat_memory_bound(SIZE_MAX / 64), (35 + sizeof(size_t)) * (SIZE_MAX / 64));
     ck_assert_uint_ge(epi_fmat_memory_bound(SIZE_MAX / 256), 124 * (SIZE_MAX / 256));
     ck_assert_uint_ge(epi_recon_memory_bound(SIZE_MAX / 256), 177 * (SIZE_MAX / 256));
     ck_assert_uint_ge(epi_hmat_memory_bound(SIZE_MAX / 256), 65 * (SIZE_MAX / 256));
