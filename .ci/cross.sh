@@ -1,15 +1,14 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# CI stage: cross-build the library and the C test suite for arm64 with
-# Debian's cross compiler and multiarch LAPACKE, and run the C tests (ctest)
-# under qemu-user. ARCHES="arm64 armhf" adds armhf when its LAPACKE exists
-# (the default is arm64 only, to stay within the stage's time). Prints one
+# CI stage: cross-build the library and the C test suite for arm64 and
+# armhf with Debian's cross compilers and multiarch LAPACKE, and run the C
+# tests (ctest) under qemu-user (ARCHES="arm64" for one of them). Prints one
 # line with the time of each architecture. Run as root (or with sudo).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-ARCHES=${ARCHES:-arm64}
+ARCHES=${ARCHES:-arm64 armhf}
 JOBS=${JOBS:-2}
 
 triplet() {
@@ -46,10 +45,10 @@ for a in $ARCHES; do
   t1=$(date +%s)
   # consumer builds a host program against the installed library: not for a cross build.
   # Check's per-test time limits are for native speed: qemu-user is several times slower.
+  # bitid fingerprints the x86-64 reference build: another architecture rounds differently.
   st=0
   CK_TIMEOUT_MULTIPLIER=${CK_TIMEOUT_MULTIPLIER:-10} \
-  # bitid fingerprints the x86-64 reference build: another architecture rounds differently
-  ctest --test-dir "$b" -j"$JOBS" --output-on-failure -E '^(consumer|bitid)$' || st=$?
+    ctest --test-dir "$b" -j"$JOBS" --output-on-failure -E '^(consumer|bitid)$' || st=$?
   t2=$(date +%s)
   echo "cross $a: build $((t1 - t0)) s, ctest under $(basename "$(grep -m1 '^EPI_QEMU:' "$b/CMakeCache.txt" | cut -d= -f2)") $((t2 - t1)) s, total $((t2 - t0)) s$([ "$st" -eq 0 ] || echo ", FAILED")"
   [ "$st" -eq 0 ] || exit "$st"

@@ -28,15 +28,36 @@ void epi__rng_seed(uint64_t *s, uint64_t seed)
     (void)epi__rng_next(s); /* decorrelate neighbouring seeds */
 }
 
+#if SIZE_MAX <= 0xFFFFFFFFu
+/* a mod m for m < 2^32 by shift and subtract: on 32-bit targets a 64-bit
+ * % is a libgcc call whose division-by-zero path raises SIGFPE (the
+ * library imports nothing that can end the process), and the results are
+ * those of %, bit for bit */
+static uint64_t epi__mod64(uint64_t a, uint64_t m)
+{
+    uint64_t r = 0;
+    int i;
+    for (i = 63; i >= 0; i--) {
+        r = (r << 1) | ((a >> i) & 1u); /* r < 2m < 2^33: no overflow */
+        if (r >= m)
+            r -= m;
+    }
+    return r;
+}
+#  define EPI__MOD64(a, m) epi__mod64((a), (m))
+#else
+#  define EPI__MOD64(a, m) ((a) % (m))
+#endif
+
 size_t epi__rng_below(uint64_t *s, size_t n)
 {
     /* rejection of the top partial period: every residue equally likely */
-    const uint64_t m = (uint64_t)n, lim = UINT64_MAX - UINT64_MAX % m;
+    const uint64_t m = (uint64_t)n, lim = UINT64_MAX - EPI__MOD64(UINT64_MAX, m);
     uint64_t r;
     do
         r = epi__rng_next(s);
     while (r >= lim);
-    return (size_t)(r % m);
+    return (size_t)EPI__MOD64(r, m);
 }
 
 void epi__rng_distinct(uint64_t *s, size_t n, size_t k, size_t *idx)

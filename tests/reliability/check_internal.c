@@ -321,7 +321,7 @@ START_TEST(allocator_failure_from_below)
 {
     /* the underlying malloc refusing (a request near SIZE_MAX) is NULL, not
      * a crash (under ASan: allocator_may_return_null=1, set for this test) */
-    void *p = epi__alloc_array(NULL, SIZE_MAX / 16, 8);
+    void *p = epi__alloc_array(NULL, SIZE_MAX / 8, 8); /* SIZE_MAX - 7 bytes: also beyond a 32-bit heap */
     ck_assert_ptr_null(p);
     ck_assert(epi__overlaps(nx1, 8, NULL, 8) == 0);
     ck_assert(epi__overlaps(nx1, 8, nx1, 0) == 0);
