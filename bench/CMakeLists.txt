@@ -63,3 +63,12 @@ endif()
 
 # many pairs in one call (bench/batch)
 add_subdirectory(batch)
+
+# ---------------------------------------------------------------- breakdown
+# the cost of each stage beside its floor: calls the library's internal
+# kernels, so it links the static library and includes src/
+add_executable(epi_bench_breakdown breakdown.c scene.c)
+target_include_directories(epi_bench_breakdown PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(epi_bench_breakdown PRIVATE ${EPI_WARNINGS})
+target_link_libraries(epi_bench_breakdown PRIVATE epipolar_static m)
+set_target_properties(epi_bench_breakdown PROPERTIES OUTPUT_NAME breakdown)
