@@ -17,16 +17,17 @@ static int epi__fmat_minimises_J(int method)
            method == EPI_FMAT_METHOD_GOLD_STANDARD;
 }
 
-/* The unconstrained or constrained start chosen by EPI_FMAT_INIT. */
+/* The unconstrained or constrained start chosen by EPI_FMAT_INIT; mono:
+ * the monomial sums of d from the LS pass, or NULL. */
 static epi_status epi__fmat_start(const epi__fitter *f, const epi__data *d, int init, const epi__opts *o,
-                                  const double u_ls[9], double u[9], int *converged)
+                                  const double u_ls[9], const double *mono, double u[9], int *converged)
 {
     epi__iterinfo it;
     if (init == EPI_FMAT_INIT_LS) {
         memcpy(u, u_ls, 9 * sizeof(double));
         return EPI_OK;
     }
-    EPI_TRY(epi__fmat_taubin(f->msg, d, u));
+    EPI_TRY(epi__fmat_taubin_from(f->msg, d, mono, u));
     if (init == EPI_FMAT_INIT_ML_OPTIMAL) {
         EPI_TRY(epi__fmat_ml(f->msg, d, u, o, &it));
         *converged &= it.converged;
@@ -39,15 +40,15 @@ static epi_status epi__fmat_start(const epi__fitter *f, const epi__data *d, int 
 
 /* Section 6: LM7 from optimally corrected ML, and EFNS; the smaller J wins. */
 static epi_status epi__fmat_hybrid(const epi__fitter *f, const epi__data *d, int init, int warm, const epi__opts *o,
-                                   const double u_ls[9], epi__fit *r, epi__iterinfo *it)
+                                   const double u_ls[9], const double *mono, epi__fit *r, epi__iterinfo *it)
 {
     double ua[9], ub[9];
     int ca = 1, cb = 1;
     epi__iterinfo ita, itb;
-    EPI_TRY(epi__fmat_start(f, d, warm ? init : EPI_FMAT_INIT_ML_OPTIMAL, o, u_ls, ua, &ca));
+    EPI_TRY(epi__fmat_start(f, d, warm ? init : EPI_FMAT_INIT_ML_OPTIMAL, o, u_ls, mono, ua, &ca));
     EPI_TRY(epi__fmat_lm7(f->msg, d, ua, o, &ita));
     ca &= ita.converged;
-    EPI_TRY(epi__fmat_start(f, d, init, o, u_ls, ub, &cb));
+    EPI_TRY(epi__fmat_start(f, d, init, o, u_ls, mono, ub, &cb));
     EPI_TRY(epi__fmat_efns(f->msg, d, ub, o, &itb));
     cb &= itb.converged;
     EPI_TRY(epi__fmat_svd_correct(f->msg, ua));
@@ -71,8 +72,8 @@ static epi_status epi__fmat_hybrid(const epi__fitter *f, const epi__data *d, int
  * iterations start from u_ls, a vector close to the result (the local
  * optimisation of robust estimation), instead of EPI_FMAT_INIT. tilde:
  * the Gold Standard's 4n corrections (scratch). */
-static epi_status epi__fmat_run(const epi__fitter *f, const epi__data *d, const double u_ls[9], int warm,
-                                double *tilde, epi__fit *r)
+static epi_status epi__fmat_run(const epi__fitter *f, const epi__data *d, const double u_ls[9], const double *mono,
+                                int warm, double *tilde, epi__fit *r)
 {
     const epi__fmat_config *cfg = f->cfg;
     const int method = cfg->method;
@@ -93,13 +94,13 @@ static epi_status epi__fmat_run(const epi__fitter *f, const epi__data *d, const 
         memcpy(u, u_ls, 9 * sizeof(double));
         break;
     case EPI_FMAT_METHOD_TAUBIN:
-        EPI_TRY(epi__fmat_taubin(f->msg, d, u));
+        EPI_TRY(epi__fmat_taubin_from(f->msg, d, mono, u));
         break;
     case EPI_FMAT_METHOD_ML_SVD:
     case EPI_FMAT_METHOD_ML_OPTIMAL:
         EPI_FAIL_IF(init == EPI_FMAT_INIT_ML_OPTIMAL, f->msg, EPI_E_INVALID_ARG,
                     "init = ml_optimal is not an initial value for the ML methods");
-        EPI_TRY(epi__fmat_start(f, d, init, &o, u_ls, u, &r->converged));
+        EPI_TRY(epi__fmat_start(f, d, init, &o, u_ls, mono, u, &r->converged));
         EPI_TRY(epi__fmat_ml(f->msg, d, u, &o, &it));
         r->converged &= it.converged;
         if (method == EPI_FMAT_METHOD_ML_OPTIMAL) {
@@ -110,25 +111,25 @@ static epi_status epi__fmat_run(const epi__fitter *f, const epi__data *d, const 
         }
         break;
     case EPI_FMAT_METHOD_LM7:
-        EPI_TRY(epi__fmat_start(f, d, init, &o, u_ls, u, &r->converged));
+        EPI_TRY(epi__fmat_start(f, d, init, &o, u_ls, mono, u, &r->converged));
         EPI_TRY(epi__fmat_lm7(f->msg, d, u, &o, &it));
         r->converged &= it.converged;
         break;
     case EPI_FMAT_METHOD_CFNS:
-        EPI_TRY(epi__fmat_start(f, d, init, &o, u_ls, u, &r->converged));
+        EPI_TRY(epi__fmat_start(f, d, init, &o, u_ls, mono, u, &r->converged));
         EPI_TRY(epi__fmat_cfns(f->msg, d, u, &o, &it));
         r->converged &= it.converged;
         break;
     case EPI_FMAT_METHOD_EFNS:
-        EPI_TRY(epi__fmat_start(f, d, init, &o, u_ls, u, &r->converged));
+        EPI_TRY(epi__fmat_start(f, d, init, &o, u_ls, mono, u, &r->converged));
         EPI_TRY(epi__fmat_efns(f->msg, d, u, &o, &it));
         r->converged &= it.converged;
         break;
     case EPI_FMAT_METHOD_HYBRID:
-        EPI_TRY(epi__fmat_hybrid(f, d, init, warm, &o, u_ls, r, &it));
+        EPI_TRY(epi__fmat_hybrid(f, d, init, warm, &o, u_ls, mono, r, &it));
         break;
     case EPI_FMAT_METHOD_GOLD_STANDARD:
-        EPI_TRY(epi__fmat_start(f, d, init, &o, u_ls, u, &r->converged));
+        EPI_TRY(epi__fmat_start(f, d, init, &o, u_ls, mono, u, &r->converged));
         EPI_TRY(epi__fmat_gold_standard(f->msg, d, u, &o, &it, tilde, &r->reproj, &r->method_used));
         r->converged &= it.converged;
         break;
@@ -179,7 +180,7 @@ epi_status epi__fmat_fit(const epi__fitter *f, const double *x1, const double *x
                          epi__fit *r)
 {
     epi__data d;
-    double u_ls[9], ls_eval[9];
+    double u_ls[9], ls_eval[9], mono[36];
     double *tilde = NULL;
     const int method = f->cfg->method;
     const int warm = F_start != NULL && method != EPI_FMAT_METHOD_LS && method != EPI_FMAT_METHOD_TAUBIN;
@@ -191,11 +192,14 @@ epi_status epi__fmat_fit(const epi__fitter *f, const double *x1, const double *x
     d.tilde = NULL;
     EPI_TRY(epi__fmat_frame(f, x1, x2, n, &d.fr));
     /* least squares first: it tests the rank of the data, and is the LS
-     * method's result and the LS initial value */
-    if (warm)
+     * method's result and the LS initial value; its pass over the points
+     * also gives Taubin's moments */
+    if (warm) {
         epi__frame_F_to_u(&d.fr, F_start, u_ls);
-    else
-        EPI_TRY(epi__fmat_ls_checked(f->msg, &d, u_ls, ls_eval));
+    } else {
+        epi__accum_monomials(&d, mono);
+        EPI_TRY(epi__fmat_ls_from(f->msg, &d, mono, u_ls, ls_eval));
+    }
 
     if (method == EPI_FMAT_METHOD_GOLD_STANDARD) {
         tilde = (double *)epi__alloc_array(f->alloc, 4 * n, sizeof(double));
@@ -205,7 +209,7 @@ epi_status epi__fmat_fit(const epi__fitter *f, const double *x1, const double *x
     r->iterations = 0;
     r->converged = 1;
     r->method_used = 0;
-    st = epi__fmat_run(f, &d, u_ls, warm, tilde, r);
+    st = epi__fmat_run(f, &d, u_ls, warm ? NULL : mono, warm, tilde, r);
     epi__release(f->alloc, tilde);
     if (st < 0)
         return st;

@@ -28,6 +28,11 @@ epi_status epi__fmat_taubin(epi__msg *msg, const epi__data *d, double u[9]);  /*
  *  undetermined. ls_eval_out (may be NULL) receives the 9 eigenvalues of
  *  M_LS / (n f0^4), ascending. */
 epi_status epi__fmat_ls_checked(epi__msg *msg, const epi__data *d, double u[9], double ls_eval_out[9]);
+/** The same two from the monomial sums of d (epi__accum_monomials; NULL:
+ *  accumulated here), so that LS and Taubin share one pass over the points. */
+epi_status epi__fmat_ls_from(epi__msg *msg, const epi__data *d, const double *mono, double u[9],
+                             double ls_eval_out[9]);
+epi_status epi__fmat_taubin_from(epi__msg *msg, const epi__data *d, const double *mono, double u[9]);
 
 /* Homography test (homography_test.c): planar scene or pure rotation. */
 int epi__fmat_homography_screen(const double ls_eval[9]);

@@ -4,10 +4,18 @@
 
 epi_status epi__fmat_taubin(epi__msg *msg, const epi__data *d, double u[9])
 {
+    return epi__fmat_taubin_from(msg, d, NULL, u);
+}
+
+epi_status epi__fmat_taubin_from(epi__msg *msg, const epi__data *d, const double *mono, double u[9])
+{
     double M8[64], N8[64], zbar[8], eval[8], evec[64], f02 = d->fr.f0 * d->fr.f0;
     double s = 1.0 / ((double)d->n * f02 * f02);
     int i;
-    epi__accum_taubin(d, M8, N8, zbar);
+    if (mono != NULL)
+        epi__taubin_from_monomials(mono, d->fr.f0, M8, N8, zbar);
+    else
+        epi__accum_taubin(d, M8, N8, zbar);
     for (i = 0; i < 64; i++) { /* scale to O(1); the eigenvectors do not change */
         M8[i] *= s;
         N8[i] *= s * f02;

@@ -206,7 +206,7 @@ static void epi__block_v0_sums(const epi__block *B, const double *c, double Sa[5
 
 /* L += sum c V0[xi] from those sums: sum c a a^T and sum c b b^T with
  * a_3 = b_3 = f0 */
-static void epi__v0_from_sums(const double Sa[5], const double Sb[5], double sum_c, double f0, double L[81])
+void epi__v0_from_sums(const double Sa[5], const double Sb[5], double sum_c, double f0, double L[81])
 {
     const double A[9] = { Sa[0], Sa[1], f0 * Sa[2], Sa[1], Sa[3], f0 * Sa[4], f0 * Sa[2], f0 * Sa[4], f0 * f0 * sum_c };
     const double Bb[9] = { Sb[0], Sb[1], f0 * Sb[2], Sb[1], Sb[3], f0 * Sb[4], f0 * Sb[2], f0 * Sb[4], f0 * f0 * sum_c };
@@ -218,6 +218,12 @@ void epi__accum_ls(const epi__data *d, double M[81])
     epi__block B;
     double Mu[45] = { 0 };
     size_t i0;
+    if (d->tilde == NULL) { /* monomials.c */
+        double C[36];
+        epi__accum_monomials(d, C);
+        epi__moment_from_monomials(C, d->fr.f0, M);
+        return;
+    }
     for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) {
         epi__block_load(d, i0, epi__block_len(d->n, i0), &B);
         epi__block_moment(&B, Mu);
@@ -227,35 +233,9 @@ void epi__accum_ls(const epi__data *d, double M[81])
 
 void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double zbar[8])
 {
-    epi__block B;
-    double zsum[8] = { 0 }, Sa[5] = { 0 }, Sb[5] = { 0 }, Mu[45] = { 0 }, N9[81] = { 0 }, count = 0.0;
-    size_t i0;
-    int r, c, k, e;
-    for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) { /* first pass: mean of z and sum of V0 (eq. 45, 44) */
-        epi__block_load(d, i0, epi__block_len(d->n, i0), &B);
-        for (r = 0; r < 8; r++)
-            zsum[r] += epi__block_dot(B.w, B.xi[r]);
-        epi__block_v0_sums(&B, B.w, Sa, Sb, &count);
-    }
-    for (r = 0; r < 8; r++)
-        zbar[r] = zsum[r] / count;
-    for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) { /* second pass: centred moments, stable for large offsets */
-        double z[8][EPI__BLOCK];
-        epi__block_load(d, i0, epi__block_len(d->n, i0), &B);
-        for (r = 0; r < 8; r++)
-            for (k = 0; k < EPI__BLOCK; k++)
-                z[r][k] = B.w[k] * (B.xi[r][k] - zbar[r]);
-        for (e = 0; e < 45; e++)
-            if (epi__upper_col[e] < 8)
-                Mu[e] += epi__block_dot(z[epi__upper_row[e]], z[epi__upper_col[e]]);
-    }
-    for (e = 0; e < 45; e++)
-        if (epi__upper_col[e] < 8)
-            M8[8 * epi__upper_row[e] + epi__upper_col[e]] = M8[8 * epi__upper_col[e] + epi__upper_row[e]] = Mu[e];
-    epi__v0_from_sums(Sa, Sb, count, d->fr.f0, N9);
-    for (r = 0; r < 8; r++)
-        for (c = 0; c < 8; c++)
-            N8[8 * r + c] = N9[9 * r + c];
+    double C[36];
+    epi__accum_monomials(d, C);
+    epi__taubin_from_monomials(C, d->fr.f0, M8, N8, zbar);
 }
 
 epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], double L[81], double *J)
@@ -265,6 +245,8 @@ epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], do
     const double f0 = d->fr.f0;
     size_t i0;
     int bad = 0;
+    if (d->tilde == NULL) /* the carriers are Kronecker products: monomials.c */
+        return epi__accum_ml_monomials(d, u, M, L, J);
     memcpy(v, u, sizeof v); /* a local copy: stores into B could alias u for all the compiler knows */
     for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) {
         const size_t nb = epi__block_len(d->n, i0);

@@ -167,8 +167,25 @@ void epi__symmetrize_upper(int n, double *A);
 
 /** M_LS = sum xi xi^T (000 eq. 40). */
 void epi__accum_ls(const epi__data *d, double M[81]);
-/** Taubin's 8x8 M_TB = sum z~ z~^T, N_TB = sum V0[z] and z bar (000 eqs. 44-45). */
+/** Taubin's 8x8 M_TB = sum z~ z~^T, N_TB = sum V0[z] and z bar (000 eqs.
+ *  44-45); d->tilde must be NULL. */
 void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double zbar[8]);
+/** L += sum c V0[xi] from Sa = sum c (x^2, x y, x, y^2, y), Sb the same in
+ *  x', y' (centred px) and sum_c = sum c. */
+void epi__v0_from_sums(const double Sa[5], const double Sb[5], double sum_c, double f0, double L[81]);
+
+/* --- the same sums through the carrier's Kronecker structure (monomials.c);
+ * for data without corrections (d->tilde == NULL, which is not checked) -- */
+
+/** C (6 x 6, row-major) = sum m_a m_b^T over the points, m_a = (x^2, x y, x,
+ *  y^2, y, 1) of the centred px coordinates of image 1, m_b those of image 2. */
+void epi__accum_monomials(const epi__data *d, double C[36]);
+/** sum xi xi^T (M_LS of eq. 40) from C. */
+void epi__moment_from_monomials(const double C[36], double f0, double M[81]);
+/** Taubin's M_TB, N_TB and z bar (eqs. 44-45) from C. */
+void epi__taubin_from_monomials(const double C[36], double f0, double M8[64], double N8[64], double zbar[8]);
+/** epi__accum_ml for d->tilde == NULL. */
+epi_status epi__accum_ml_monomials(const epi__data *d, const double u[9], double M[81], double L[81], double *J);
 /** M and L of 000 eq. (21) at u, and J of eq. (14). Any of M, L, J may be NULL.
  *  @return EPI_E_NUMERICAL if some (u, V0 u) vanishes. */
 epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], double L[81], double *J);
