@@ -44,8 +44,10 @@ epi_status epi__fmat_gold_standard(epi__msg *msg, const epi__data *d, double u[9
     for (k = 1; k <= o->max_iter; k++) {
         it->iterations = k;
         memcpy(u0, u, sizeof u0);
-        /* step 4: minimise eq. (98) subject to det F = 0, from the last u */
-        EPI_TRY(epi__fmat_efns(msg, &dh, u, o, &sub));
+        /* step 4: minimise eq. (98) subject to det F = 0, from the last u.
+         * In the first round x~ = 0 and xi^ is the plain carrier: d itself,
+         * whose moments take the faster path of uncorrected data */
+        EPI_TRY(epi__fmat_efns(msg, k == 1 ? d : &dh, u, o, &sub));
         if (!sub.converged) {
             epi__opts po = *o;
             memcpy(u, u0, sizeof u0);
