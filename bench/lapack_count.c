@@ -15,7 +15,8 @@ int epi_la_timing;
 static unsigned long epi_la_ever;
 
 static const char *const epi_la_names[EPI_LA_NKIND] = { "dsyev", "dsyevd", "dsyevr", "dsygv",
-                                                        "dsygvd", "dgesvd", "dgesdd", "dgesv" };
+                                                        "dsygvd", "dgesvd", "dgesdd", "dgesv",
+                                                        "dsbev", "dpotrf" };
 
 const char *epi_la_kind_name(int kind) { return kind >= 0 && kind < EPI_LA_NKIND ? epi_la_names[kind] : "?"; }
 
@@ -24,7 +25,7 @@ void epi_la_reset(void) { memset(&epi_la_count, 0, sizeof epi_la_count); }
 unsigned long epi_la_eig_calls(const epi_la_counts *c)
 {
     return c->calls[EPI_LA_DSYEV] + c->calls[EPI_LA_DSYEVD] + c->calls[EPI_LA_DSYEVR] + c->calls[EPI_LA_DSYGV] +
-           c->calls[EPI_LA_DSYGVD];
+           c->calls[EPI_LA_DSYGVD] + c->calls[EPI_LA_DSBEV];
 }
 
 int epi_la_active(void) { return epi_la_ever > 0; }
@@ -123,6 +124,19 @@ lapack_int LAPACKE_dsygvd_work(int matrix_layout, lapack_int itype, char jobz, c
                    real(matrix_layout, itype, jobz, uplo, n, a, lda, b, ldb, w, work, lwork, iwork, liwork));
 }
 
+typedef lapack_int (*LAPACKE_dsbev_work_fn)(int, char, char, lapack_int, lapack_int, double *, lapack_int,
+                                            double *, double *, lapack_int, double *);
+lapack_int LAPACKE_dsbev_work(int matrix_layout, char jobz, char uplo, lapack_int n, lapack_int kd, double *ab,
+                              lapack_int ldab, double *w, double *z, lapack_int ldz, double *work)
+{
+    EPI_LA_FORWARD(EPI_LA_DSBEV, n, LAPACKE_dsbev_work,
+                   real(matrix_layout, jobz, uplo, n, kd, ab, ldab, w, z, ldz, work));
+}
+typedef lapack_int (*LAPACKE_dpotrf_work_fn)(int, char, lapack_int, double *, lapack_int);
+lapack_int LAPACKE_dpotrf_work(int matrix_layout, char uplo, lapack_int n, double *a, lapack_int lda)
+{
+    EPI_LA_FORWARD(EPI_LA_DPOTRF, n, LAPACKE_dpotrf_work, real(matrix_layout, uplo, n, a, lda));
+}
 typedef lapack_int (*LAPACKE_dgesvd_work_fn)(int, char, char, lapack_int, lapack_int, double *, lapack_int,
                                              double *, double *, lapack_int, double *, lapack_int, double *,
                                              lapack_int);

@@ -256,7 +256,7 @@ static void profile(config *c)
             for (k = 0; k < EPI_LA_NKIND; k++)
                 calls[k] += epi_la_count.calls[k];
             eig9 += epi_la_count.by_order[EPI_LA_DSYEV][9] + epi_la_count.by_order[EPI_LA_DSYEVD][9] +
-                    epi_la_count.by_order[EPI_LA_DSYEVR][9];
+                    epi_la_count.by_order[EPI_LA_DSYEVR][9] + epi_la_count.by_order[EPI_LA_DSBEV][9];
             if (c->method >= 0 && st >= 0)
                 epi_fmat_get_info(c->h, EPI_FMAT_INFO_ITERATIONS, &it);
             iters += it;
@@ -656,7 +656,7 @@ int main(int argc, char **argv)
     printf("\n## Work per call (untimed pass: counts are means over the %d draws, the share of time inside LAPACK\n"
            "is the median over %d calls; heap: the library's own allocations during one call, the handle\n"
            "excluded)\n\n", NDATA, NDATA * PROFILE_REPS);
-    printf("| method | N | iterations | 9x9 dsyev | all LAPACK calls | time in LAPACK | library heap peak | "
+    printf("| method | N | iterations | 9x9 eigen (dsyev, dsbev) | all LAPACK calls | time in LAPACK | library heap peak | "
            "allocations | |F - F_true| | status |\n|---|---:|---:|---:|---|---:|---:|---:|---:|---|\n");
     for (i = 0; i < nconf[0]; i++)
         for (k = 0; k < nsizes; k++) {

@@ -43,6 +43,9 @@ endif()
 # bit-identity fingerprint of the results (tests/bitid/bitid.c)
 add_subdirectory(bitid)
 
+# small LAPACK calls run in the calling thread, also with OpenBLAS (tests/lapack_threads)
+add_subdirectory(lapack_threads)
+
 # each function's @return in the header lists the statuses of its entry in
 # the header's block "Statuses by function"
 find_package(Python3 QUIET COMPONENTS Interpreter)

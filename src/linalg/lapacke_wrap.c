@@ -9,25 +9,39 @@
 
 #include "linalg.h"
 
-/* dsyev/dsygv need lwork >= 3n - 1; (block size 32 + 2) * n is optimal. */
-#define EPI__LA_LWORK (34 * EPI__LA_MAX_N)
 
 static int epi__la_valid_order(int n) { return n >= 1 && n <= EPI__LA_MAX_N; }
 
+/* Symmetric eigenproblems go through dsbev with the full band (kd = n - 1)
+ * rather than dsyev: for n = 9 it costs the same with reference LAPACK and
+ * gives the same eigenpairs to rounding, but it never calls dsymv, which
+ * dsyev's tridiagonalisation (dsytd2) calls once per column and which
+ * OpenBLAS's pthreads build (0.3.21) runs on its thread pool at any size:
+ * there a 9x9 dsyev costs 2-10 times more, and its workers spin on the
+ * other cores (docs/benchmarks.md, tests/lapack_threads). */
+static epi_status epi__la_band_eig(int n, const double *A, double *w, double *z)
+{
+    double ab[EPI__LA_MAX_N * EPI__LA_MAX_N], work[3 * EPI__LA_MAX_N];
+    int i, j;
+    /* upper band storage, column-major: ab[kd + i - j + n j] = A(i, j), i <= j */
+    for (j = 0; j < n; j++)
+        for (i = 0; i <= j; i++)
+            ab[(n - 1) + i - j + n * j] = A[n * i + j];
+    /* dsbev needs work of 3n - 2 */
+    if (LAPACKE_dsbev_work(LAPACK_COL_MAJOR, 'V', 'U', n, n - 1, ab, n, w, z, n, work) != 0)
+        return EPI_E_NUMERICAL;
+    return EPI_OK;
+}
+
 epi_status epi__la_sym_eig(int n, const double *A, double *eval_out, double *evec_out)
 {
-    double a[EPI__LA_MAX_N * EPI__LA_MAX_N], w[EPI__LA_MAX_N], work[EPI__LA_LWORK];
-    lapack_int info;
+    double z[EPI__LA_MAX_N * EPI__LA_MAX_N], w[EPI__LA_MAX_N];
     if (!epi__la_valid_order(n) || !epi__all_finite(A, (size_t)(n * n)))
         return EPI_E_NUMERICAL;
-    memcpy(a, A, sizeof(double) * (size_t)(n * n));
-    /* symmetric: row-major A is its own column-major image; the eigenvectors
-     * come back as columns, i.e. as contiguous rows of our output */
-    info = LAPACKE_dsyev_work(LAPACK_COL_MAJOR, 'V', 'U', n, a, n, w, work, EPI__LA_LWORK);
-    if (info != 0)
-        return EPI_E_NUMERICAL;
+    /* the eigenvectors come back as columns, i.e. as contiguous rows of our output */
+    EPI_TRY(epi__la_band_eig(n, A, w, z));
     memcpy(eval_out, w, sizeof(double) * (size_t)n);
-    memcpy(evec_out, a, sizeof(double) * (size_t)(n * n));
+    memcpy(evec_out, z, sizeof(double) * (size_t)n * (size_t)n);
     return EPI_OK;
 }
 
@@ -51,30 +65,57 @@ epi_status epi__la_chol_solve(int n, int k, const double *R, double *B)
 
 epi_status epi__la_sym_geneig(int n, const double *A, const double *B, double *eval_out, double *evec_out)
 {
-    double a[EPI__LA_MAX_N * EPI__LA_MAX_N], b[EPI__LA_MAX_N * EPI__LA_MAX_N];
-    double w[EPI__LA_MAX_N], work[EPI__LA_LWORK];
-    lapack_int info;
-    int j, i;
+    /* B = R^T R (dpotrf), C = R^-T A R^-1, C y = lambda y, v = R^-1 y: the
+     * reduction of dsygv (dsygst) written out, so that the eigenproblem goes
+     * through dsbev as above; the triangular solves are O(n^3) loops */
+    double r[EPI__LA_MAX_N * EPI__LA_MAX_N], X[EPI__LA_MAX_N * EPI__LA_MAX_N];
+    double C[EPI__LA_MAX_N * EPI__LA_MAX_N], z[EPI__LA_MAX_N * EPI__LA_MAX_N], w[EPI__LA_MAX_N];
+    double V[EPI__LA_MAX_N * EPI__LA_MAX_N];
+    int i, j, l;
     if (!epi__la_valid_order(n) || !epi__all_finite(A, (size_t)(n * n)) ||
         !epi__all_finite(B, (size_t)(n * n)))
         return EPI_E_NUMERICAL;
-    memcpy(a, A, sizeof(double) * (size_t)(n * n));
-    memcpy(b, B, sizeof(double) * (size_t)(n * n));
-    info = LAPACKE_dsygv_work(LAPACK_COL_MAJOR, 1, 'V', 'U', n, a, n, b, n, w, work, EPI__LA_LWORK);
-    if (info != 0) /* info > n: B not positive definite */
-        return EPI_E_NUMERICAL;
-    for (j = 0; j < n; j++) { /* LAPACK scales v^T B v = 1; we want |v| = 1 */
-        double s = 0.0;
+    memcpy(r, B, sizeof(double) * (size_t)(n * n));
+    /* column-major upper factor: R(i, j) = r[i + n j] for i <= j */
+    if (LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'U', n, r, n) != 0)
+        return EPI_E_NUMERICAL; /* B not positive definite */
+    for (j = 0; j < n; j++) /* X = R^-T A: forward substitution, column j of A */
+        for (i = 0; i < n; i++) {
+            double s = A[n * i + j];
+            for (l = 0; l < i; l++)
+                s -= r[l + n * i] * X[n * l + j];
+            X[n * i + j] = s / r[i + n * i];
+        }
+    for (i = 0; i < n; i++) /* C = X R^-1: row i of C solves c R = x */
+        for (j = 0; j < n; j++) {
+            double s = X[n * i + j];
+            for (l = 0; l < j; l++)
+                s -= C[n * i + l] * r[l + n * j];
+            C[n * i + j] = s / r[j + n * j];
+        }
+    for (i = 0; i < n; i++) /* symmetric up to rounding: use the mean */
+        for (j = 0; j < i; j++)
+            C[n * i + j] = C[n * j + i] = 0.5 * (C[n * i + j] + C[n * j + i]);
+    EPI_TRY(epi__la_band_eig(n, C, w, z));
+    for (j = 0; j < n; j++) { /* v = R^-1 y (back substitution), then |v| = 1 */
+        double *v = V + n * j, nrm = 0.0;
+        const double *y = z + n * j;
+        for (i = n - 1; i >= 0; i--) {
+            double s = y[i];
+            for (l = i + 1; l < n; l++)
+                s -= r[i + n * l] * v[l];
+            v[i] = s / r[i + n * i];
+        }
         for (i = 0; i < n; i++)
-            s += a[j * n + i] * a[j * n + i];
-        s = sqrt(s);
-        if (!(s > 0.0))
+            nrm += v[i] * v[i];
+        nrm = sqrt(nrm);
+        if (!(nrm > 0.0) || !isfinite(nrm))
             return EPI_E_NUMERICAL;
         for (i = 0; i < n; i++)
-            a[j * n + i] /= s;
+            v[i] /= nrm;
     }
     memcpy(eval_out, w, sizeof(double) * (size_t)n);
-    memcpy(evec_out, a, sizeof(double) * (size_t)(n * n));
+    memcpy(evec_out, V, sizeof(double) * (size_t)(n * n));
     return EPI_OK;
 }
 
