@@ -182,3 +182,17 @@ const char *epi_la_library(char *buf, unsigned long size)
         snprintf(buf, size, "%s", info.dli_fname);
     return buf;
 }
+
+const char *epi_la_blas(char *buf, unsigned long size)
+{
+    /* OpenBLAS's own queries, looked up at run time: they are not in LAPACKE */
+    char *(*get_config)(void);
+    int (*get_threads)(void);
+    *(void **)(&get_config) = dlsym(RTLD_DEFAULT, "openblas_get_config");
+    *(void **)(&get_threads) = dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
+    if (get_config == NULL || get_threads == NULL)
+        snprintf(buf, size, "not OpenBLAS");
+    else
+        snprintf(buf, size, "%s, %d thread(s)", get_config(), get_threads());
+    return buf;
+}

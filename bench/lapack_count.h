@@ -31,6 +31,8 @@ const char *epi_la_kind_name(int kind);
 unsigned long epi_la_eig_calls(const epi_la_counts *c);
 /** The file of the LAPACK that dsyev_ resolves to (after symlinks), or "?". */
 const char *epi_la_library(char *buf, unsigned long size);
+/** "OpenBLAS <config>, <n> thread(s)" when OpenBLAS is loaded, else "not OpenBLAS". */
+const char *epi_la_blas(char *buf, unsigned long size);
 /** 1 if the wrappers have seen at least one call since the start. */
 int epi_la_active(void);
 

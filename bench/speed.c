@@ -429,7 +429,7 @@ int main(int argc, char **argv)
     size_t sizes[MAXN] = { 100, 1000, 10000 };
     int nsizes = 3, rounds = 5, use_cv = 1, nconf[MAXN], i, k, m, rd, have_recon;
     double budget_s = 0.1, unit[3], *scratch;
-    char cpu[256], la[1024], load0[128], load1[128], handles[256] = "not measured";
+    char cpu[256], la[1024], blas[256], load0[128], load1[128], handles[256] = "not measured";
     struct rusage ru;
     double t_start = now_s();
 
@@ -594,7 +594,7 @@ int main(int argc, char **argv)
     /* ---------------------------------------------------------- report */
     printf("# libepipolar %s: speed of epi_fmat_estimate, one thread\n\n", epi_version_string());
     printf("CPU: %s (%ld online)\n", cpu, sysconf(_SC_NPROCESSORS_ONLN));
-    printf("LAPACK: %s\n", la);
+    printf("LAPACK: %s; BLAS: %s\n", la, epi_la_blas(blas, sizeof blas));
     printf("OPENBLAS_NUM_THREADS=%s OMP_NUM_THREADS=%s\n",
            getenv("OPENBLAS_NUM_THREADS") ? getenv("OPENBLAS_NUM_THREADS") : "(unset)",
            getenv("OMP_NUM_THREADS") ? getenv("OMP_NUM_THREADS") : "(unset)");

@@ -154,7 +154,6 @@ static epi_status epi__fmat_frame(const epi__fitter *f, const double *x1, const 
  * covariance, the homography test, the user's F and its singular values. */
 static epi_status epi__fmat_results(const epi__fitter *f, const epi__data *d, const double ls_eval[9], epi__fit *r)
 {
-    double U[9], V[9];
     r->J = 0.0;
     r->J_H = 0.0;
     r->homography = 0;
@@ -170,7 +169,7 @@ static epi_status epi__fmat_results(const epi__fitter *f, const epi__data *d, co
         r->homography = epi__fmat_prefers_homography(r->J, r->J_H, d->n);
     }
     epi__frame_u_to_F(&d->fr, r->u, r->F);
-    EPI_FAIL_IF(!epi__all_finite(r->F, 9) || epi__la_svd3(r->F, U, r->s, V) < 0, f->msg, EPI_E_NUMERICAL,
+    EPI_FAIL_IF(!epi__all_finite(r->F, 9) || epi__la_svd3_values(r->F, r->s) < 0, f->msg, EPI_E_NUMERICAL,
                 "the result is not finite");
     r->fr = d->fr;
     return EPI_OK;

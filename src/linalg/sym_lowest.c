@@ -17,11 +17,15 @@
  */
 #include "linalg.h"
 
-#define EPI__LOWEST_MAX_ITER 4
+#define EPI__LOWEST_MAX_ITER 6
 /* sigma = (smallest Ritz value) - EPI__LOWEST_SHIFT * trace / n: far below
  * the gaps of the moment matrices (relative 1e-9 and above), far above the
  * rounding of a Cholesky factorisation (n eps) */
 #define EPI__LOWEST_SHIFT 1e-11
+/* shifts tried when the factorisation fails: EPI__LOWEST_SHIFT times
+ * 1, 1e3, 1e6 (relative 1e-11 ... 1e-5 of the mean eigenvalue) */
+#define EPI__LOWEST_SHIFTS 3
+#define EPI__LOWEST_SHIFT_STEP 1e3
 /* accepted when |A s - theta s| <= EPI__LOWEST_RESID * trace for each vector */
 #define EPI__LOWEST_RESID 1e-14
 
@@ -116,7 +120,7 @@ epi_status epi__la_sym_eig_lowest(int n, int k, const double *A, const double *s
                                   double *evec_out)
 {
     double S[2 * EPI__LA_MAX_N], AS[2 * EPI__LA_MAX_N], Lf[EPI__LA_MAX_N * EPI__LA_MAX_N], theta[2];
-    double trace = 0.0, sigma, resid;
+    double trace = 0.0, sigma, resid, shift;
     int i, it;
     if (n < 1 || n > EPI__LA_MAX_N || k < 1 || k > 2 || k > n || !epi__all_finite(A, (size_t)(n * n)) ||
         !epi__all_finite(start, (size_t)(n * k)))
@@ -129,12 +133,22 @@ epi_status epi__la_sym_eig_lowest(int n, int k, const double *A, const double *s
     if (!epi__orthonormalize(n, k, S))
         return EPI_E_NO_RESULT;
     (void)epi__ritz(n, k, A, S, AS, theta);
-    sigma = theta[0] - EPI__LOWEST_SHIFT * trace / n;
-    memcpy(Lf, A, sizeof(double) * (size_t)(n * n));
-    for (i = 0; i < n; i++)
-        Lf[i * n + i] -= sigma;
-    if (epi__la_chol(n, Lf) != EPI_OK)
-        return EPI_E_NO_RESULT; /* an eigenvalue at or below sigma: not a start near the smallest pair */
+    /* a factorisation that fails says that an eigenvalue lies at or below
+     * sigma (the start's Ritz value is above the smallest eigenvalue, e.g.
+     * a slightly negative one of M - L in the first FNS/EFNS iterations):
+     * shift further down, EPI__LOWEST_SHIFTS times in all; a lower shift
+     * costs iterations, not correctness */
+    for (i = 0, shift = EPI__LOWEST_SHIFT;; shift *= EPI__LOWEST_SHIFT_STEP) {
+        int j;
+        sigma = theta[0] - shift * trace / n;
+        memcpy(Lf, A, sizeof(double) * (size_t)(n * n));
+        for (j = 0; j < n; j++)
+            Lf[j * n + j] -= sigma;
+        if (epi__la_chol(n, Lf) == EPI_OK)
+            break;
+        if (++i >= EPI__LOWEST_SHIFTS)
+            return EPI_E_NO_RESULT;
+    }
     for (it = 0; it < EPI__LOWEST_MAX_ITER; it++) {
         /* S <- (A - sigma I)^-1 S; rows of S are the columns of a column-major n x k */
         if (epi__la_chol_solve(n, k, Lf, S) != EPI_OK || !epi__orthonormalize(n, k, S))
