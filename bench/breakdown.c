@@ -119,6 +119,7 @@ typedef struct ctx {
     epi_fmat *h;
     int method;
     double F[9];
+    double M_ls[81], M8[64], N8[64]; /* the eigenproblems of LS and Taubin, scaled as the library scales them */
 } ctx;
 
 static void st_check(void *p)
@@ -209,9 +210,16 @@ static void st_efns_iteration(void *p) /* one EFNS iteration: the pass, eqs. (58
 static void st_eig9(void *p)
 {
     ctx *c = (ctx *)p;
-    double M[81], eval[9], evec[81];
-    epi__accum_ls(&c->d, M);
-    epi__la_sym_eig(9, M, eval, evec);
+    double eval[9], evec[81];
+    epi__la_sym_eig(9, c->M_ls, eval, evec);
+    sink += evec[0];
+}
+
+static void st_geneig8(void *p)
+{
+    ctx *c = (ctx *)p;
+    double eval[8], evec[64];
+    epi__la_sym_geneig(8, c->M8, c->N8, eval, evec);
     sink += evec[0];
 }
 
@@ -287,7 +295,7 @@ static int run_n(size_t n, const rates *rt, double budget_s)
     epi_bench_rng rng;
     ctx c;
     double *x1, *x2, tot[4], iters[4], it_gs = 0.0, efns_sub = 0.0;
-    double t_check, t_frame, t_acc_ls, t_ls, t_acc_tb, t_tb, t_acc_ml, t_acc_mlt, t_res, t_it, t_eig, t_svd, t_tri;
+    double t_check, t_frame, t_acc_ls, t_ls, t_acc_tb, t_tb, t_gen, t_acc_ml, t_acc_mlt, t_res, t_it, t_eig, t_svd, t_tri;
     const double nn = (double)n;
     int m;
 
@@ -324,6 +332,19 @@ static int run_n(size_t n, const rates *rt, double budget_s)
     epi__triangulate(&c.d, c.u, 10, c.tilde, NULL, NULL);
     c.dt = c.d;
     c.dt.tilde = c.tilde;
+    { /* the matrices of the two eigenproblems, scaled as ls.c and taubin.c scale them */
+        const double f02 = c.d.fr.f0 * c.d.fr.f0, scl = 1.0 / ((double)n * f02 * f02);
+        double z[8];
+        int i;
+        epi__accum_ls(&c.d, c.M_ls);
+        epi__accum_taubin(&c.d, c.M8, c.N8, z);
+        for (i = 0; i < 81; i++)
+            c.M_ls[i] *= scl;
+        for (i = 0; i < 64; i++) {
+            c.M8[i] *= scl;
+            c.N8[i] *= scl * f02;
+        }
+    }
     it_gs = iters[3];
     efns_sub = iters[2];
 
@@ -331,9 +352,10 @@ static int run_n(size_t n, const rates *rt, double budget_s)
     t_frame = time_us(st_frame, &c, budget_s);
     t_acc_ls = time_us(st_accum_ls, &c, budget_s);
     t_ls = time_us(st_ls, &c, budget_s);
-    t_eig = time_us(st_eig9, &c, budget_s) - t_acc_ls;
+    t_eig = time_us(st_eig9, &c, budget_s);
     t_acc_tb = time_us(st_accum_taubin, &c, budget_s);
     t_tb = time_us(st_taubin, &c, budget_s);
+    t_gen = time_us(st_geneig8, &c, budget_s);
     t_acc_ml = time_us(st_accum_ml, &c, budget_s);
     t_acc_mlt = time_us(st_accum_ml_tilde, &c, budget_s);
     t_res = time_us(st_accum_results, &c, budget_s);
@@ -367,20 +389,22 @@ static int run_n(size_t n, const rates *rt, double budget_s)
         row("argument validation (finite, n)", t_check, 1, fl_check);
         row("frame: centroids and f0", t_frame, 1, fl_frame);
         row("LS moment matrix M_LS", t_acc_ls, 1, fl_mom);
-        row("LS eigen-decomposition (9x9 dsyev) and rank test", t_ls - t_acc_ls, 1, fl_eig);
-        row("Taubin moments (M_TB, N_TB, z bar)", t_acc_tb, 1, fl_mom);
-        row("Taubin generalised eigenproblem (8x8 dsygv)", t_tb - t_acc_tb, 1, fl_eig);
+        row("LS eigen-decomposition (9x9 dsbev)", t_eig, 1, fl_eig);
+        row("Taubin moments from the LS pass (alone: a pass of its own)", t_acc_tb, 0, fl_mom);
+        row("Taubin generalised eigenproblem (8x8: dpotrf, reduction, dsbev)", t_gen, 1, fl_eig);
         row("EFNS: weighted M and L (one pass)", t_acc_ml, efns_sub, fl_ml);
         row("EFNS: projection and the two smallest eigenpairs", t_it, efns_sub, fl_it);
         row("SVD rank-2 correction (3x3 dgesvd)", t_svd, 1, fl_svd);
         row("results: M of the covariance and J (one pass)", t_res, 1, fl_ml);
-        sum = t_check + t_frame + t_ls + t_tb + efns_sub * (t_acc_ml + t_it) + t_svd + t_res;
+        /* in the public call LS and Taubin share one pass (fit.c) */
+        sum = t_check + t_frame + t_acc_ls + t_eig + t_gen + efns_sub * (t_acc_ml + t_it) + t_svd + t_res;
         printf("| rest (copies, F in pixels, its SVD, control): public EFNS - stages | | | %.2f | | |\n",
                tot[2] - sum);
         printf("| public EFNS call | %.2f | 1 | %.2f | | |\n", tot[2], tot[2]);
-        printf("\nGold Standard: the weighted pass with the corrections %.2f us (floor %.2f), one update of the "
-               "corrections (eq. 99) %.2f us (floor %.2f); a 9x9 dsyev %.2f us.\n",
-               t_acc_mlt, fl_ml, t_tri, fl_tri, t_eig);
+        printf("\nLS as a whole (pass, eigen-decomposition, rank test) %.2f us, Taubin as a whole %.2f us. Gold "
+               "Standard: the weighted pass with the corrections %.2f us (floor %.2f), one update of the "
+               "corrections (eq. 99) %.2f us (floor %.2f).\n",
+               t_ls, t_tb, t_acc_mlt, fl_ml, t_tri, fl_tri);
     }
     epi_bench_scene_free(&sc);
     free(x1);
