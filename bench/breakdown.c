@@ -282,6 +282,59 @@ static void measure_rates(rates *r, double budget_s)
     r->bytes_per_us_large = 8.0 * (double)rc.n / time_us(rate_read, &rc, budget_s);
 }
 
+typedef struct stage_times {
+    double check, frame, acc_ls, ls, acc_tb, tb, gen, acc_ml, acc_mlt, res, it, eig, svd, tri;
+    double tot[4], iters[4]; /* the public calls of LS, TAUBIN, EFNS, GOLD_STANDARD and their iterations */
+} stage_times;
+
+static void report(size_t n, const rates *rt, const stage_times *t)
+{
+    const double nn = (double)n;
+    printf("\n## N = %zu\n\n", n);
+    printf("Public calls (us): LS %.1f, TAUBIN %.1f, EFNS %.1f (%.0f iterations), GOLD_STANDARD %.1f (%.0f outer "
+           "iterations)\n\n",
+           t->tot[0], t->tot[1], t->tot[2], t->iters[2], t->tot[3], t->iters[3]);
+    printf("| stage | us per call | calls in EFNS | us in EFNS | floor in EFNS | stage / floor |\n"
+           "|---|---:|---:|---:|---:|---:|\n");
+    /* floors: flops counted on the carrier's Kronecker structure xi = a (x) b,
+     * a = (x, y, f0), b = (x', y', f0): sum xi xi^T has 36 distinct sums of
+     * products of the 6 monomials of a a^T and b b^T (25 multiply-adds and 11
+     * additions per point after 6 products); bytes are the 32 per point read */
+    {
+        const double fl_check = floor_us(rt, 4.0 * nn, 32.0 * nn, n);
+        const double fl_frame = floor_us(rt, 8.0 * nn, 2.0 * 32.0 * nn, n);
+        const double fl_mom = floor_us(rt, (6.0 + 2.0 * 25.0 + 11.0) * nn, 32.0 * nn, n);
+        /* weighted: e = a^T U b (12), (u, V0 u) (10), w, the 5 + 5 weighted
+         * monomials, the 36 sums and the 10 sums of L */
+        const double fl_ml = floor_us(rt, (6.0 + 12.0 + 10.0 + 4.0 + 10.0 + 2.0 * 25.0 + 11.0 + 20.0) * nn,
+                                      32.0 * nn, n);
+        const double fl_eig = floor_us(rt, 4.0 / 3.0 * 729.0 + 6.0 * 729.0, 0.0, n); /* tridiagonal + QR with vectors */
+        const double fl_it = floor_us(rt, 729.0 / 3.0 + 4.0 * 2.0 * 2.0 * 81.0 + 4.0 * 81.0, 0.0, n);
+        const double fl_svd = floor_us(rt, 300.0, 0.0, n);
+        const double fl_tri = floor_us(rt, 60.0 * nn, 64.0 * nn, n);
+        double sum;
+        row("argument validation (finite, n)", t->check, 1, fl_check);
+        row("frame: centroids and f0", t->frame, 1, fl_frame);
+        row("LS moment matrix M_LS", t->acc_ls, 1, fl_mom);
+        row("LS eigen-decomposition (9x9 dsbev)", t->eig, 1, fl_eig);
+        row("Taubin moments from the LS pass (alone: a pass of its own)", t->acc_tb, 0, fl_mom);
+        row("Taubin generalised eigenproblem (8x8: dpotrf, reduction, dsbev)", t->gen, 1, fl_eig);
+        row("EFNS: weighted M and L (one pass)", t->acc_ml, t->iters[2], fl_ml);
+        row("EFNS: projection and the two smallest eigenpairs", t->it, t->iters[2], fl_it);
+        row("SVD rank-2 correction (3x3 dgesvd)", t->svd, 1, fl_svd);
+        row("results: M of the covariance and J (one pass)", t->res, 1, fl_ml);
+        /* in the public call LS and Taubin share one pass (fit.c) */
+        sum = t->check + t->frame + t->acc_ls + t->eig + t->gen + t->iters[2] * (t->acc_ml + t->it) + t->svd + t->res;
+        printf("| rest (copies, F in pixels, its SVD, control): public EFNS - stages | | | %.2f | | |\n",
+               t->tot[2] - sum);
+        printf("| public EFNS call | %.2f | 1 | %.2f | | |\n", t->tot[2], t->tot[2]);
+        printf("\nLS as a whole (pass, eigen-decomposition, rank test) %.2f us, Taubin as a whole %.2f us. Gold "
+               "Standard: the weighted pass with the corrections %.2f us (floor %.2f), one update of the "
+               "corrections (eq. 99) %.2f us (floor %.2f).\n",
+               t->ls, t->tb, t->acc_mlt, fl_ml, t->tri, fl_tri);
+    }
+}
+
 static int run_n(size_t n, const rates *rt, double budget_s)
 {
     static const struct {
@@ -294,9 +347,8 @@ static int run_n(size_t n, const rates *rt, double budget_s)
     epi_bench_scene sc;
     epi_bench_rng rng;
     ctx c;
-    double *x1, *x2, tot[4], iters[4], it_gs = 0.0, efns_sub = 0.0;
-    double t_check, t_frame, t_acc_ls, t_ls, t_acc_tb, t_tb, t_gen, t_acc_ml, t_acc_mlt, t_res, t_it, t_eig, t_svd, t_tri;
-    const double nn = (double)n;
+    double *x1, *x2;
+    stage_times t;
     int m;
 
     if (epi_bench_scene_make(&sc, n, 7) != 0)
@@ -322,10 +374,10 @@ static int run_n(size_t n, const rates *rt, double budget_s)
         epi_fmat_set_param(c.h, EPI_FMAT_METHOD, meth[m].id);
         if (epi_fmat_estimate(c.h, x1, x2, n, c.F) < 0)
             return -1;
-        epi_fmat_get_info(c.h, EPI_FMAT_INFO_ITERATIONS, &iters[m]);
+        epi_fmat_get_info(c.h, EPI_FMAT_INFO_ITERATIONS, &t.iters[m]);
         if (meth[m].id == EPI_FMAT_METHOD_EFNS)
             epi__frame_F_to_u(&c.d.fr, c.F, c.u);
-        tot[m] = time_us(st_public, &c, budget_s);
+        t.tot[m] = time_us(st_public, &c, budget_s);
     }
     epi_fmat_free(c.h);
     epi__fmat_taubin(NULL, &c.d, c.u_taubin);
@@ -345,67 +397,23 @@ static int run_n(size_t n, const rates *rt, double budget_s)
             c.N8[i] *= scl * f02;
         }
     }
-    it_gs = iters[3];
-    efns_sub = iters[2];
 
-    t_check = time_us(st_check, &c, budget_s);
-    t_frame = time_us(st_frame, &c, budget_s);
-    t_acc_ls = time_us(st_accum_ls, &c, budget_s);
-    t_ls = time_us(st_ls, &c, budget_s);
-    t_eig = time_us(st_eig9, &c, budget_s);
-    t_acc_tb = time_us(st_accum_taubin, &c, budget_s);
-    t_tb = time_us(st_taubin, &c, budget_s);
-    t_gen = time_us(st_geneig8, &c, budget_s);
-    t_acc_ml = time_us(st_accum_ml, &c, budget_s);
-    t_acc_mlt = time_us(st_accum_ml_tilde, &c, budget_s);
-    t_res = time_us(st_accum_results, &c, budget_s);
-    t_it = time_us(st_efns_iteration, &c, budget_s) - t_acc_ml;
-    t_svd = time_us(st_svd_correct, &c, budget_s);
-    t_tri = time_us(st_triangulate, &c, budget_s);
+    t.check = time_us(st_check, &c, budget_s);
+    t.frame = time_us(st_frame, &c, budget_s);
+    t.acc_ls = time_us(st_accum_ls, &c, budget_s);
+    t.ls = time_us(st_ls, &c, budget_s);
+    t.eig = time_us(st_eig9, &c, budget_s);
+    t.acc_tb = time_us(st_accum_taubin, &c, budget_s);
+    t.tb = time_us(st_taubin, &c, budget_s);
+    t.gen = time_us(st_geneig8, &c, budget_s);
+    t.acc_ml = time_us(st_accum_ml, &c, budget_s);
+    t.acc_mlt = time_us(st_accum_ml_tilde, &c, budget_s);
+    t.res = time_us(st_accum_results, &c, budget_s);
+    t.it = time_us(st_efns_iteration, &c, budget_s) - t.acc_ml;
+    t.svd = time_us(st_svd_correct, &c, budget_s);
+    t.tri = time_us(st_triangulate, &c, budget_s);
 
-    printf("\n## N = %zu\n\n", n);
-    printf("Public calls (us): LS %.1f, TAUBIN %.1f, EFNS %.1f (%.0f iterations), GOLD_STANDARD %.1f (%.0f outer "
-           "iterations)\n\n",
-           tot[0], tot[1], tot[2], iters[2], tot[3], it_gs);
-    printf("| stage | us per call | calls in EFNS | us in EFNS | floor in EFNS | stage / floor |\n"
-           "|---|---:|---:|---:|---:|---:|\n");
-    /* floors: flops counted on the carrier's Kronecker structure xi = a (x) b,
-     * a = (x, y, f0), b = (x', y', f0): sum xi xi^T has 36 distinct sums of
-     * products of the 6 monomials of a a^T and b b^T (25 multiply-adds and 11
-     * additions per point after 6 products); bytes are the 32 per point read */
-    {
-        const double fl_check = floor_us(rt, 4.0 * nn, 32.0 * nn, n);
-        const double fl_frame = floor_us(rt, 8.0 * nn, 2.0 * 32.0 * nn, n);
-        const double fl_mom = floor_us(rt, (6.0 + 2.0 * 25.0 + 11.0) * nn, 32.0 * nn, n);
-        /* weighted: e = a^T U b (12), (u, V0 u) (10), w, the 5 + 5 weighted
-         * monomials, the 36 sums and the 10 sums of L */
-        const double fl_ml = floor_us(rt, (6.0 + 12.0 + 10.0 + 4.0 + 10.0 + 2.0 * 25.0 + 11.0 + 20.0) * nn,
-                                      32.0 * nn, n);
-        const double fl_eig = floor_us(rt, 4.0 / 3.0 * 729.0 + 6.0 * 729.0, 0.0, n); /* tridiagonal + QR with vectors */
-        const double fl_it = floor_us(rt, 729.0 / 3.0 + 4.0 * 2.0 * 2.0 * 81.0 + 4.0 * 81.0, 0.0, n);
-        const double fl_svd = floor_us(rt, 300.0, 0.0, n);
-        const double fl_tri = floor_us(rt, 60.0 * nn, 64.0 * nn, n);
-        double sum;
-        row("argument validation (finite, n)", t_check, 1, fl_check);
-        row("frame: centroids and f0", t_frame, 1, fl_frame);
-        row("LS moment matrix M_LS", t_acc_ls, 1, fl_mom);
-        row("LS eigen-decomposition (9x9 dsbev)", t_eig, 1, fl_eig);
-        row("Taubin moments from the LS pass (alone: a pass of its own)", t_acc_tb, 0, fl_mom);
-        row("Taubin generalised eigenproblem (8x8: dpotrf, reduction, dsbev)", t_gen, 1, fl_eig);
-        row("EFNS: weighted M and L (one pass)", t_acc_ml, efns_sub, fl_ml);
-        row("EFNS: projection and the two smallest eigenpairs", t_it, efns_sub, fl_it);
-        row("SVD rank-2 correction (3x3 dgesvd)", t_svd, 1, fl_svd);
-        row("results: M of the covariance and J (one pass)", t_res, 1, fl_ml);
-        /* in the public call LS and Taubin share one pass (fit.c) */
-        sum = t_check + t_frame + t_acc_ls + t_eig + t_gen + efns_sub * (t_acc_ml + t_it) + t_svd + t_res;
-        printf("| rest (copies, F in pixels, its SVD, control): public EFNS - stages | | | %.2f | | |\n",
-               tot[2] - sum);
-        printf("| public EFNS call | %.2f | 1 | %.2f | | |\n", tot[2], tot[2]);
-        printf("\nLS as a whole (pass, eigen-decomposition, rank test) %.2f us, Taubin as a whole %.2f us. Gold "
-               "Standard: the weighted pass with the corrections %.2f us (floor %.2f), one update of the "
-               "corrections (eq. 99) %.2f us (floor %.2f).\n",
-               t_ls, t_tb, t_acc_mlt, fl_ml, t_tri, fl_tri);
-    }
+    report(n, rt, &t);
     epi_bench_scene_free(&sc);
     free(x1);
     free(x2);
