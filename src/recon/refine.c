@@ -52,6 +52,17 @@ static double epi__ref_cost(const epi__data *d, const double u[9], int max_iter)
     return E;
 }
 
+/* One step (3b)-(3e) of the triangulation (4.47)-(4.51) of point i for u,
+ * from the correction t (px): t_out receives the next correction. */
+static void epi__ref_step(const epi__data *d, const double u[9], size_t i, const double t[4], double t_out[4])
+{
+    const double p[4] = { d->x1[2 * i] - d->fr.c1x, d->x1[2 * i + 1] - d->fr.c1y, d->x2[2 * i] - d->fr.c2x,
+                          d->x2[2 * i + 1] - d->fr.c2y };
+    double xi[9], a[3], b[3];
+    epi__carrier_at(d->fr.f0, p, t, xi, a, b);
+    (void)epi__correction(u, xi, a, b, t_out); /* 0 at the epipoles: the point adds nothing to the Jacobian */
+}
+
 epi_status epi__refine_pose(const epi__data *d, const double K1[9], const double K2[9], int max_iter, double R[9],
                             double t[3], double *E_out)
 {
@@ -86,12 +97,17 @@ epi_status epi__refine_pose(const epi__data *d, const double K1[9], const double
         epi__ref_pose(R, t, b1, b2, zero, Rk, tk);
         epi__ref_u(&d->fr, Rk, tk, K1, K2, uk[0]);
         for (i = 0; i < d->n; i++) {
-            double Jc[5][4];
+            double Jc[5][4], ts0[4];
             epi__triangulate_one(d, uk[0], i, max_iter, tl0, NULL);
+            /* the perturbed corrections: one step of the triangulation from
+             * the converged tl0 (the step contracts errors in x~ strongly,
+             * so its derivative in u is that of the converged x~ to first
+             * order), differenced against the same step at the base pose */
+            epi__ref_step(d, uk[0], i, tl0, ts0);
             for (k = 0; k < EPI__REF_NPAR; k++) {
-                epi__triangulate_one(d, uk[k + 1], i, max_iter, tlk, NULL);
+                epi__ref_step(d, uk[k + 1], i, tl0, tlk);
                 for (c = 0; c < 4; c++)
-                    Jc[k][c] = (tlk[c] - tl0[c]) / h;
+                    Jc[k][c] = (tlk[c] - ts0[c]) / h;
             }
             for (r = 0; r < EPI__REF_NPAR; r++) {
                 for (c = 0; c < 4; c++)
