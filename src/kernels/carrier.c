@@ -238,15 +238,13 @@ void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double 
     epi__taubin_from_monomials(C, d->fr.f0, M8, N8, zbar);
 }
 
-epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], double L[81], double *J)
+epi_status epi__accum_ml_carriers(const epi__data *d, const double u[9], double M[81], double L[81], double *J)
 {
     epi__block B;
     double Mu[45] = { 0 }, Sa[5] = { 0 }, Sb[5] = { 0 }, sum_c = 0.0, sumJ = 0.0, v[9];
     const double f0 = d->fr.f0;
     size_t i0;
     int bad = 0;
-    if (d->tilde == NULL) /* the carriers are Kronecker products: monomials.c */
-        return epi__accum_ml_monomials(d, u, M, L, J);
     memcpy(v, u, sizeof v); /* a local copy: stores into B could alias u for all the compiler knows */
     for (i0 = 0; i0 < d->n; i0 += EPI__BLOCK) {
         const size_t nb = epi__block_len(d->n, i0);

@@ -184,8 +184,9 @@ void epi__accum_monomials(const epi__data *d, double C[36]);
 void epi__moment_from_monomials(const double C[36], double f0, double M[81]);
 /** Taubin's M_TB, N_TB and z bar (eqs. 44-45) from C. */
 void epi__taubin_from_monomials(const double C[36], double f0, double M8[64], double N8[64], double zbar[8]);
-/** epi__accum_ml for d->tilde == NULL. */
-epi_status epi__accum_ml_monomials(const epi__data *d, const double u[9], double M[81], double L[81], double *J);
+/** epi__accum_ml carrier by carrier (carrier.c): the path for d->tilde != NULL
+ *  (epi__accum_ml, in monomials.c, dispatches). */
+epi_status epi__accum_ml_carriers(const epi__data *d, const double u[9], double M[81], double L[81], double *J);
 /** M and L of 000 eq. (21) at u, and J of eq. (14). Any of M, L, J may be NULL.
  *  @return EPI_E_NUMERICAL if some (u, V0 u) vanishes. */
 epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], double L[81], double *J);

@@ -185,7 +185,7 @@ void epi__taubin_from_monomials(const double C[36], double f0, double M8[64], do
             N8[8 * r + c] = N9[9 * r + c];
 }
 
-epi_status epi__accum_ml_monomials(const epi__data *d, const double u[9], double M[81], double L[81], double *J)
+static epi_status epi__accum_ml_kron(const epi__data *d, const double u[9], double M[81], double L[81], double *J)
 {
     epi__mblock B;
     double C[36] = { 0 }, Sa[5] = { 0 }, Sb[5] = { 0 }, sum_c = 0.0, sumJ = 0.0, v[9];
@@ -239,4 +239,14 @@ epi_status epi__accum_ml_monomials(const epi__data *d, const double u[9], double
     if (J != NULL)
         *J = sumJ;
     return isfinite(sumJ) ? EPI_OK : EPI_E_NUMERICAL;
+}
+
+/* Defined here, not in carrier.c, so that neither path is inlined into the
+ * other: their block buffers would then share one stack frame (the stack
+ * budget of tests/stack counts the deepest chain). */
+epi_status epi__accum_ml(const epi__data *d, const double u[9], double M[81], double L[81], double *J)
+{
+    if (d->tilde == NULL) /* the carriers are Kronecker products */
+        return epi__accum_ml_kron(d, u, M, L, J);
+    return epi__accum_ml_carriers(d, u, M, L, J);
 }
