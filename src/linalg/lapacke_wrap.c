@@ -55,11 +55,28 @@ epi_status epi__la_chol(int n, double *A)
 
 epi_status epi__la_chol_solve(int n, int k, const double *R, double *B)
 {
+    /* R^T R x = b for each of the k rows of B, by the two triangular solves
+     * written out (dpotrs calls dtrsm, which OpenBLAS's pthreads build runs
+     * on its thread pool: tests/lapack_threads); column-major upper factor:
+     * R(i, j) = R[i + n j], i <= j */
+    int i, j, l;
     if (!epi__la_valid_order(n) || k < 1 || k > n)
         return EPI_E_NUMERICAL;
-    /* the k rows of B are the columns of a column-major n x k right-hand side */
-    if (LAPACKE_dpotrs_work(LAPACK_COL_MAJOR, 'U', n, k, R, n, B, n) != 0)
-        return EPI_E_NUMERICAL;
+    for (j = 0; j < k; j++) {
+        double *b = B + n * j;
+        for (i = 0; i < n; i++) { /* R^T y = b */
+            double s = b[i];
+            for (l = 0; l < i; l++)
+                s -= R[l + n * i] * b[l];
+            b[i] = s / R[i + n * i];
+        }
+        for (i = n - 1; i >= 0; i--) { /* R x = y */
+            double s = b[i];
+            for (l = i + 1; l < n; l++)
+                s -= R[i + n * l] * b[l];
+            b[i] = s / R[i + n * i];
+        }
+    }
     return epi__all_finite(B, (size_t)(n * k)) ? EPI_OK : EPI_E_NUMERICAL;
 }
 
