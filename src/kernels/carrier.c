@@ -61,7 +61,7 @@ void epi__symmetrize_upper(int n, double *A)
  * of its first point with weight 0, which adds exact zeros. The order of
  * the additions is fixed, so results do not depend on anything but the
  * data. */
-#define EPI__BLOCK 16
+#define EPI__BLOCK EPI__LANES
 
 typedef struct epi__block {
     double ax[EPI__BLOCK], ay[EPI__BLOCK]; /* a = (ax, ay, f0) */
@@ -92,19 +92,6 @@ static inline double epi__block_dot(const double *a, const double *b)
     return (s0 + s1) + (s2 + s3);
 }
 
-static inline double epi__block_sum(const double *a)
-{
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-    int k;
-    for (k = 0; k < EPI__BLOCK; k += 4) {
-        s0 += a[k];
-        s1 += a[k + 1];
-        s2 += a[k + 2];
-        s3 += a[k + 3];
-    }
-    return (s0 + s1) + (s2 + s3);
-}
-
 /* the number of points in the block that starts at i0 */
 static inline size_t epi__block_len(size_t n, size_t i0) { return n - i0 < EPI__BLOCK ? n - i0 : EPI__BLOCK; }
 
@@ -114,17 +101,9 @@ static inline size_t epi__block_len(size_t n, size_t i0) { return n - i0 < EPI__
 static void epi__block_load(const epi__data *d, size_t i0, size_t nb, epi__block *B)
 {
     /* locals: B could alias *d for all the compiler knows */
-    const double f0 = d->fr.f0, c1x = d->fr.c1x, c1y = d->fr.c1y, c2x = d->fr.c2x, c2y = d->fr.c2y;
-    const double *x1 = d->x1 + 2 * i0, *x2 = d->x2 + 2 * i0, *tilde = d->tilde;
+    const double f0 = d->fr.f0, *tilde = d->tilde;
     int k;
-    for (k = 0; k < EPI__BLOCK; k++) { /* loops without branches: they vectorise */
-        const size_t i = (size_t)k < nb ? (size_t)k : 0;
-        B->ax[k] = x1[2 * i] - c1x;
-        B->ay[k] = x1[2 * i + 1] - c1y;
-        B->bx[k] = x2[2 * i] - c2x;
-        B->by[k] = x2[2 * i + 1] - c2y;
-        B->w[k] = (size_t)k < nb ? 1.0 : 0.0;
-    }
+    epi__lanes_load(d, i0, nb, B->ax, B->ay, B->bx, B->by, B->w);
     if (tilde == NULL) {
         for (k = 0; k < EPI__BLOCK; k++) { /* eq. (4) */
             const double x = B->ax[k], y = B->ay[k], xp = B->bx[k], yp = B->by[k];
@@ -191,17 +170,17 @@ static void epi__block_v0_sums(const epi__block *B, const double *c, double Sa[5
         cxp[k] = c[k] * B->bx[k];
         cyp[k] = c[k] * B->by[k];
     }
-    *sum_c += epi__block_sum(c);
+    *sum_c += epi__lanes_sum(c);
     Sa[0] += epi__block_dot(cx, B->ax);
     Sa[1] += epi__block_dot(cx, B->ay);
-    Sa[2] += epi__block_sum(cx);
+    Sa[2] += epi__lanes_sum(cx);
     Sa[3] += epi__block_dot(cy, B->ay);
-    Sa[4] += epi__block_sum(cy);
+    Sa[4] += epi__lanes_sum(cy);
     Sb[0] += epi__block_dot(cxp, B->bx);
     Sb[1] += epi__block_dot(cxp, B->by);
-    Sb[2] += epi__block_sum(cxp);
+    Sb[2] += epi__lanes_sum(cxp);
     Sb[3] += epi__block_dot(cyp, B->by);
-    Sb[4] += epi__block_sum(cyp);
+    Sb[4] += epi__lanes_sum(cyp);
 }
 
 /* L += sum c V0[xi] from those sums: sum c a a^T and sum c b b^T with
@@ -264,7 +243,7 @@ epi_status epi__accum_ml_carriers(const epi__data *d, const double u[9], double 
             ej[k] = e * e * w;
             c[k] = ej[k] * w; /* eq. (21), L = sum c V0[xi] */
         }
-        sumJ += epi__block_sum(ej);
+        sumJ += epi__lanes_sum(ej);
         if (L != NULL)
             epi__block_v0_sums(&B, c, Sa, Sb, &sum_c);
         if (M != NULL)

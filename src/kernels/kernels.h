@@ -174,6 +174,42 @@ void epi__accum_taubin(const epi__data *d, double M8[64], double N8[64], double 
  *  x', y' (centred px) and sum_c = sum c. */
 void epi__v0_from_sums(const double Sa[5], const double Sb[5], double sum_c, double f0, double L[81]);
 
+/** Points per block of the moment passes (carrier.c, monomials.c). */
+#define EPI__LANES 16
+/** The sum of EPI__LANES values in four interleaved partial sums (a fixed order). */
+static inline double epi__lanes_sum(const double *a)
+{
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int k;
+    for (k = 0; k < EPI__LANES; k += 4) {
+        s0 += a[k];
+        s1 += a[k + 1];
+        s2 += a[k + 2];
+        s3 += a[k + 3];
+    }
+    return (s0 + s1) + (s2 + s3);
+}
+
+/** Points i0 .. i0 + nb - 1 (nb <= EPI__LANES) of d in centred px, one array
+ *  per coordinate, weights 1; the unused slots hold a copy of the first
+ *  point with weight 0. Written without branches, so that it vectorises. */
+static inline void epi__lanes_load(const epi__data *d, size_t i0, size_t nb, double *ax, double *ay, double *bx,
+                                   double *by, double *w)
+{
+    /* locals: the outputs could alias *d for all the compiler knows */
+    const double c1x = d->fr.c1x, c1y = d->fr.c1y, c2x = d->fr.c2x, c2y = d->fr.c2y;
+    const double *x1 = d->x1 + 2 * i0, *x2 = d->x2 + 2 * i0;
+    int k;
+    for (k = 0; k < EPI__LANES; k++) {
+        const size_t i = (size_t)k < nb ? (size_t)k : 0;
+        ax[k] = x1[2 * i] - c1x;
+        ay[k] = x1[2 * i + 1] - c1y;
+        bx[k] = x2[2 * i] - c2x;
+        by[k] = x2[2 * i + 1] - c2y;
+        w[k] = (size_t)k < nb ? 1.0 : 0.0;
+    }
+}
+
 /* --- the same sums through the carrier's Kronecker structure (monomials.c);
  * for data without corrections (d->tilde == NULL, which is not checked) -- */
 

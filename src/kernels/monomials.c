@@ -18,7 +18,7 @@
  */
 #include "kernels.h"
 
-#define EPI__MBLOCK 16
+#define EPI__MBLOCK EPI__LANES
 
 typedef struct epi__mblock {
     double ax[EPI__MBLOCK], ay[EPI__MBLOCK], bx[EPI__MBLOCK], by[EPI__MBLOCK];
@@ -26,33 +26,10 @@ typedef struct epi__mblock {
     double w[EPI__MBLOCK];                        /* 1, 0 in unused slots */
 } epi__mblock;
 
-static inline double epi__msum(const double *a)
-{
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-    int k;
-    for (k = 0; k < EPI__MBLOCK; k += 4) {
-        s0 += a[k];
-        s1 += a[k + 1];
-        s2 += a[k + 2];
-        s3 += a[k + 3];
-    }
-    return (s0 + s1) + (s2 + s3);
-}
-
 static void epi__mblock_load(const epi__data *d, size_t i0, size_t nb, epi__mblock *B)
 {
-    /* locals: B could alias *d for all the compiler knows */
-    const double c1x = d->fr.c1x, c1y = d->fr.c1y, c2x = d->fr.c2x, c2y = d->fr.c2y;
-    const double *x1 = d->x1 + 2 * i0, *x2 = d->x2 + 2 * i0;
     int k;
-    for (k = 0; k < EPI__MBLOCK; k++) { /* no branches: the loops vectorise */
-        const size_t i = (size_t)k < nb ? (size_t)k : 0;
-        B->ax[k] = x1[2 * i] - c1x;
-        B->ay[k] = x1[2 * i + 1] - c1y;
-        B->bx[k] = x2[2 * i] - c2x;
-        B->by[k] = x2[2 * i + 1] - c2y;
-        B->w[k] = (size_t)k < nb ? 1.0 : 0.0;
-    }
+    epi__lanes_load(d, i0, nb, B->ax, B->ay, B->bx, B->by, B->w);
     for (k = 0; k < EPI__MBLOCK; k++) {
         const double x = B->ax[k], y = B->ay[k], xp = B->bx[k], yp = B->by[k];
         B->ma[0][k] = x * x;
@@ -214,7 +191,7 @@ static epi_status epi__accum_ml_kron(const epi__data *d, const double u[9], doub
             ej[k] = e * e * wk;
             c[k] = ej[k] * wk; /* eq. (21), L = sum c V0[xi] */
         }
-        sumJ += epi__msum(ej);
+        sumJ += epi__lanes_sum(ej);
         if (L != NULL) {
             double ra[6] = { 0 }, rb[6] = { 0 };
             epi__mblock_row(c, (const double(*)[EPI__MBLOCK])B.ma, ra);
