@@ -66,3 +66,12 @@ add_subdirectory(batch)
 
 # focal lengths: closed forms, joint ML, AUTO's model selection (bench/focal)
 add_subdirectory(focal)
+
+# ---------------------------------------------------------------- breakdown
+# the cost of each stage beside its floor: calls the library's internal
+# kernels, so it links the static library and includes src/
+add_executable(epi_bench_breakdown breakdown.c scene.c)
+target_include_directories(epi_bench_breakdown PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(epi_bench_breakdown PRIVATE ${EPI_WARNINGS})
+target_link_libraries(epi_bench_breakdown PRIVATE epipolar_static m)
+set_target_properties(epi_bench_breakdown PROPERTIES OUTPUT_NAME breakdown)

@@ -256,7 +256,7 @@ static void profile(config *c)
             for (k = 0; k < EPI_LA_NKIND; k++)
                 calls[k] += epi_la_count.calls[k];
             eig9 += epi_la_count.by_order[EPI_LA_DSYEV][9] + epi_la_count.by_order[EPI_LA_DSYEVD][9] +
-                    epi_la_count.by_order[EPI_LA_DSYEVR][9];
+                    epi_la_count.by_order[EPI_LA_DSYEVR][9] + epi_la_count.by_order[EPI_LA_DSBEV][9];
             if (c->method >= 0 && st >= 0)
                 epi_fmat_get_info(c->h, EPI_FMAT_INFO_ITERATIONS, &it);
             iters += it;
@@ -429,7 +429,7 @@ int main(int argc, char **argv)
     size_t sizes[MAXN] = { 100, 1000, 10000 };
     int nsizes = 3, rounds = 5, use_cv = 1, nconf[MAXN], i, k, m, rd, have_recon;
     double budget_s = 0.1, unit[3], *scratch;
-    char cpu[256], la[1024], load0[128], load1[128], handles[256] = "not measured";
+    char cpu[256], la[1024], blas[256], load0[128], load1[128], handles[256] = "not measured";
     struct rusage ru;
     double t_start = now_s();
 
@@ -594,7 +594,7 @@ int main(int argc, char **argv)
     /* ---------------------------------------------------------- report */
     printf("# libepipolar %s: speed of epi_fmat_estimate, one thread\n\n", epi_version_string());
     printf("CPU: %s (%ld online)\n", cpu, sysconf(_SC_NPROCESSORS_ONLN));
-    printf("LAPACK: %s\n", la);
+    printf("LAPACK: %s; BLAS: %s\n", la, epi_la_blas(blas, sizeof blas));
     printf("OPENBLAS_NUM_THREADS=%s OMP_NUM_THREADS=%s\n",
            getenv("OPENBLAS_NUM_THREADS") ? getenv("OPENBLAS_NUM_THREADS") : "(unset)",
            getenv("OMP_NUM_THREADS") ? getenv("OMP_NUM_THREADS") : "(unset)");
@@ -656,7 +656,7 @@ int main(int argc, char **argv)
     printf("\n## Work per call (untimed pass: counts are means over the %d draws, the share of time inside LAPACK\n"
            "is the median over %d calls; heap: the library's own allocations during one call, the handle\n"
            "excluded)\n\n", NDATA, NDATA * PROFILE_REPS);
-    printf("| method | N | iterations | 9x9 dsyev | all LAPACK calls | time in LAPACK | library heap peak | "
+    printf("| method | N | iterations | 9x9 eigen (dsyev, dsbev) | all LAPACK calls | time in LAPACK | library heap peak | "
            "allocations | |F - F_true| | status |\n|---|---:|---:|---:|---|---:|---:|---:|---:|---|\n");
     for (i = 0; i < nconf[0]; i++)
         for (k = 0; k < nsizes; k++) {
