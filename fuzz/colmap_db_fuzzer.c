@@ -6,13 +6,18 @@
  *      opened, read (with and without overwrite) and closed;
  *   1: a keypoint blob: rows and cols from the next 2 x 4 bytes (signed),
  *      the blob is the rest;
- *   2: a match blob: rows, cols, n1, n2 from the next 4 x 4 bytes.
+ *   2: a match blob: rows, cols, n1, n2 from the next 4 x 4 bytes;
+ *   3: a camera row: model and prior_focal_length from the next 2 x 4
+ *      bytes (signed), the params blob is the rest.
  *
  * Properties: open and read return 0 or -1, -1 with a terminated,
  * non-empty message; on 0 every pair's matches index existing keypoints
  * and every keypoint is finite; a parser returns 0 with an array that
  * holds exactly what the blob says (finite keypoints, match indices below
- * n1, n2), or -1 with a message and no array. A database is never written
+ * n1, n2), or -1 with a message and no array; the camera parser returns
+ * 1 with a K of positive finite focal lengths, finite principal point and
+ * last row (0, 0, 1), 0 with K untouched, or -1 with a message and K
+ * untouched. A database is never written
  * (the harness checks that the file is byte-identical afterwards).
  */
 #define _POSIX_C_SOURCE 200809L /* mkstemp, write, close */
@@ -118,20 +123,43 @@ static void fuzz_matches(const uint8_t *d, size_t n)
     }
 }
 
+static void fuzz_camera(const uint8_t *d, size_t n)
+{
+    int64_t model = take_i32(&d, &n), prior = take_i32(&d, &n);
+    double K[9], K0[9];
+    char err[256] = "";
+    int rc, i;
+    for (i = 0; i < 9; i++)
+        K[i] = K0[i] = -7.0;
+    rc = epi_colmap_parse_camera(model, d, n, prior, K, err, sizeof err);
+    EPI_FZ_ASSERT(rc >= -1 && rc <= 1, "rc %d", rc);
+    if (rc == 1) {
+        EPI_FZ_ASSERT(K[0] > 0 && K[4] > 0 && isfinite(K[0]) && isfinite(K[4]) && isfinite(K[2]) && isfinite(K[5]),
+                      "K");
+        EPI_FZ_ASSERT(K[6] == 0 && K[7] == 0 && K[8] == 1 && K[3] == 0, "last row");
+    } else {
+        EPI_FZ_ASSERT(memcmp(K, K0, sizeof K) == 0, "K touched");
+        EPI_FZ_ASSERT(rc == 0 || err[0] != '\0', "message");
+    }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (size == 0)
         return 0;
-    switch (data[0] % 3) {
+    switch (data[0] % 4) {
     case 0:
         fuzz_file(data + 1, size - 1);
         break;
     case 1:
         fuzz_keypoints(data + 1, size - 1);
         break;
-    default:
+    case 2:
         fuzz_matches(data + 1, size - 1);
+        break;
+    default:
+        fuzz_camera(data + 1, size - 1);
         break;
     }
     return 0;

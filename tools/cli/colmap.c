@@ -4,9 +4,11 @@
  * matches of a COLMAP database (docs/scale.md). Every pair without a
  * two-view geometry (every pair with --overwrite) is verified with robust F
  * (LO-RANSAC and the configured refit) by epi_fmat_estimate_batch, in
- * chunks of pairs, each written in one transaction: config UNCALIBRATED,
- * F and the inlier matches, or DEGENERATE when the pair failed or kept
- * fewer than --min-inliers. Pair k of the run is seeded EPI_FMAT_SEED =
+ * chunks of pairs, each written in one transaction; then, per pair, E where
+ * both cameras are calibrated, a robust H and the choice between them
+ * (colmap_models.c): config CALIBRATED, UNCALIBRATED, PLANAR,
+ * PLANAR_OR_PANORAMIC or PANORAMIC with F, E, H and the inlier matches, or
+ * DEGENERATE when no model kept --min-inliers. Pair k of the run is seeded
  * seed + k, as epipolar.colmap.verify_database in Python does: both write
  * the same rows. Progress on stderr, the summary on stdout.
  */
@@ -18,6 +20,7 @@
 
 #include "cli.h"
 #include "colmap_db.h"
+#include "colmap_models.h"
 
 #define CHUNK 5000
 /* Robust threshold on the Sampson distance, px. The library's default (3
@@ -118,6 +121,7 @@ typedef struct cv_buffers {
     epi_status *st;
     unsigned char *mask;
     epi_colmap_geometry *g;
+    epi_cm_pair *in;
 } cv_buffers;
 
 static void free_buffers(cv_buffers *b)
@@ -130,13 +134,16 @@ static void free_buffers(cv_buffers *b)
     free(b->st);
     free(b->mask);
     free(b->g);
+    free(b->in);
 }
 
 /* Verify pairs [first, first + count) into b->g; returns the inlier matches written. */
 static int verify_chunk(epi_fmat *est, const epi_colmap_db *db, const cv_opts *o, size_t first, size_t count,
-                        cv_buffers *b, size_t *n_inl, size_t *n_ok)
+                        cv_buffers *b, size_t *n_inl, size_t *n_ok, size_t n_cfg[8])
 {
     size_t k, i, total = 0;
+    epi_cm_settings set;
+    char err[512];
     for (k = 0; k < count; k++)
         total += db->pairs[first + k].n;
     free(b->x1);
@@ -164,21 +171,28 @@ static int verify_chunk(epi_fmat *est, const epi_colmap_db *db, const cv_opts *o
         return -1;
     }
     for (k = 0; k < count; k++) {
-        epi_colmap_geometry *g = &b->g[k];
-        size_t m = 0;
-        if (b->st[k] >= 0)
-            for (i = b->off[k]; i < b->off[k + 1]; i++)
-                m += b->mask[i];
-        g->mask = b->mask + b->off[k];
-        g->n_inliers = m;
-        g->config = b->st[k] >= 0 && m >= (size_t)o->min_inliers ? EPI_COLMAP_CONFIG_UNCALIBRATED
-                                                                  : EPI_COLMAP_CONFIG_DEGENERATE;
-        if (g->config == EPI_COLMAP_CONFIG_UNCALIBRATED) {
-            memcpy(g->F, b->F + 9 * k, sizeof g->F);
-            *n_inl += m;
-            ++*n_ok;
-        }
+        epi_cm_pair *in = &b->in[k];
+        in->x1 = b->x1 + 2 * b->off[k];
+        in->x2 = b->x2 + 2 * b->off[k];
+        in->n = b->off[k + 1] - b->off[k];
+        in->seed = o->seed + (double)(first + k);
+        in->f_status = b->st[k];
+        in->F = b->F + 9 * k;
+        in->f_residual = b->res[k];
+        in->mask = b->mask + b->off[k];
     }
+    set.threshold = o->threshold;
+    set.min_inliers = o->min_inliers;
+    if (epi_cm_run(&set, db->pairs + first, b->in, count, o->threads, b->g, err, sizeof err) < 0) {
+        fprintf(stderr, "epipolar: colmap-verify: %s\n", err);
+        return -1;
+    }
+    for (k = 0; k < count; k++)
+        if (b->g[k].config != EPI_COLMAP_CONFIG_DEGENERATE) {
+            *n_inl += b->g[k].n_inliers;
+            ++*n_ok;
+            n_cfg[b->g[k].config]++;
+        }
     return 0;
 }
 
@@ -188,7 +202,7 @@ int epi_cli_colmap_verify(int argc, char **argv)
     epi_colmap_db db;
     cv_buffers b;
     epi_fmat *est;
-    size_t first, n_inl = 0, n_ok = 0;
+    size_t first, n_inl = 0, n_ok = 0, n_cfg[8] = { 0 };
     double t0 = now();
     int rc = EPI_EXIT_OK;
     if (parse(argc, argv, &o) < 0)
@@ -205,15 +219,16 @@ int epi_cli_colmap_verify(int argc, char **argv)
     b.off = (size_t *)malloc((CHUNK + 1) * sizeof(size_t));
     b.st = (epi_status *)malloc(CHUNK * sizeof(epi_status));
     b.g = (epi_colmap_geometry *)malloc(CHUNK * sizeof(epi_colmap_geometry));
+    b.in = (epi_cm_pair *)malloc(CHUNK * sizeof(epi_cm_pair));
     if (est == NULL) {
         rc = EPI_EXIT_USAGE;
-    } else if (!b.F || !b.res || !b.off || !b.st || !b.g) {
+    } else if (!b.F || !b.res || !b.off || !b.st || !b.g || !b.in) {
         fprintf(stderr, "epipolar: colmap-verify: out of memory\n");
         rc = EPI_EXIT_FAILED;
     }
     for (first = 0; rc == EPI_EXIT_OK && first < db.n_pairs; first += CHUNK) {
         size_t count = db.n_pairs - first < CHUNK ? db.n_pairs - first : CHUNK;
-        if (verify_chunk(est, &db, &o, first, count, &b, &n_inl, &n_ok) < 0) {
+        if (verify_chunk(est, &db, &o, first, count, &b, &n_inl, &n_ok, n_cfg) < 0) {
             rc = EPI_EXIT_FAILED;
         } else if (epi_colmap_write(&db, first, count, b.g) < 0) {
             fprintf(stderr, "epipolar: colmap-verify: %s (%zu pairs were written before)\n", db.err, first);
@@ -224,8 +239,12 @@ int epi_cli_colmap_verify(int argc, char **argv)
         }
     }
     if (rc == EPI_EXIT_OK)
-        printf("pairs %zu, skipped %zu, verified %zu, rejected %zu, inlier matches %zu, %.2f s\n", db.n_matched,
-               db.n_skipped, n_ok, db.n_pairs - n_ok, n_inl, now() - t0);
+        printf("pairs %zu, skipped %zu, verified %zu, rejected %zu, inlier matches %zu, %.2f s\n"
+               "configs: calibrated %zu, uncalibrated %zu, planar %zu, planar_or_panoramic %zu, panoramic %zu\n",
+               db.n_matched, db.n_skipped, n_ok, db.n_pairs - n_ok, n_inl, now() - t0,
+               n_cfg[EPI_COLMAP_CONFIG_CALIBRATED], n_cfg[EPI_COLMAP_CONFIG_UNCALIBRATED],
+               n_cfg[EPI_COLMAP_CONFIG_PLANAR], n_cfg[EPI_COLMAP_CONFIG_PLANAR_OR_PANORAMIC],
+               n_cfg[EPI_COLMAP_CONFIG_PANORAMIC]);
     free_buffers(&b);
     epi_fmat_free(est);
     epi_colmap_close(&db);

@@ -82,11 +82,43 @@ int epi_colmap_parse_matches(int64_t rows, int64_t cols, const void *blob, size_
     return 0;
 }
 
+/* parameter count of COLMAP's pinhole-type camera models (CameraModelId 0-4)
+ * and whether fx = fy (one focal length first); the principal point follows */
+static const struct {
+    int nparams, one_focal;
+} pinhole_models[] = { { 3, 1 }, { 4, 0 }, { 4, 1 }, { 5, 1 }, { 8, 0 } };
+
+int epi_colmap_parse_camera(int64_t model, const void *params, size_t len, int64_t prior_focal_length,
+                            double K_out[9], char *err, size_t errlen)
+{
+    double v[8], K[9] = { 0 };
+    int np, i, nf;
+    if (prior_focal_length == 0 || model < 0 || model >= (int64_t)(sizeof pinhole_models / sizeof pinhole_models[0]))
+        return 0; /* F, as for a camera of unknown intrinsics */
+    np = pinhole_models[model].nparams;
+    nf = pinhole_models[model].one_focal ? 1 : 2;
+    if (len != (size_t)np * sizeof(double))
+        return fail(err, errlen, "params blob has %zu bytes, camera model %lld needs %d float64", len,
+                    (long long)model, np);
+    memcpy(v, params, len);
+    for (i = 0; i < nf + 2; i++)
+        if (!isfinite(v[i]) || (i < nf && !(v[i] > 0)))
+            return fail(err, errlen, "params[%d] = %g: %s", i, v[i],
+                        i < nf ? "a focal length must be positive and finite" : "the principal point must be finite");
+    K[0] = v[0];
+    K[4] = v[nf - 1];
+    K[2] = v[nf];
+    K[5] = v[nf + 1];
+    K[8] = 1.0;
+    memcpy(K_out, K, sizeof K);
+    return 1;
+}
+
 /* ------------------------------------------------------------------ schema */
 
-static const char *const required[][9] = {
+static const char *const required[][10] = {
     { "images", "image_id", "camera_id", NULL },
-    { "cameras", "camera_id", "model", "width", "height", "params", NULL },
+    { "cameras", "camera_id", "model", "width", "height", "params", "prior_focal_length", NULL },
     { "keypoints", "image_id", "rows", "cols", "data", NULL },
     { "matches", "pair_id", "rows", "cols", "data", NULL },
     { "two_view_geometries", "pair_id", "rows", "cols", "data", "config", "F", "E", "H" },
@@ -109,7 +141,7 @@ static int check_schema(epi_colmap_db *db)
             sqlite3_finalize(st);
             return DBFAIL(db, "no table '%s': not a COLMAP database", required[t][0]);
         }
-        for (c = 1; c < 9 && required[t][c] != NULL; c++) {
+        for (c = 1; c < 10 && required[t][c] != NULL; c++) {
             int found = 0;
             sqlite3_reset(st);
             while (sqlite3_step(st) == SQLITE_ROW)
@@ -199,6 +231,31 @@ static int blob_col(epi_colmap_db *db, sqlite3_stmt *st, int c, const char *what
     return 0;
 }
 
+/* the camera of a keypoints row (columns 5-8); an image without a camera row is uncalibrated */
+static int read_camera(epi_colmap_db *db, sqlite3_stmt *st, epi_colmap_image *im)
+{
+    int64_t model = 0, prior = 0;
+    const void *blob = NULL;
+    size_t len = 0;
+    char what[96], err[256];
+    int rc;
+    if (sqlite3_column_type(st, 5) == SQLITE_NULL)
+        return 0;
+    snprintf(what, sizeof what, "camera %lld of image %lld", (long long)sqlite3_column_int64(st, 5),
+             (long long)im->image_id);
+    if (int_col(db, st, 6, what, &model) < 0 || int_col(db, st, 8, what, &prior) < 0 ||
+        blob_col(db, st, 7, what, &blob, &len) < 0)
+        return -1;
+    rc = epi_colmap_parse_camera(model, blob, len, prior, im->K, err, sizeof err);
+    if (rc < 0) {
+        free(im->xy);
+        im->xy = NULL;
+        return DBFAIL(db, "%s: %s", what, err);
+    }
+    im->calibrated = rc;
+    return 0;
+}
+
 static int read_keypoints(epi_colmap_db *db)
 {
     sqlite3 *s = (sqlite3 *)db->sql;
@@ -212,8 +269,9 @@ static int read_keypoints(epi_colmap_db *db)
     if (db->images == NULL)
         return DBFAIL(db, "out of memory for %zu images", cap);
     if (sqlite3_prepare_v2(s,
-                           "SELECT k.image_id, k.rows, k.cols, k.data, i.image_id FROM keypoints k "
-                           "LEFT JOIN images i ON i.image_id = k.image_id ORDER BY k.image_id",
+                           "SELECT k.image_id, k.rows, k.cols, k.data, i.image_id, c.camera_id, c.model, c.params, "
+                           "c.prior_focal_length FROM keypoints k LEFT JOIN images i ON i.image_id = k.image_id "
+                           "LEFT JOIN cameras c ON c.camera_id = i.camera_id ORDER BY k.image_id",
                            -1, &st, NULL) != SQLITE_OK)
         return DBFAIL(db, "cannot read keypoints: %s", sqlite3_errmsg(s));
     while (rc == 0 && db->n_images < cap && sqlite3_step(st) == SQLITE_ROW) {
@@ -230,6 +288,8 @@ static int read_keypoints(epi_colmap_db *db)
             rc = DBFAIL(db, "%s: no such image", what);
         else if (epi_colmap_parse_keypoints(rows, cols, blob, len, &im->xy, err, sizeof err) < 0)
             rc = DBFAIL(db, "%s: %s", what, err);
+        else if (read_camera(db, st, im) < 0)
+            rc = -1;
         else {
             im->n = (size_t)rows;
             db->n_images++;
@@ -314,7 +374,7 @@ static int write_one(epi_colmap_db *db, sqlite3_stmt *ins, const epi_colmap_pair
     uint32_t *inl = NULL;
     size_t i, k = 0;
     int rc;
-    if (g->config == EPI_COLMAP_CONFIG_UNCALIBRATED && g->n_inliers > 0) {
+    if (g->config != EPI_COLMAP_CONFIG_DEGENERATE && g->n_inliers > 0) {
         inl = (uint32_t *)malloc(2 * g->n_inliers * sizeof(uint32_t));
         if (inl == NULL)
             return DBFAIL(db, "out of memory");
@@ -334,10 +394,18 @@ static int write_one(epi_colmap_db *db, sqlite3_stmt *ins, const epi_colmap_pair
     else
         sqlite3_bind_zeroblob(ins, 4, 0);
     sqlite3_bind_int(ins, 5, g->config);
-    if (g->config == EPI_COLMAP_CONFIG_UNCALIBRATED)
+    if (g->config != EPI_COLMAP_CONFIG_DEGENERATE && g->has_F)
         sqlite3_bind_blob(ins, 6, g->F, (int)sizeof g->F, SQLITE_TRANSIENT);
     else
         sqlite3_bind_null(ins, 6);
+    if (g->config != EPI_COLMAP_CONFIG_DEGENERATE && g->has_E)
+        sqlite3_bind_blob(ins, 7, g->E, (int)sizeof g->E, SQLITE_TRANSIENT);
+    else
+        sqlite3_bind_null(ins, 7);
+    if (g->config != EPI_COLMAP_CONFIG_DEGENERATE && g->has_H)
+        sqlite3_bind_blob(ins, 8, g->H, (int)sizeof g->H, SQLITE_TRANSIENT);
+    else
+        sqlite3_bind_null(ins, 8);
     rc = sqlite3_step(ins);
     free(inl);
     return rc == SQLITE_DONE ? 0 : DBFAIL(db, "cannot write pair %lld: %s", (long long)p->pair_id,
@@ -352,10 +420,9 @@ int epi_colmap_write(epi_colmap_db *db, size_t first, size_t count, const epi_co
     int rc = 0;
     if (sqlite3_exec(s, "BEGIN IMMEDIATE", NULL, NULL, NULL) != SQLITE_OK)
         return DBFAIL(db, "cannot write: %s", sqlite3_errmsg(s));
-    /* E and H: NULL until the library estimates them (an E batch would set CALIBRATED = 2) */
     if (sqlite3_prepare_v2(s,
                            "INSERT OR REPLACE INTO two_view_geometries (pair_id, rows, cols, data, config, F, E, H) "
-                           "VALUES (?, ?, ?, ?, ?, ?, NULL, NULL)",
+                           "VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
                            -1, &ins, NULL) != SQLITE_OK) {
         DBFAIL(db, "cannot write two_view_geometries: %s", sqlite3_errmsg(s));
         sqlite3_exec(s, "ROLLBACK", NULL, NULL, NULL);

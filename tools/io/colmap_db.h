@@ -22,12 +22,18 @@
 #define EPI_COLMAP_MAX_ROWS (1L << 26) /* rows of one keypoint or match blob */
 /* COLMAP TwoViewGeometry::ConfigurationType values written here */
 #define EPI_COLMAP_CONFIG_DEGENERATE 1
+#define EPI_COLMAP_CONFIG_CALIBRATED 2
 #define EPI_COLMAP_CONFIG_UNCALIBRATED 3
+#define EPI_COLMAP_CONFIG_PLANAR 4
+#define EPI_COLMAP_CONFIG_PLANAR_OR_PANORAMIC 5
+#define EPI_COLMAP_CONFIG_PANORAMIC 6
 
 typedef struct epi_colmap_image {
     int64_t image_id;
     size_t n;   /* keypoints */
     double *xy; /* 2n: x, y of each */
+    int calibrated; /* 1: the camera has a prior focal length and a pinhole-type model; K holds it */
+    double K[9];    /* row-major camera matrix (distortion ignored) when calibrated */
 } epi_colmap_image;
 
 typedef struct epi_colmap_pair {
@@ -42,7 +48,9 @@ typedef struct epi_colmap_geometry {
     int config;
     size_t n_inliers;
     const unsigned char *mask; /* n of the pair: which raw matches are inliers (NULL when n_inliers = 0) */
-    double F[9];               /* written when config is UNCALIBRATED */
+    int has_F, has_E, has_H;   /* which of F, E, H are written (none when DEGENERATE) */
+    double F[9];
+    double E[9], H[9];
 } epi_colmap_geometry;
 
 typedef struct epi_colmap_db {
@@ -73,5 +81,14 @@ int epi_colmap_parse_keypoints(int64_t rows, int64_t cols, const void *blob, siz
                                char *err, size_t errlen);
 int epi_colmap_parse_matches(int64_t rows, int64_t cols, const void *blob, size_t len, size_t n1, size_t n2,
                              uint32_t **m_out, char *err, size_t errlen);
+/* One row of the cameras table: model, params (float64 blob), prior_focal_length.
+ * Pinhole-type models SIMPLE_PINHOLE (0), PINHOLE (1), SIMPLE_RADIAL (2),
+ * RADIAL (3) and OPENCV (4) with a prior focal length give K (fx, fy, cx,
+ * cy; the distortion parameters are ignored) and return 1; no prior focal
+ * length or another model return 0 (F is estimated); a params blob of the
+ * wrong size for its model, or non-finite or non-positive focal lengths,
+ * non-finite principal points, with a prior focal length, return -1. */
+int epi_colmap_parse_camera(int64_t model, const void *params, size_t len, int64_t prior_focal_length,
+                            double K_out[9], char *err, size_t errlen);
 
 #endif

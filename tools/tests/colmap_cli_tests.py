@@ -88,7 +88,43 @@ HOSTILE = {
     "missing table": ("DROP TABLE two_view_geometries", "two_view_geometries"),
     "missing column": ("ALTER TABLE matches RENAME COLUMN data TO payload", "data"),
     "rows text": ("UPDATE matches SET rows = 'many' WHERE pair_id = %d" % (MAX_ID + 2), "integer"),
+    "camera params short": ("UPDATE cameras SET prior_focal_length = 1", "params"),
+    "camera focal NaN": ("UPDATE cameras SET prior_focal_length = 1, model = 1, params = "
+                         "x'000000000000f87f000000000000894000000000000074400000000000006e40'", "params"),
+    "camera focal negative": ("UPDATE cameras SET prior_focal_length = 1, model = 0, params = "
+                              "x'00000000000089c000000000000074400000000000006e40'", "params"),
+    "camera model text": ("UPDATE cameras SET model = 'PINHOLE'", "integer"),
 }
+
+
+def calibrated_checks(exe, pristine, w):
+    """PINHOLE cameras with a prior focal length: E and CALIBRATED (F = K^-T E K^-1);
+    an unknown model with a prior focal length: F as without cameras."""
+    path = os.path.join(w, "calibrated.db")
+    shutil.copy(pristine, path)
+    con = sqlite3.connect(path)
+    con.execute("UPDATE cameras SET model = 1, prior_focal_length = 1, params = ?",
+                (struct.pack("<4d", 800.0, 800.0, 320.0, 240.0),))
+    con.commit()
+    con.close()
+    rc, out, err = run(exe, path)
+    check(rc == 0 and "calibrated 3," in out, "calibrated: rc %d %s %s" % (rc, out, err))
+    rows = sqlite3.connect(path).execute("SELECT config, E, F FROM two_view_geometries").fetchall()
+    for config, E, F in rows:
+        e = struct.unpack("<9d", E)
+        f = struct.unpack("<9d", F)
+        # F = K^-T E K^-1 for K = [800 0 320; 0 800 240; 0 0 1], up to scale
+        ki = [[1 / 800.0, 0, -0.4], [0, 1 / 800.0, -0.3], [0, 0, 1]]
+        t = [[sum(e[3 * i + k] * ki[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+        g = [sum(ki[k][i] * t[k][j] for k in range(3)) for i in range(3) for j in range(3)]
+        s = math.sqrt(sum(v * v for v in g)) * (1 if g[8] * f[8] > 0 else -1)
+        check(config == 2 and max(abs(g[i] / s - f[i]) for i in range(9)) < 1e-9, "E and F: %r" % (rows,))
+    con = sqlite3.connect(path)
+    con.execute("UPDATE cameras SET model = 11, params = x'00'")
+    con.commit()
+    con.close()
+    rc, out, _ = run(exe, "--overwrite", path)
+    check(rc == 0 and "uncalibrated 3," in out, "unknown model: %s" % out)
 
 
 def main():
@@ -108,12 +144,13 @@ def main():
     check(rc == 0 and "verified 3" in out, "first run: rc %d, %s %s" % (rc, out, err))
     check("colmap-verify: 3/3 pairs" in err, "progress on stderr: %r" % err)
     con = sqlite3.connect(good)
-    rows = con.execute("SELECT pair_id, rows, cols, length(data), config, length(F), E, H FROM two_view_geometries")
+    rows = con.execute("SELECT pair_id, rows, cols, length(data), config, length(F), E, length(H) "
+                       "FROM two_view_geometries")
     rows = rows.fetchall()
     con.close()
     check(len(rows) == 3, "3 geometries")
     for pid, nrows, cols, nbytes, config, nF, E, H in rows:
-        check(config == 3 and cols == 2 and nbytes == 8 * nrows and nF == 72 and E is None and H is None,
+        check(config == 3 and cols == 2 and nbytes == 8 * nrows and nF == 72 and E is None and H in (None, 72),
               "row %r" % (rows,))
         check(nrows >= 0.6 * N, "pair %d keeps %d inliers" % (pid, nrows))
     before = digest(good)
@@ -138,6 +175,8 @@ def main():
         rc, out, err = run(a.exe, path)
         check(rc == 3 and word in err and "unchanged" in err, "%s: rc %d, %r" % (name, rc, err))
         check(digest(path) == h, "%s: the database was changed" % name)
+
+    calibrated_checks(a.exe, pristine, w)
 
     junk = os.path.join(w, "junk.db")
     with open(junk, "wb") as f:

@@ -4,14 +4,18 @@
 :func:`verify_database` reads the keypoints and raw matches of a COLMAP
 database (SQLite, with the standard library's sqlite3), verifies every
 pair with robust F (LO-RANSAC and the optimal refit, one
-:func:`~epipolar.find_fundamental_many` call per chunk of pairs) and
-writes ``two_view_geometries`` in COLMAP's format: ``config`` (COLMAP's
-TwoViewGeometry configuration: UNCALIBRATED = 3 for a verified F,
+:func:`~epipolar.find_fundamental_many` call per chunk of pairs), with E
+where both cameras are calibrated (a prior focal length and a pinhole-type
+model: SIMPLE_PINHOLE, PINHOLE, SIMPLE_RADIAL, RADIAL, OPENCV; fx, fy, cx,
+cy are used, the distortion is ignored), a robust H and Torr's GRIC between
+them (``_colmap_pair``), and writes ``two_view_geometries`` in COLMAP's
+format: ``config`` (COLMAP's TwoViewGeometry configuration: CALIBRATED = 2,
+UNCALIBRATED = 3, PLANAR = 4, PLANAR_OR_PANORAMIC = 5, PANORAMIC = 6,
 DEGENERATE = 1 for a pair that failed or kept fewer than ``min_inliers``
-matches), ``F`` (float64 3x3, row-major, x2^T F x1 = 0 in COLMAP's keypoint
-coordinates) and the inlier matches (uint32 pairs of keypoint indices), so
-that COLMAP's mapper runs on it unchanged. E and H stay NULL until the
-library estimates them (the extension point is :func:`_geometry_row`).
+matches), ``F``, ``E``, ``H`` (float64 3x3, row-major, x2^T F x1 = 0 in
+COLMAP's keypoint coordinates, x2 ~ H x1) and the inlier matches of the
+winning model (uint32 pairs of keypoint indices), so that COLMAP's mapper
+runs on it unchanged.
 
 The database is hostile input: everything is read and checked (tables and
 columns, blob sizes, match indices within the keypoints, counts) before
@@ -31,12 +35,13 @@ import os
 import sqlite3
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional, TextIO, Tuple
 
 import numpy as np
 
 from ._batch import find_fundamental_many
+from ._colmap_pair import PairVerifier, parse_camera
 from ._errors import EpipolarError
 
 __all__ = ["ColmapDatabaseError", "VerifyReport", "verify_database", "pair_id_to_image_ids", "image_ids_to_pair_id"]
@@ -44,8 +49,8 @@ __all__ = ["ColmapDatabaseError", "VerifyReport", "verify_database", "pair_id_to
 #: COLMAP's pair_id = image_id1 * MAX_IMAGE_ID + image_id2, image_id1 < image_id2
 MAX_IMAGE_ID = 2147483647
 #: COLMAP TwoViewGeometry::ConfigurationType values used here
-CONFIG_DEGENERATE = 1
-CONFIG_UNCALIBRATED = 3
+from ._colmap_pair import (CONFIG_CALIBRATED, CONFIG_DEGENERATE, CONFIG_PANORAMIC,  # noqa: E402
+                           CONFIG_PLANAR, CONFIG_PLANAR_OR_PANORAMIC, CONFIG_UNCALIBRATED)
 #: robust threshold on the Sampson distance, px: the library's 3 px is for a
 #: noise of 1 px; COLMAP's SIFT keypoints are more precise, and 2 px gives the
 #: mapper cleaner tracks (docs/scale.md); the same default as colmap-verify
@@ -55,7 +60,7 @@ MAX_ROWS = 1 << 26
 
 _REQUIRED = {
     "images": ("image_id", "camera_id"),
-    "cameras": ("camera_id", "model", "width", "height", "params"),
+    "cameras": ("camera_id", "model", "width", "height", "params", "prior_focal_length"),
     "keypoints": ("image_id", "rows", "cols", "data"),
     "matches": ("pair_id", "rows", "cols", "data"),
     "two_view_geometries": ("pair_id", "rows", "cols", "data", "config", "F", "E", "H"),
@@ -84,10 +89,11 @@ class VerifyReport:
 
     pairs: int = 0            # pairs with raw matches
     skipped: int = 0          # already verified (without overwrite)
-    verified: int = 0         # written with config UNCALIBRATED
+    verified: int = 0         # written with a config other than DEGENERATE
     rejected: int = 0         # written with config DEGENERATE (failed, or too few inliers)
     inlier_matches: int = 0   # matches written, over all verified pairs
     seconds: float = 0.0      # wall time of the verification (reading and writing included)
+    configs: Dict[int, int] = field(default_factory=dict)  # config -> pairs written with it
 
 
 def _fail(msg: str) -> None:
@@ -133,6 +139,28 @@ def _blob(v: Any, what: str) -> bytes:
     if not isinstance(v, bytes):
         _fail("%s is a %s, not a BLOB" % (what, type(v).__name__))
     return v
+
+
+def _read_cameras(con: sqlite3.Connection, kps: Dict[int, np.ndarray]) -> Dict[int, Optional[np.ndarray]]:
+    """K of each image with keypoints whose camera is calibrated, else None
+    (the checks of colmap-verify: tools/io/colmap_db.c)."""
+    out: Dict[int, Optional[np.ndarray]] = {}
+    rows = con.execute("SELECT i.image_id, c.camera_id, c.model, c.params, c.prior_focal_length FROM images i "
+                       "LEFT JOIN cameras c ON c.camera_id = i.camera_id")
+    for image_id, camera_id, model, params, prior in rows:
+        if image_id not in kps:
+            continue
+        out[image_id] = None
+        if camera_id is None:
+            continue
+        what = "camera %r of image %r" % (camera_id, image_id)
+        model, prior = _int(model, what), _int(prior, what)
+        params = _blob(params, what)
+        try:
+            out[image_id] = parse_camera(model, params, prior, what)
+        except ValueError as exc:
+            _fail(str(exc))
+    return out
 
 
 def _read_keypoints(con: sqlite3.Connection) -> Dict[int, np.ndarray]:
@@ -191,15 +219,16 @@ def _read_matches(con: sqlite3.Connection, kps: Dict[int, np.ndarray],
     return ids, matches, total
 
 
-def _geometry_row(pair_id: int, m: np.ndarray, result: Any, min_inliers: int) -> Tuple:
-    """The two_view_geometries row of one pair. E and H: NULL until the
-    library estimates them (an E batch would fill E and set CALIBRATED = 2
-    for pairs whose cameras have known intrinsics)."""
-    if isinstance(result, Exception) or result.inliers < min_inliers:
+def _blob64(M: Optional[np.ndarray]) -> Optional[bytes]:
+    return None if M is None else np.ascontiguousarray(M, dtype="<f8").tobytes()
+
+
+def _geometry_row(pair_id: int, m: np.ndarray, g: Any) -> Tuple:
+    """The two_view_geometries row of one pair (a _colmap_pair.PairGeometry)."""
+    if g.config == CONFIG_DEGENERATE:
         return (pair_id, 0, 2, b"", CONFIG_DEGENERATE, None, None, None)
-    inl = np.ascontiguousarray(m[result.inlier_mask], dtype="<u4")
-    F = np.ascontiguousarray(result.F, dtype="<f8")
-    return (pair_id, inl.shape[0], 2, inl.tobytes(), CONFIG_UNCALIBRATED, F.tobytes(), None, None)
+    inl = np.ascontiguousarray(m[g.mask], dtype="<u4")
+    return (pair_id, inl.shape[0], 2, inl.tobytes(), g.config, _blob64(g.F), _blob64(g.E), _blob64(g.H))
 
 
 def verify_database(path: str, *, threads: Optional[int] = None, overwrite: bool = False, min_inliers: int = 15,
@@ -227,11 +256,13 @@ def verify_database(path: str, *, threads: Optional[int] = None, overwrite: bool
     options.setdefault("robust", "lo_ransac")
     options.setdefault("robust_threshold", THRESHOLD)
     report = VerifyReport()
+    verifier = PairVerifier(float(options["robust_threshold"]))
     con = _connect(path, timeout)
     try:
         _check_schema(con, path)
         done = set() if overwrite else {r[0] for r in con.execute("SELECT pair_id FROM two_view_geometries")}
         kps = _read_keypoints(con)
+        cams = _read_cameras(con, kps)
         ids, matches, report.pairs = _read_matches(con, kps, done)
         report.skipped = sum(1 for _ in done)
         try:  # fail early, before any work, when the file cannot be written
@@ -247,7 +278,12 @@ def verify_database(path: str, *, threads: Optional[int] = None, overwrite: bool
                 m = matches[k]
                 pairs.append((kps[i1][m[:, 0]], kps[i2][m[:, 1]]))
             results = find_fundamental_many(pairs, threads=threads, first_index=start, **options)
-            rows = [_geometry_row(ids[k], matches[k], r, min_inliers) for k, r in zip(sel, results)]
+            seed = float(options.get("seed", 0))
+            rows = []
+            for k, r, (x1, x2) in zip(sel, results, pairs):
+                i1, i2 = pair_id_to_image_ids(ids[k])
+                g = verifier.verify(x1, x2, cams[i1], cams[i2], r, seed + k, min_inliers)
+                rows.append(_geometry_row(ids[k], matches[k], g))
             try:
                 con.execute("BEGIN IMMEDIATE")
                 con.executemany("INSERT OR REPLACE INTO two_view_geometries (pair_id, rows, cols, data, config, F, E, H)"
@@ -259,7 +295,8 @@ def verify_database(path: str, *, threads: Optional[int] = None, overwrite: bool
                 _fail("%s: writing two_view_geometries failed (%s); %d pairs were written before" %
                       (path, exc, report.verified + report.rejected))
             for r in rows:
-                if r[4] == CONFIG_UNCALIBRATED:
+                if r[4] != CONFIG_DEGENERATE:
+                    report.configs[r[4]] = report.configs.get(r[4], 0) + 1
                     report.verified += 1
                     report.inlier_matches += r[1]
                 else:

@@ -84,7 +84,7 @@ def test_writes_colmap_rows(db):
     assert len(rows) == 2
     for pid, nrows, cols, data, config, F, E, H in rows:
         i2, m, good = info["pairs"][pid]
-        assert config == colmap.CONFIG_UNCALIBRATED and cols == 2 and E is None and H is None
+        assert config == colmap.CONFIG_UNCALIBRATED and cols == 2 and E is None and (H is None or len(H) == 72)
         inl = np.frombuffer(data, dtype="<u4").reshape(nrows, 2)
         Fm = np.frombuffer(F, dtype="<f8").reshape(3, 3)
         # the inliers are matches of the raw set, nearly all of them true ones, on F
@@ -149,6 +149,11 @@ HOSTILE = {
     "missing table": ("DROP TABLE two_view_geometries", "two_view_geometries"),
     "missing column": ("ALTER TABLE matches RENAME COLUMN data TO payload", "data"),
     "keypoints of an unknown image": ("UPDATE keypoints SET image_id = 99 WHERE image_id = 3", "image"),
+    "calibrated camera, params blob short": ("UPDATE cameras SET prior_focal_length = 1", "params"),
+    "calibrated camera, focal length zero": ("UPDATE cameras SET prior_focal_length = 1, model = 0, params = "
+                                             "x'000000000000000000000000000074400000000000006e40'",
+                                             "focal"),
+    "calibrated camera, model not an integer": ("UPDATE cameras SET model = 'PINHOLE'", "integer"),
 }
 
 
