@@ -60,50 +60,6 @@ static const epi_cli_optdef epi_cli_optdefs[] = {
     { "quiet", 0, C_ALL },
 };
 
-static const char epi_cli_usage[] =
-    "usage: epipolar fundamental [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
-    "       epipolar reconstruct [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
-    "       epipolar colmap-verify [--threads N] [--overwrite] DATABASE.db\n"
-    "       epipolar demo [OPTIONS]\n"
-    "       epipolar params [--markdown]\n"
-    "       epipolar --help | --version | COMMAND --help\n";
-
-static const char epi_cli_help_main[] =
-    "epipolar - statistically optimal fundamental matrix and two-view reconstruction\n"
-    "(Kanatani & Sugaya), built on libepipolar.\n"
-    "\n"
-    "Commands:\n"
-    "  fundamental   estimate F from point correspondences; prints F, residual,\n"
-    "                noise level, iterations, convergence and standard deviations\n"
-    "  reconstruct   the whole two-view pipeline: F, focal lengths, R, t, 3-D points\n"
-    "  demo          the papers' two-planar-grids scene with noise: every method\n"
-    "                side by side against the KCR bound, then the reconstruction;\n"
-    "                writes epipolar-demo.{txt,svg,ply} to the current directory\n"
-    "  params        every parameter: name, kind, default, bounds, choices, meaning\n"
-    "\n"
-    "Input (fundamental, reconstruct):\n"
-    "  FILE          one correspondence \"x1 y1 x2 y2\" per line (pixels), separated\n"
-    "                by whitespace or commas; a header line and # comments allowed;\n"
-    "                \"-\" reads standard input. Every malformed line is reported\n"
-    "                with its number and nothing is computed.\n"
-    "  --vgg DIR --views I,J\n"
-    "                the Oxford VGG multi-view layout (2D/nview-corners, 2D/00K.corners;\n"
-    "                '*' or -1 for missing entries); I, J are 0-based view columns\n"
-    "\n"
-    "Run 'epipolar COMMAND --help' for each command's options.\n"
-    "\n"
-    "Examples:\n"
-    "  epipolar demo\n"
-    "  epipolar fundamental points.txt\n"
-    "  epipolar fundamental --method gold-standard --json points.csv\n"
-    "  cat points.txt | epipolar fundamental -\n"
-    "  epipolar reconstruct --image-size 1024x768 --svg lines.svg --ply cloud.ply points.txt\n"
-    "  epipolar reconstruct --vgg merton_college_1 --views 0,1 --image-size 1024x768 --json\n"
-    "\n"
-    "Exit status: 0 success (warnings are printed), 1 the computation failed,\n"
-    "2 bad command line, 3 input unreadable or malformed, 4 output not written.\n"
-    "See epipolar(1).\n";
-
 static const char epi_cli_help_fundamental[] =
     "usage: epipolar fundamental [OPTIONS] (FILE | - | --vgg DIR --views I,J)\n"
     "\n"
@@ -498,6 +454,10 @@ int main(int argc, char **argv)
     }
     if (strcmp(argv[1], "colmap-verify") == 0)
         return epi_cli_colmap_verify(argc - 2, argv + 2);
+    if (strcmp(argv[1], "essential") == 0)
+        return epi_cli_essential(argc - 1, argv + 1);
+    if (strcmp(argv[1], "homography") == 0)
+        return epi_cli_homography(argc - 1, argv + 1);
     if (strcmp(argv[1], "params") == 0)
         return epi_cli_params(argc, argv);
     if (strcmp(argv[1], "fundamental") == 0) {
@@ -510,7 +470,8 @@ int main(int argc, char **argv)
         cmd = C_D;
         help = epi_cli_help_demo;
     } else {
-        static const char *const commands[] = { "fundamental", "reconstruct", "demo", "params", "colmap-verify" };
+        static const char *const commands[] = { "fundamental", "reconstruct", "demo",       "params",
+                                                "colmap-verify", "essential", "homography" };
         const char *near = epi_cli_closest(argv[1], commands, sizeof commands / sizeof commands[0]);
         if (near != NULL)
             epi_cli_error("unknown command '%s'; did you mean '%s'?", argv[1], near);

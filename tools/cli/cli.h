@@ -219,6 +219,20 @@ int epi_cli_reconstruct(const epi_cli_opts *o);
 int epi_cli_demo(const epi_cli_opts *o);
 /** epipolar params [--markdown] (argv[1] is "params"). @return an exit code. */
 int epi_cli_params(int argc, char **argv);
+/** --OPTION VALUE of a handle ("epi_emat", "epi_hmat", ...) by the library's
+ *  parameter table: OPTION is a parameter's name or that name without its
+ *  "robust_" prefix; an ENUM value is a choice name. @return 0 (key and
+ *  value written) or -1 with a message in err. (params.c) */
+int epi_cli_param_option(const char *handle, const char *option, const char *value, int *key_out, double *value_out,
+                         char *err, size_t errlen);
+/** The parameters of one handle as `epipolar params` prints them (params.c). */
+void epi_cli_params_print(const char *handle);
+/** epipolar essential / homography (argv[0] is the command). @return an exit code. */
+int epi_cli_essential(int argc, char **argv);
+/** The usage lines and the main --help text (help.c). */
+extern const char epi_cli_usage[];
+extern const char epi_cli_help_main[];
+int epi_cli_homography(int argc, char **argv);
 
 /** Write the --svg plot for an input and its F (frames from --image-size,
  *  the images' own size, or the points' extent); inlier (NULL: all) marks

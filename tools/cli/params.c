@@ -208,3 +208,63 @@ int epi_cli_params(int argc, char **argv)
     }
     return fflush(stdout) == 0 ? 0 : EPI_EXIT_OUTPUT;
 }
+
+/* A command-line option of the estimator commands from the library's
+ * table: --NAME is the parameter NAME ('-' or '_'), or robust_NAME; an
+ * ENUM takes its choice names, a FLAG 0 or 1, the others a number within
+ * the table's bounds. */
+int epi_cli_param_option(const char *handle, const char *option, const char *value, int *key_out, double *value_out,
+                         char *err, size_t errlen)
+{
+    const epi_cli_handle_params *h = NULL;
+    size_t i, c, n;
+    char robust[80];
+    snprintf(robust, sizeof robust, "robust_%s", option);
+    for (i = 0; i < sizeof epi_cli_handles / sizeof epi_cli_handles[0]; i++)
+        if (strcmp(epi_cli_handles[i].handle, handle) == 0)
+            h = &epi_cli_handles[i];
+    if (h == NULL)
+        return -1;
+    n = h->count();
+    for (i = 0; i < n; i++) {
+        const char *name, *cname;
+        int key, kind;
+        double lo, hi, v, cv;
+        char *end = NULL, list[512] = "";
+        if (h->key(i, &key) != EPI_OK || h->info(key, &name, &kind, NULL, &lo, &hi, NULL) != EPI_OK ||
+            !(epi_cli_same(name, option) || epi_cli_same(name, robust)))
+            continue;
+        if (kind == EPI_PARAM_ENUM) {
+            for (c = 0; h->choice(key, c, &cname, &cv, NULL) == EPI_OK; c++) {
+                if (epi_cli_same(cname, value)) {
+                    *key_out = key;
+                    *value_out = cv;
+                    return 0;
+                }
+                snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", c ? ", " : "", cname);
+            }
+            snprintf(err, errlen, "--%s: unknown value '%s' (expected %s)", option, value, list);
+            return -1;
+        }
+        v = strtod(value, &end);
+        if (end == value || *end != '\0' || !(v >= lo && v <= hi) ||
+            (kind == EPI_PARAM_FLAG && v != 0.0 && v != 1.0)) {
+            snprintf(err, errlen, "--%s: bad value '%s' (%s, in [%g, %g])", option, value,
+                     epi_cli_kind_name(kind), lo, hi);
+            return -1;
+        }
+        *key_out = key;
+        *value_out = v;
+        return 0;
+    }
+    snprintf(err, errlen, "unknown option '--%s'", option);
+    return -1;
+}
+
+void epi_cli_params_print(const char *handle)
+{
+    size_t i;
+    for (i = 0; i < sizeof epi_cli_handles / sizeof epi_cli_handles[0]; i++)
+        if (strcmp(epi_cli_handles[i].handle, handle) == 0)
+            epi_cli_params_text(&epi_cli_handles[i]);
+}

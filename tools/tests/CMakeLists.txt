@@ -34,6 +34,12 @@ foreach(_t help_version usage_errors input_errors input_formats fundamental_json
   set_tests_properties(cli_${_t} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS cli)
 endforeach()
 
+# epipolar essential and epipolar homography: results and bad input
+add_test(NAME cli_essential_homography
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/estimator_cli_tests.py
+          --exe $<TARGET_FILE:epipolar_cli> --workdir ${_cli_work})
+set_tests_properties(cli_essential_homography PROPERTIES TIMEOUT 120 LABELS cli)
+
 # colmap-verify on synthetic and hostile COLMAP databases (needs libsqlite3)
 if(SQLITE3_FOUND)
   add_test(NAME cli_colmap_verify
