@@ -6,12 +6,12 @@
  * GRIC) between the epipolar model and H. COLMAP's configurations:
  *   CALIBRATED (2)           E won (F = K2^-T E K1^-1 is written too);
  *   UNCALIBRATED (3)         F won;
- *   PLANAR (4), PANORAMIC (6) H won and both cameras are calibrated: the
+ *   PLANAR (4), PANORAMIC (5) H won and both cameras are calibrated: the
  *                            decomposition of H (epi_hmat_decompose) says
  *                            whether the baseline over the plane distance
  *                            is below tan(1 deg), COLMAP's minimum
  *                            triangulation angle (PANORAMIC) or not;
- *   PLANAR_OR_PANORAMIC (5)  H won without cameras;
+ *   PLANAR_OR_PANORAMIC (6)  H won without cameras;
  *   DEGENERATE (1)           no model kept min_inliers matches.
  * The choice is made on the matches that are inliers of either model.
  * The inlier matches written are those of the winning model. Pairs are

@@ -8,11 +8,11 @@ steps, settings and seeds are those of ``epipolar colmap-verify``
 
 - CALIBRATED (2): E won (F = K2^-T E K1^-1 is written too);
 - UNCALIBRATED (3): F won;
-- PLANAR (4) / PANORAMIC (6): H won and both cameras are calibrated; the
+- PLANAR (4) / PANORAMIC (5): H won and both cameras are calibrated; the
   decomposition of H on its inliers gives t / d, the baseline over the plane
   distance: below tan(1 deg) (COLMAP's minimum triangulation angle), or no
   decomposition in front of the cameras, is a rotation;
-- PLANAR_OR_PANORAMIC (5): H won without cameras;
+- PLANAR_OR_PANORAMIC (6): H won without cameras;
 - DEGENERATE (1): no model kept ``min_inliers`` matches.
 """
 from __future__ import annotations
@@ -29,8 +29,8 @@ CONFIG_DEGENERATE = 1
 CONFIG_CALIBRATED = 2
 CONFIG_UNCALIBRATED = 3
 CONFIG_PLANAR = 4
-CONFIG_PLANAR_OR_PANORAMIC = 5
-CONFIG_PANORAMIC = 6
+CONFIG_PLANAR_OR_PANORAMIC = 6
+CONFIG_PANORAMIC = 5
 #: samples of 4 for H at most: COLMAP's max_num_trials (as colmap-verify)
 H_MAX_TRIALS = 10000
 #: tan(1 deg): COLMAP's min_tri_angle, below it a planar pair is a rotation

@@ -10,7 +10,8 @@ model: SIMPLE_PINHOLE, PINHOLE, SIMPLE_RADIAL, RADIAL, OPENCV; fx, fy, cx,
 cy are used, the distortion is ignored), a robust H and Torr's GRIC between
 them (``_colmap_pair``), and writes ``two_view_geometries`` in COLMAP's
 format: ``config`` (COLMAP's TwoViewGeometry configuration: CALIBRATED = 2,
-UNCALIBRATED = 3, PLANAR = 4, PLANAR_OR_PANORAMIC = 5, PANORAMIC = 6,
+UNCALIBRATED = 3, PLANAR = 4, PANORAMIC = 5, PLANAR_OR_PANORAMIC = 6 as in
+pycolmap.TwoViewGeometryConfiguration,
 DEGENERATE = 1 for a pair that failed or kept fewer than ``min_inliers``
 matches), ``F``, ``E``, ``H`` (float64 3x3, row-major, x2^T F x1 = 0 in
 COLMAP's keypoint coordinates, x2 ~ H x1) and the inlier matches of the

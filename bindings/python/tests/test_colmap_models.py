@@ -5,8 +5,11 @@ PLANAR_OR_PANORAMIC / PLANAR / PANORAMIC where Torr's GRIC prefers H, and
 the camera rows checked as hostile input."""
 from __future__ import annotations
 
+import os
+import shutil
 import sqlite3
 import struct
+import subprocess
 
 import numpy as np
 import pytest
@@ -85,7 +88,7 @@ def test_uncalibrated_pair_gets_f(tmp_path):
     assert config == colmap.CONFIG_UNCALIBRATED and E is None and len(F) == 72
 
 
-@pytest.mark.parametrize("calibrated, expected", [(False, 5), (True, 4)])
+@pytest.mark.parametrize("calibrated, expected", [(False, 6), (True, 4)])
 def test_planar_scene_gets_h(tmp_path, calibrated, expected):
     path = str(tmp_path / "plane.db")
     s = make_scene(n=200, noise=0.5, seed=4, planar=True)
@@ -140,3 +143,22 @@ def test_unknown_model_or_no_prior_is_uncalibrated(tmp_path):
     con.close()
     colmap.verify_database(path, progress=None)
     assert row(path)[2] == colmap.CONFIG_UNCALIBRATED
+
+
+def _cli() -> str:
+    """The epipolar tool of this build (ctest runs pytest in build/bindings/python), or $EPIPOLAR_CLI."""
+    return os.environ.get("EPIPOLAR_CLI", os.path.join(os.getcwd(), "..", "..", "tools", "epipolar"))
+
+
+@pytest.mark.parametrize("planar, calibrated", [(False, False), (False, True), (True, False), (True, True)])
+def test_same_rows_as_the_c_tool(tmp_path, planar, calibrated):
+    exe = _cli()
+    if not os.access(exe, os.X_OK):
+        pytest.skip("no epipolar tool at %s" % exe)
+    a, b = str(tmp_path / "py.db"), str(tmp_path / "c.db")
+    two_view_db(a, make_scene(n=150, noise=0.5, seed=6, planar=planar), calibrated=calibrated)
+    shutil.copy(a, b)
+    colmap.verify_database(a, progress=None)
+    subprocess.run([exe, "colmap-verify", "--quiet", b], check=True, stdout=subprocess.DEVNULL)
+    q = "SELECT * FROM two_view_geometries ORDER BY pair_id"
+    assert sqlite3.connect(a).execute(q).fetchall() == sqlite3.connect(b).execute(q).fetchall()
