@@ -204,7 +204,7 @@ EPI_API const char *epi_status_name(epi_status s);
  *       NO_PRINCIPAL_POINT, FOCAL_IMAGINARY, FIXATING, SYMMETRIC,
  *       PURE_ROTATION, PLANAR_SCENE, PURE_TRANSLATION, ADVANCING_CAMERA
  *   epi_recon_get_info, _fundamental, _pose, _points, _corrected_points,
- *   _errors, _in_front .............. OK, INVALID_ARG, NO_RESULT
+ *   _errors, _in_front, _inliers .... OK, INVALID_ARG, NO_RESULT
  *   epi_focal_free, _equalised ...... OK, INVALID_ARG, NONFINITE, NUMERICAL,
  *       ALIASING, FOCAL_IMAGINARY, FIXATING, SYMMETRIC, PURE_TRANSLATION,
  *       ADVANCING_CAMERA
@@ -810,10 +810,21 @@ typedef enum epi_recon_param {
     EPI_RECON_REFINE_POSE = 315,    /* 1 = with fixed focal lengths (all methods but FREE), refine the
                                        closed-form pose of (4.40)-(4.42) to the minimum of the
                                        reprojection error (4.52) (default); 0 = the chapter's pose */
-    EPI_RECON_HOMOGRAPHY_ANSWER = 316 /* 1 = when the planar or rotation test fires, reconstruct through the
+    EPI_RECON_HOMOGRAPHY_ANSWER = 316, /* 1 = when the planar or rotation test fires, reconstruct through the
                                          homography (EPI_W_PLANAR_SCENE, EPI_W_PURE_ROTATION; docs/homography.md)
                                          (default, @since 1.1); 0 = fail with EPI_E_PLANAR_SCENE or
                                          EPI_E_PURE_ROTATION */
+    /* robust reconstruction (@since 1.1, docs/reconstruction.md "Robust reconstruction"): the search
+       runs first on all n correspondences, the pipeline then on its inliers (epi_recon_inliers) */
+    EPI_RECON_ROBUST = 320,            /* enum epi_recon_robust, default NONE (every correspondence is used) */
+    EPI_RECON_ROBUST_THRESHOLD = 321,  /* inlier threshold on the Sampson distance, px; 0 = the default of
+                                          the search (epi_emat's with known cameras, else epi_fmat's) */
+    EPI_RECON_ROBUST_CONFIDENCE = 322, /* probability of drawing one outlier-free sample, default 0.999 */
+    EPI_RECON_ROBUST_MAX_TRIALS = 323, /* samples at most, default 10000 */
+    EPI_RECON_SEED = 324,              /* seed of the searches, default 0 (same seed, same result) */
+    EPI_RECON_MODEL_SELECTION = 325    /* with ROBUST on: 1 = also search a homography and answer through it
+                                          when GRIC prefers it and the epipolar pose is weak (default);
+                                          2 = whenever GRIC prefers it; 0 = E or F only */
     /* 350..399 reserved; 1000..1999 for experiments */
 } epi_recon_param;
 
@@ -839,8 +850,26 @@ typedef enum epi_recon_info {
     EPI_RECON_INFO_PLANE_NX = 415,            /* MODEL_HOMOGRAPHY: unit normal of the plane n . X1 = d in
                                                  camera 1, pointing away from it; 0 otherwise (@since 1.1) */
     EPI_RECON_INFO_PLANE_NY = 416,
-    EPI_RECON_INFO_PLANE_NZ = 417
+    EPI_RECON_INFO_PLANE_NZ = 417,
+    /* robust reconstruction (@since 1.1) */
+    EPI_RECON_INFO_INLIERS = 420,          /* correspondences the pipeline ran on (n when ROBUST is NONE) */
+    EPI_RECON_INFO_TRIALS = 421,           /* samples drawn by the epipolar search (0 when NONE) */
+    EPI_RECON_INFO_ROBUST_THRESHOLD = 422, /* inlier threshold used, px (0 when NONE) */
+    EPI_RECON_INFO_GRIC_EPIPOLAR = 423,    /* GRIC of the robust E or F over all n (0 without model selection) */
+    EPI_RECON_INFO_GRIC_HOMOGRAPHY = 424,  /* GRIC of the robust H over all n (0 without model selection) */
+    EPI_RECON_INFO_MODEL_SELECTED = 425,   /* enum epi_recon_model the selection chose (-1 without it) */
+    EPI_RECON_INFO_H_INLIERS = 426,        /* inliers of the robust H (0 without model selection) */
+    EPI_RECON_INFO_EPIPOLAR_INLIERS = 427  /* inliers of the robust E or F (n when ROBUST is NONE) */
 } epi_recon_info;
+
+/** Values of EPI_RECON_ROBUST (@since 1.1): the searches of epi_emat
+ *  (known cameras) or epi_fmat (otherwise), and of epi_hmat. */
+enum epi_recon_robust {
+    EPI_RECON_ROBUST_NONE = 0,     /* every correspondence is used (default) */
+    EPI_RECON_ROBUST_RANSAC = 1,   /* the sample with the most inliers wins */
+    EPI_RECON_ROBUST_MSAC = 2,     /* ... the least sum of min(d^2, threshold^2) */
+    EPI_RECON_ROBUST_LO_RANSAC = 3 /* MSAC with each new best refitted on its inliers */
+};
 
 /** Values of EPI_RECON_INFO_MODEL (@since 1.1). */
 enum epi_recon_model {
@@ -1006,6 +1035,14 @@ EPI_API epi_status epi_recon_errors(const epi_recon *rec, double *err_out, size_
 /** 1 if the point lies in front of both cameras, else 0 (n bytes).
  *  @return as epi_recon_points. */
 EPI_API epi_status epi_recon_in_front(const epi_recon *rec, unsigned char *in_front_out, size_t n);
+
+/** Inlier mask of the last run (n bytes, 1 = the pipeline used the
+ *  correspondence, 0 = an outlier of the robust search; all 1 when
+ *  EPI_RECON_ROBUST is NONE). The other arrays keep length n: an outlier's
+ *  3-D point, corrected points and error are NaN and its in-front flag 0.
+ *  When the homography wins (EPI_RECON_INFO_MODEL_SELECTED) the inliers
+ *  are those of H. @return as epi_recon_points. @since 1.1 */
+EPI_API epi_status epi_recon_inliers(const epi_recon *rec, unsigned char *mask_out, size_t n);
 
 /** Message of the last call on @p rec: why it failed or warned, "" if it
  *  succeeded plainly. Borrowed until the next call on @p rec; never NULL. */

@@ -180,4 +180,56 @@ epi_status epi__recon_homography_answer(epi__msg *msg, const epi__recon_config *
                                         const double *x2, size_t n, int rotation, const double fstep[4],
                                         const double F_step[9], double *scratch, const epi__recon_out *out);
 
+/* --- robust reconstruction (robust_recon.c, model_choice.c) ------------- */
+
+/** The robust parameters of a run (EPI_RECON_ROBUST ...). */
+typedef struct epi__recon_robust_config {
+    int kind;               /* enum epi_recon_robust, not NONE */
+    double threshold;       /* px; 0 = the search's default */
+    double confidence, max_trials, seed;
+    int model_selection;    /* enum epi__recon_model_selection */
+} epi__recon_robust_config;
+
+/** Values of EPI_RECON_MODEL_SELECTION. */
+enum epi__recon_model_selection {
+    EPI__RECON_MS_OFF = 0,     /* E or F only */
+    EPI__RECON_MS_GUARDED = 1, /* H when GRIC prefers it and the epipolar pose is weak (model_choice.c) */
+    EPI__RECON_MS_GRIC = 2     /* H whenever GRIC prefers it */
+};
+
+/** The info keys EPI_RECON_INFO_INLIERS .. EPI__RECON_RINFO_LAST,
+ *  indexed by key - EPI_RECON_INFO_INLIERS. */
+#define EPI__RECON_RINFO_LAST EPI_RECON_INFO_EPIPOLAR_INLIERS
+#define EPI__RECON_NRINFO (EPI__RECON_RINFO_LAST - EPI_RECON_INFO_INLIERS + 1)
+
+/** What the robust searches found (robust_recon.c) for model_choice.c. */
+typedef struct epi__recon_searches {
+    double F[9];      /* pixel F of the epipolar search (K2^-T E K1^-1 with known cameras) */
+    int dof;          /* 5 (E) or 7 (F) */
+    double sigma;     /* the epipolar refit's noise estimate, px */
+    double t_used;    /* its inlier threshold, px */
+    size_t m_epi;     /* its inliers */
+    int has_h;        /* the H search succeeded */
+    double H[9];
+    size_t m_h;       /* H's inliers */
+    size_t m_both;    /* correspondences inliers of both */
+} epi__recon_searches;
+
+/** GRIC of both models (gric_out: epipolar, H) over all n correspondences
+ *  and the model to answer through (EPI_RECON_MODEL_* of the epipolar
+ *  model or EPI_RECON_MODEL_HOMOGRAPHY) under rule @p ms; *selected_out
+ *  receives GRIC's own choice. */
+int epi__recon_model_choice(const double *x1, const double *x2, size_t n, const epi__recon_searches *s, int ms,
+                            double gric_out[2], int *selected_out);
+
+/** epi_recon_run with robust estimation on checked arguments: the search
+ *  (5-point E with known cameras, 7-point F otherwise; the private @p fm
+ *  for F), the homography search and model choice, then the pipeline or
+ *  the homography answer on the inliers; out's arrays are written for all
+ *  n (NaN, front 0 for outliers), mask (n) and rinfo (EPI__RECON_NRINFO).
+ *  scratch: 10n doubles. @return a status of epi_recon_run. */
+epi_status epi__recon_robust(epi__msg *msg, epi_fmat *fm, const epi__allocator *a, const epi__recon_config *cfg,
+                             const epi__recon_robust_config *rc, const double *x1, const double *x2, size_t n,
+                             double *scratch, const epi__recon_out *out, unsigned char *mask, double *rinfo);
+
 #endif /* EPI_RECON_H */

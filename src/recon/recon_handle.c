@@ -35,9 +35,11 @@ struct epi_recon {
     int has_result;
     size_t n, cap;
     double *X, *c1, *c2, *err; /* 3n, 2n, 2n, n: one block of 8 cap doubles */
-    unsigned char *front;      /* cap */
+    unsigned char *front;      /* 2 cap: the in-front flags, then the inlier mask */
+    unsigned char *mask;       /* front + cap */
     double F[9], R[9], t[3];
     double info[EPI__RNINFO]; /* indexed by key - EPI_RECON_INFO_F1 */
+    double rinfo[EPI__RECON_NRINFO]; /* robust keys, indexed by key - EPI_RECON_INFO_INLIERS */
 };
 
 #define EPI__RP(rec, key) ((rec)->param[epi__recon_param_index(key)])
@@ -264,7 +266,18 @@ static void epi__recon_config_of(const epi_recon *rec, epi__recon_config *c)
     }
 }
 
-/* The results (8n doubles, n bytes; kept) and the workspace of one run: two
+/* The robust parameters of a run (robust_recon.c). */
+static void epi__recon_robust_config_of(const epi_recon *rec, epi__recon_robust_config *c)
+{
+    c->kind = (int)EPI__RP(rec, EPI_RECON_ROBUST);
+    c->threshold = EPI__RP(rec, EPI_RECON_ROBUST_THRESHOLD);
+    c->confidence = EPI__RP(rec, EPI_RECON_ROBUST_CONFIDENCE);
+    c->max_trials = EPI__RP(rec, EPI_RECON_ROBUST_MAX_TRIALS);
+    c->seed = EPI__RP(rec, EPI_RECON_SEED);
+    c->model_selection = (int)EPI__RP(rec, EPI_RECON_MODEL_SELECTION);
+}
+
+/* The results (8n doubles, 2n bytes; kept) and the workspace of one run: two
  * hypotheses' corrections (10n doubles). Called when the handle holds no
  * result: the old arrays go first, so the peak is the new size only. */
 static epi_status epi__recon_reserve(epi_recon *rec, size_t n)
@@ -274,7 +287,7 @@ static epi_status epi__recon_reserve(epi_recon *rec, size_t n)
         epi__release(&rec->alloc, rec->front);
         rec->cap = 0;
         rec->X = (double *)epi__alloc_array(&rec->alloc, n, 8 * sizeof(double));
-        rec->front = (unsigned char *)epi__alloc_array(&rec->alloc, n, 1);
+        rec->front = (unsigned char *)epi__alloc_array(&rec->alloc, n, 2);
         if (rec->X == NULL || rec->front == NULL) {
             epi__release(&rec->alloc, rec->X);
             epi__release(&rec->alloc, rec->front);
@@ -283,6 +296,7 @@ static epi_status epi__recon_reserve(epi_recon *rec, size_t n)
             return epi__fail(&rec->msg, EPI_E_NO_MEMORY, "cannot allocate the results of %zu points", n);
         }
         rec->cap = n;
+        rec->mask = rec->front + n;
     }
     EPI_FAIL_IF(epi__ws_reserve(&rec->ws, epi__ws_bytes(n, 10 * sizeof(double))) < 0, &rec->msg, EPI_E_NO_MEMORY,
                 "cannot allocate scratch for %zu points", n);
@@ -309,10 +323,10 @@ epi_status epi_recon_reserve(epi_recon *rec, size_t n)
 size_t epi_recon_memory_bound(size_t n)
 {
     size_t fm = epi__fmat_memory_bound(n, 0), b;
-    if (fm == 0 || n > SIZE_MAX / (8 * sizeof(double) + 1))
+    if (fm == 0 || n > SIZE_MAX / (8 * sizeof(double) + 2))
         return 0;
     /* the handle, its F step, the results, the workspace */
-    b = epi__size_add(epi__size_add(sizeof(epi_recon) + fm, n * (8 * sizeof(double) + 1)),
+    b = epi__size_add(epi__size_add(sizeof(epi_recon) + fm, n * (8 * sizeof(double) + 2)),
                       epi__ws_bytes(n, 10 * sizeof(double)));
     return b == SIZE_MAX ? 0 : b;
 }
@@ -320,6 +334,7 @@ size_t epi_recon_memory_bound(size_t n)
 epi_status epi_recon_run(epi_recon *rec, const double *x1, const double *x2, size_t n)
 {
     epi__recon_config cfg;
+    epi__recon_robust_config rcfg;
     epi__recon_out out;
     double *scratch;
     epi_status st;
@@ -357,7 +372,20 @@ epi_status epi_recon_run(epi_recon *rec, const double *x1, const double *x2, siz
     out.R = rec->R;
     out.t = rec->t;
     out.info = rec->info;
-    st = epi__recon_pipeline(&rec->msg, rec->fm, &cfg, x1, x2, n, scratch, &out);
+    epi__recon_robust_config_of(rec, &rcfg);
+    if (rcfg.kind != EPI_RECON_ROBUST_NONE) {
+        st = epi__recon_robust(&rec->msg, rec->fm, &rec->alloc, &cfg, &rcfg, x1, x2, n, scratch, &out, rec->mask,
+                               rec->rinfo);
+    } else {
+        size_t k;
+        st = epi__recon_pipeline(&rec->msg, rec->fm, &cfg, x1, x2, n, scratch, &out);
+        memset(rec->mask, 1, n);
+        for (k = 0; k < EPI__RECON_NRINFO; k++)
+            rec->rinfo[k] = 0.0;
+        rec->rinfo[EPI_RECON_INFO_INLIERS - EPI_RECON_INFO_INLIERS] = (double)n;
+        rec->rinfo[EPI_RECON_INFO_EPIPOLAR_INLIERS - EPI_RECON_INFO_INLIERS] = (double)n;
+        rec->rinfo[EPI_RECON_INFO_MODEL_SELECTED - EPI_RECON_INFO_INLIERS] = -1.0;
+    }
     epi__release(epi__ws_allocator(&rec->ws), scratch);
     if (st >= 0) {
         rec->n = n;
@@ -373,11 +401,12 @@ epi_status epi_recon_run(epi_recon *rec, const double *x1, const double *x2, siz
 epi_status epi_recon_get_info(const epi_recon *rec, epi_recon_info key, double *value_out)
 {
     long long k = (long long)key - (long long)EPI_RECON_INFO_F1; /* in long long: no overflow for any key */
-    if (rec == NULL || value_out == NULL || k < 0 || k >= EPI__RNINFO)
+    long long r = (long long)key - (long long)EPI_RECON_INFO_INLIERS;
+    if (rec == NULL || value_out == NULL || ((k < 0 || k >= EPI__RNINFO) && (r < 0 || r >= EPI__RECON_NRINFO)))
         return EPI_E_INVALID_ARG;
     if (!rec->has_result)
         return EPI_E_NO_RESULT;
-    *value_out = rec->info[k];
+    *value_out = (k >= 0 && k < EPI__RNINFO) ? rec->info[k] : rec->rinfo[r];
     return EPI_OK;
 }
 
@@ -441,5 +470,12 @@ epi_status epi_recon_in_front(const epi_recon *rec, unsigned char *in_front_out,
 {
     EPI_TRY(epi__recon_array_check(rec, in_front_out, n));
     memcpy(in_front_out, rec->front, n);
+    return EPI_OK;
+}
+
+epi_status epi_recon_inliers(const epi_recon *rec, unsigned char *mask_out, size_t n)
+{
+    EPI_TRY(epi__recon_array_check(rec, mask_out, n));
+    memcpy(mask_out, rec->mask, n);
     return EPI_OK;
 }

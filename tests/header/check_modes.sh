@@ -66,6 +66,7 @@ src_c="$work/caller.c"
   echo '    s += epi_recon_corrected_points(r, d, d + 16, n);'
   echo '    s += epi_recon_errors(r, d, n);'
   echo '    s += epi_recon_in_front(r, m, n);'
+  echo '    s += epi_recon_inliers(r, m, n);'
   echo '    s += epi_focal_free(F, d, d + 2, 0, d, d + 2);'
   echo '    s += epi_focal_equalised(F, d, d + 2, 0, d, d + 1);'
   echo '    s += epi_focal_fixed(F, d, d + 2, 0, d, d + 1);'

@@ -153,8 +153,8 @@ static int recon_case(const char *prefix, const double *x1, const double *x2, si
     snprintf(key, sizeof key, "%s.msg", prefix);
     put_msg(key, epi_recon_last_message(e));
     if (st >= 0) {
-        for (k = EPI_RECON_INFO_F1; (st = epi_recon_get_info(e, (epi_recon_info)k, &v)) != EPI_E_INVALID_ARG; k++)
-            if (st == EPI_OK) {
+        for (k = EPI_RECON_INFO_F1; k < EPI_RECON_INFO_F1 + 100; k++) /* keys 400..499, with gaps */
+            if (epi_recon_get_info(e, (epi_recon_info)k, &v) == EPI_OK) {
                 snprintf(key, sizeof key, "%s.info.%d", prefix, k);
                 put1(key, v);
             }

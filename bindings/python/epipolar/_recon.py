@@ -54,8 +54,10 @@ _NO_RESULT = lib.EPI_E_NO_RESULT
 
 
 def _info_converter(name: str) -> Optional[Callable[[float], Any]]:
-    if name in ("n", "n_in_front", "fmat_status", "warnings"):
+    if name in ("n", "n_in_front", "fmat_status", "warnings", "inliers", "trials", "h_inliers", "epipolar_inliers"):
         return int
+    if name == "model_selected":  # GRIC's choice with robust model selection, else None
+        return lambda v: None if v < 0 else _MODEL_NAMES.get(int(v), int(v))
     if name == "focal_method_used":
         return lambda v: _FOCAL_NAMES.get(int(v), int(v))
     if name == "model":  # "fundamental", "essential", "homography", "rotation"
@@ -110,6 +112,10 @@ class Reconstruction:
             px, whose lines of sight meet exactly.
         errors: (N,) reprojection error of each point, eq. (4.51), px^2.
         in_front: (N,) bool, the point lies in front of both cameras.
+        inlier_mask: (N,) bool, the reconstruction used the correspondence
+            (all True unless ``robust`` is set); an outlier's row of
+            points3d, x1_corrected, x2_corrected and errors is NaN and its
+            in_front False.
         reprojection_error: total E of eq. (4.52), px^2.
         n, n_in_front: number of points, and of points in front of both cameras.
         sigma: noise estimate of the F step, px; fmat_residual: its Sampson
@@ -130,6 +136,7 @@ class Reconstruction:
     x2_corrected: NDArray[np.float64]
     errors: NDArray[np.float64]
     in_front: NDArray[np.bool_]
+    inlier_mask: NDArray[np.bool_]
 
     f1: float
     f2: float
@@ -152,6 +159,14 @@ class Reconstruction:
     plane_nx: float
     plane_ny: float
     plane_nz: float
+    inliers: int
+    trials: int
+    robust_threshold: float
+    gric_epipolar: float
+    gric_homography: float
+    model_selected: Optional[str]
+    h_inliers: int
+    epipolar_inliers: int
     info: Dict[str, Any]
     principal_points: Tuple[NDArray[np.float64], NDArray[np.float64]]
 
@@ -248,6 +263,10 @@ class Reconstructor:
         """Change the settings (arguments as for the constructor; None keeps
         the current value; :meth:`set_cameras` (None, None) unsets the
         cameras). Returns self."""
+        if "threshold" in options:  # the robust search's inlier threshold, px
+            if "robust_threshold" in options:
+                raise ValueError("give threshold or robust_threshold, not both")
+            options["robust_threshold"] = options.pop("threshold")
         cameras = _cameras.camera_pair(K1, K2)
         if cameras is not None and focal_lengths is not None:
             raise ValueError("give the camera matrices K1, K2 or focal_lengths, not both")
@@ -385,6 +404,7 @@ class Reconstructor:
                 "errors": np.empty(n),
             }
             in_front = np.empty(n, dtype=np.bool_)  # bytes of 0 or 1, written by C
+            inlier_mask = np.empty(n, dtype=np.bool_)
             c = _arrays.c_out
             for what, s in (
                 ("reading F", lib.epi_recon_fundamental(h, c(out["F"]))),
@@ -395,10 +415,13 @@ class Reconstructor:
                 ("reading errors", lib.epi_recon_errors(h, c(out["errors"]), n)),
                 ("reading in_front",
                  lib.epi_recon_in_front(h, ffi.from_buffer("unsigned char[]", in_front, require_writable=True), n)),
+                ("reading inlier_mask",
+                 lib.epi_recon_inliers(h, ffi.from_buffer("unsigned char[]", inlier_mask, require_writable=True), n)),
             ):
                 if s < 0:
                     raise_error(s, None, what)
             out["in_front"] = in_front
+            out["inlier_mask"] = inlier_mask
             cams = self._cameras
             pp: Optional[Tuple[np.ndarray, np.ndarray]]
             if cams is not None:
@@ -433,6 +456,11 @@ def reconstruct(x1: Any, x2: Any, principal_point: Any = None, focal_lengths: An
     R, t and the points agree with cv2.recoverPose / cv2.triangulatePoints.
     ``K1=``, ``K2=`` give full camera matrices (non-square pixels, skew):
     the calibrated case; principal_point is then not needed.
+    ``robust="lo_ransac"`` (or "ransac", "msac") runs a robust search first
+    (5-point E with known cameras, else 7-point F; ``threshold=`` px, default
+    the search's) and the pipeline on its inliers (``.inlier_mask``);
+    ``model_selection`` ("guarded" by default, "gric", "off") may answer
+    through a homography instead (``.model``, ``.plane_normal``).
     """
     a, b = _arrays.point_pair(x1, x2)  # before any C call
     cameras = _cameras.camera_pair(K1, K2)

@@ -245,7 +245,9 @@ public final class Reconstruction implements AutoCloseable {
     h.correctedPoints(c1, c2);
     h.errors(err);
     h.inFront(front);
-    return new ReconstructionResult(status, warning, info, F, R, t, X, c1, c2, err, front);
+    boolean[] inliers = new boolean[n];
+    h.inliers(inliers);
+    return new ReconstructionResult(status, warning, info, F, R, t, X, c1, c2, err, front, inliers);
   }
 
   @Override

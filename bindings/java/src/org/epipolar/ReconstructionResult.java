@@ -26,10 +26,11 @@ public final class ReconstructionResult {
   private final double[] corrected2;
   private final double[] errors;
   private final boolean[] inFront;
+  private final boolean[] inliers;
 
   ReconstructionResult(int status, String warning, EnumMap<ReconInfo, Double> info, double[] f,
       double[] r, double[] t, double[] points, double[] corrected1, double[] corrected2,
-      double[] errors, boolean[] inFront) {
+      double[] errors, boolean[] inFront, boolean[] inliers) {
     this.status = status;
     this.warning = warning;
     this.info = Collections.unmodifiableMap(info);
@@ -41,6 +42,7 @@ public final class ReconstructionResult {
     this.corrected2 = corrected2;
     this.errors = errors;
     this.inFront = inFront;
+    this.inliers = inliers;
   }
 
   /** @return 0, or the most serious warning (W_FOCAL_UNCERTAIN, W_POINTS_BEHIND, ...). */
@@ -189,6 +191,15 @@ public final class ReconstructionResult {
   /** @return for each point, whether it lies in front of both cameras. */
   public boolean[] getInFront() {
     return inFront.clone();
+  }
+
+  /**
+   * @return for each correspondence, whether the reconstruction used it: false for an outlier of
+   *     the robust search (its point, corrected points and error are NaN); all true without
+   *     robust estimation
+   */
+  public boolean[] getInliers() {
+    return inliers.clone();
   }
 
   @Override
