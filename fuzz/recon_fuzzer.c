@@ -275,7 +275,7 @@ typedef struct run_out {
     epi_status st;
     double info[16], F[9], R[9], t[3];
     double *X, *c1, *c2, *err;
-    unsigned char *front;
+    unsigned char *front, *inl;
 } run_out;
 
 static void run_handle(const setting *s, size_t ns, int pp_kind, const double *pp, size_t n, run_out *o)
@@ -361,16 +361,20 @@ static void run_handle(const setting *s, size_t ns, int pp_kind, const double *p
         EPI_FZ_ASSERT(epi_recon_pose(r, o->R, o->t) == EPI_OK, "pose");
         epi_fz_check_rotation(o->R);
         EPI_FZ_ASSERT(fabs(norm3(o->t) - scale) <= 1e-9 * scale, "|t| = %.17g, INFO_SCALE = %.17g", norm3(o->t), scale);
-        EPI_FZ_ASSERT(epi_recon_points(r, o->X, n) == EPI_OK && epi_fz_all_finite(o->X, 3 * n), "points");
+        EPI_FZ_ASSERT(epi_recon_points(r, o->X, n) == EPI_OK, "points");
         EPI_FZ_ASSERT(epi_recon_points(r, o->X, n + 1) == EPI_E_INVALID_ARG, "points with another n");
-        EPI_FZ_ASSERT(epi_recon_corrected_points(r, o->c1, o->c2, n) == EPI_OK &&
-                          epi_fz_all_finite(o->c1, 2 * n) && epi_fz_all_finite(o->c2, 2 * n),
-                      "corrected points");
+        EPI_FZ_ASSERT(epi_recon_corrected_points(r, o->c1, o->c2, n) == EPI_OK, "corrected points");
         EPI_FZ_ASSERT(epi_recon_errors(r, o->err, n) == EPI_OK, "errors");
-        for (k = 0; k < n; k++)
-            EPI_FZ_ASSERT(isfinite(o->err[k]) && o->err[k] >= 0, "error %zu = %g", k, o->err[k]);
         EPI_FZ_ASSERT(epi_recon_in_front(r, o->front, n) == EPI_OK, "in_front");
-        for (k = 0; k < n; k++) {
+        EPI_FZ_ASSERT(epi_recon_inliers(r, o->inl, n) == EPI_OK, "inliers");
+        EPI_FZ_ASSERT(epi_recon_inliers(r, o->inl, n + 1) == EPI_E_INVALID_ARG, "inliers with another n");
+        for (k = 0; k < n; k++) { /* an inlier's row is finite; an outlier's (robust on) NaN, not in front */
+            int in = o->inl[k] == 1, rows_finite = epi_fz_all_finite(o->X + 3 * k, 3) &&
+                epi_fz_all_finite(o->c1 + 2 * k, 2) && epi_fz_all_finite(o->c2 + 2 * k, 2);
+            EPI_FZ_ASSERT(o->inl[k] <= 1, "inliers[%zu] = %d", k, o->inl[k]);
+            EPI_FZ_ASSERT(in ? rows_finite && isfinite(o->err[k]) && o->err[k] >= 0
+                             : isnan(o->X[3 * k]) && isnan(o->c1[2 * k]) && isnan(o->err[k]) && o->front[k] == 0,
+                          "row %zu (inlier %d): X %g, error %g", k, in, o->X[3 * k], o->err[k]);
             EPI_FZ_ASSERT(o->front[k] <= 1, "in_front[%zu] = %d", k, o->front[k]);
             in_front += o->front[k];
         }
@@ -390,7 +394,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static double cov[81], Xa[3 * MAXN], Xb[3 * MAXN], ca1[2 * MAXN], ca2[2 * MAXN], cb1[2 * MAXN], cb2[2 * MAXN];
     static double ea[MAXN], eb[MAXN];
-    static unsigned char fa[MAXN], fb[MAXN];
+    static unsigned char fa[MAXN], fb[MAXN], ia[MAXN], ib[MAXN];
     blocks_in in;
     epi_fz p;
     int mode, i;
@@ -455,6 +459,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         s[ns].key = EPI_RECON_FMAT_METHOD; s[ns++].value = epi_fz_range(&p, 0, 8);
         /* the Gold Standard step is O(MAX_ITER^2 n) in the worst case */
         s[ns].key = EPI_RECON_MAX_ITER; s[ns++].value = 1 + epi_fz_range(&p, 0, 39);
+        s[ns].key = EPI_RECON_ROBUST; s[ns++].value = epi_fz_range(&p, 0, 3); /* none .. lo_ransac */
         pp_kind = (int)epi_fz_range(&p, 0, 2); /* none, points, image size */
         src = (int)epi_fz_range(&p, 0, 1);      /* raw doubles or a camera pair */
         extra = (int)epi_fz_range(&p, 0, 3);
@@ -503,8 +508,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 x2[2 * k + (k & 1)] += q / 64.0;
             }
         }
-        a.X = Xa; a.c1 = ca1; a.c2 = ca2; a.err = ea; a.front = fa;
-        b.X = Xb; b.c1 = cb1; b.c2 = cb2; b.err = eb; b.front = fb;
+        a.X = Xa; a.c1 = ca1; a.c2 = ca2; a.err = ea; a.front = fa; a.inl = ia;
+        b.X = Xb; b.c1 = cb1; b.c2 = cb2; b.err = eb; b.front = fb; b.inl = ib;
         run_handle(s, ns, pp_kind, pp, n, &a);
         if (getenv("EPI_FUZZ_VERBOSE") != NULL)
             fprintf(stderr, "  handle: focal %g fmat %g iter %g pp %d src %d extra %zu n %zu -> %d\n", s[0].value,
@@ -517,7 +522,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         EPI_FZ_ASSERT(epi_fz_same_bits(a.info, b.info, 16) && epi_fz_same_bits(a.F, b.F, 9) &&
                           epi_fz_same_bits(a.R, b.R, 9) && epi_fz_same_bits(a.t, b.t, 3) &&
                           epi_fz_same_bits(a.X, b.X, 3 * n) && epi_fz_same_bits(a.err, b.err, n) &&
-                          memcmp(a.front, b.front, n) == 0,
+                          memcmp(a.front, b.front, n) == 0 && memcmp(a.inl, b.inl, n) == 0,
                       "two fresh handles disagree");
     }
     return 0;

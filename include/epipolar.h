@@ -817,14 +817,14 @@ typedef enum epi_recon_param {
     /* robust reconstruction (@since 1.1, docs/reconstruction.md "Robust reconstruction"): the search
        runs first on all n correspondences, the pipeline then on its inliers (epi_recon_inliers) */
     EPI_RECON_ROBUST = 320,            /* enum epi_recon_robust, default NONE (every correspondence is used) */
-    EPI_RECON_ROBUST_THRESHOLD = 321,  /* inlier threshold on the Sampson distance, px; 0 = the default of
+    EPI_RECON_ROBUST_THRESHOLD = 321,  /* inlier threshold on the Sampson distance, px, default 0: that of
                                           the search (epi_emat's with known cameras, else epi_fmat's) */
     EPI_RECON_ROBUST_CONFIDENCE = 322, /* probability of drawing one outlier-free sample, default 0.999 */
     EPI_RECON_ROBUST_MAX_TRIALS = 323, /* samples at most, default 10000 */
     EPI_RECON_SEED = 324,              /* seed of the searches, default 0 (same seed, same result) */
-    EPI_RECON_MODEL_SELECTION = 325    /* with ROBUST on: 1 = also search a homography and answer through it
-                                          when GRIC prefers it and the epipolar pose is weak (default);
-                                          2 = whenever GRIC prefers it; 0 = E or F only */
+    EPI_RECON_MODEL_SELECTION = 325    /* with ROBUST on: 2 = also search a homography and answer through it
+                                          whenever GRIC prefers it (default); 1 = only when, besides, fewer
+                                          than 5% of the epipolar inliers lie off it; 0 = E or F only */
     /* 350..399 reserved; 1000..1999 for experiments */
 } epi_recon_param;
 

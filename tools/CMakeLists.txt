@@ -3,7 +3,7 @@
 add_executable(epipolar_cli
   epipolar.c
   cli/names.c cli/json.c cli/geom.c cli/input.c cli/files.c cli/scene.c cli/cameras.c
-  cli/fundamental.c cli/reconstruct.c cli/demo.c cli/suggest.c cli/params.c cli/progress.c)
+  cli/fundamental.c cli/reconstruct.c cli/reconstruct_out.c cli/demo.c cli/suggest.c cli/params.c cli/progress.c)
 target_include_directories(epipolar_cli PRIVATE cli)
 # colmap-verify reads and writes COLMAP databases with libsqlite3
 pkg_check_modules(SQLITE3 QUIET IMPORTED_TARGET sqlite3)

@@ -17,6 +17,11 @@ Methods, each on the same matches of a pair, with its default settings:
   ours f, pp    the same with the focal-length API: principal points and
                 f = sqrt(fx fy) per image (the square-pixel model)
   ours E        epipolar.find_essential(x1, x2, K1, K2), when the binding has it
+  ours rec E, ours rec MS, ours rec GRIC   epipolar.reconstruct(x1, x2, K1=, K2=,
+                robust="lo_ransac") with model_selection "off", "guarded" and
+                "gric" (the default): the robust reconstruction, E alone or E
+                against a homography; its AUC is also printed on the Castle
+                pairs dominated by a plane (H/F >= PLANE_DOMINATED)
   OpenCV RANSAC, OpenCV MAGSAC   cv2.findEssentialMat (RANSAC / USAC_MAGSAC,
                 prob 0.999, threshold 1 px) on K^-1-normalised points, then
                 cv2.recoverPose
@@ -50,6 +55,7 @@ TOP = os.path.dirname(os.path.dirname(HERE))
 REQUIREMENTS = ["setuptools>=61", "wheel", "cffi>=1.12", "numpy>=1.20", "opencv-python-headless>=4.8",
                 "poselib==2.0.5"]
 THRESHOLDS = (1.0, 2.0, 5.0, 10.0)
+PLANE_DOMINATED = 0.8  # H/F: the share of F's inliers a homography explains
 
 
 # ---------------------------------------------------------------- environment
@@ -170,9 +176,22 @@ def make_methods() -> Dict[str, Callable]:
         pose, _ = poselib.estimate_relative_pose(x1, x2, cam(p.a), cam(p.b), {}, {})
         return pose.R, pose.t
 
+    def recon_robust(selection):
+        @quiet
+        def run(x1, x2, p):
+            r = epipolar.reconstruct(x1, x2, K1=p.a.K, K2=p.b.K, robust="lo_ransac", model_selection=selection)
+            run.models.append(r.model)
+            return r.R, r.t
+        run.models = []
+        return run
+
     methods = {"ours K": ours_k, "ours f, pp": ours_f}
     if hasattr(epipolar, "find_essential"):
         methods["ours E"] = ours_e
+    if "model_selection" in epipolar.Reconstructor().options:
+        methods["ours rec E"] = recon_robust("off")
+        methods["ours rec MS"] = recon_robust("guarded")
+        methods["ours rec GRIC"] = recon_robust("gric")
     methods["OpenCV RANSAC"] = opencv(cv2.RANSAC)
     methods["OpenCV MAGSAC"] = opencv(cv2.USAC_MAGSAC)
     methods["PoseLib"] = pose_lib
@@ -286,6 +305,22 @@ def inner(args: argparse.Namespace) -> int:
             if m == "ours K":
                 ok = all(r >= 1.0 for r in ratio)
     print("ours K >= PoseLib at every threshold: %s" % ("yes" if ok else "no"))
+    if "ours rec E" in names:
+        plane = [k for k, p in enumerate(plist) if p.set == "castle" and rows[k]["H_over_F"] >= PLANE_DOMINATED]
+        print("robust reconstruction (reconstruct(robust='lo_ransac', K1=, K2=)): model selection off (E), "
+              "guarded, GRIC alone (default); AUC@1/2/5/10:")
+        for label, idx in (("all %d pairs" % len(plist), range(len(plist))),
+                           ("Castle plane-dominated (H/F >= %.2f), %d pairs" % (PLANE_DOMINATED, len(plane)), plane)):
+            a = {m: pose_auc([err[m][k] for k in idx]) for m in ("ours rec E", "ours rec MS", "ours rec GRIC")}
+            print("  %s:" % label)
+            for m in a:
+                print("    %-14s %s" % (m, " ".join("%.4f" % v for v in a[m])))
+            print("    guarded >= E alone at every threshold: %s; GRIC alone (default) >= E alone: %s" % (
+                "yes" if all(x >= y for x, y in zip(a["ours rec MS"], a["ours rec E"])) else "no",
+                "yes" if all(x >= y for x, y in zip(a["ours rec GRIC"], a["ours rec E"])) else "no"))
+        for m in ("ours rec MS", "ours rec GRIC"):
+            ms = methods[m].models
+            print("  %s answered through: %s" % (m, ", ".join("%s %d" % (k, ms.count(k)) for k in sorted(set(ms)))))
     print("per-pair figures: %s" % os.path.join(work, "pairs.csv"))
     return 0
 

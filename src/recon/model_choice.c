@@ -4,16 +4,16 @@
  * both robust searches (robust_recon.c), by Torr's GRIC (epi_model_select)
  * over all n correspondences at the epipolar refit's noise level.
  *
- * Why a guard. GRIC prefers H until about a third of the correspondences
- * are off the plane (its model-dimension penalty outweighs the parallax of
- * a minority), but a minority of off-plane points is exactly what makes E
- * accurate: on plane-dominated real pairs the E from all its inliers is
- * more accurate than the pose from H's decomposition (docs/reconstruction.md,
- * "Robust reconstruction", measured by bench/realpairs). The guarded rule
- * therefore answers through H only when GRIC prefers it AND the epipolar
- * pose is weak: fewer than EPI__MC_OFF_PLANE_FRACTION of the epipolar
- * inliers (and fewer than EPI__MC_OFF_PLANE_MIN of them) lie off H, so that
- * the translation is supported by almost no parallax.
+ * The default follows GRIC alone. GRIC prefers H until about a third of
+ * the correspondences are off the plane, and a minority of off-plane points
+ * is what makes E accurate, so a guard (H only when fewer than
+ * EPI__MC_OFF_PLANE_FRACTION, and fewer than EPI__MC_OFF_PLANE_MIN, of the
+ * epipolar inliers lie off H) looked safer; measured on real pairs it is
+ * not (bench/realpairs, "robust reconstruction" lines): GRIC alone answers
+ * through H only on the plane-dominated Castle pairs, where H's pose is the
+ * more accurate one, and the guard keeps E there. The guard stays
+ * available (EPI__RECON_MS_GUARDED) for scenes where a wrong H costs more
+ * than a weak E.
  */
 #include "recon.h"
 

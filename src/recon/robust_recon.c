@@ -103,23 +103,25 @@ static epi_status epi__rr_fmat(epi__msg *msg, epi_fmat *fm, const epi__recon_con
     return st < 0 ? st : EPI_OK;
 }
 
-/* The robust H search with the epipolar threshold; a failure only means
- * that there is no H to compare with (s->has_h stays 0). */
-static void epi__rr_hmat(const epi__recon_robust_config *rc, const double *x1, const double *x2, size_t n,
-                         unsigned char *hmask, const unsigned char *emask, epi__recon_searches *s)
+/* The robust H search with the epipolar threshold; a failure other than
+ * memory only means that there is no H to compare with (s->has_h stays 0).
+ * @return EPI_OK or EPI_E_NO_MEMORY. */
+static epi_status epi__rr_hmat(epi__msg *msg, const epi__recon_robust_config *rc, const double *x1,
+                               const double *x2, size_t n, unsigned char *hmask, const unsigned char *emask,
+                               epi__recon_searches *s)
 {
     epi_hmat *hm = epi_hmat_create();
     double v = 0.0;
     size_t i;
+    epi_status st = EPI_OK;
     s->has_h = 0;
-    if (hm == NULL)
-        return;
+    EPI_FAIL_IF(hm == NULL, msg, EPI_E_NO_MEMORY, "robust H search: cannot create its handle");
     if (epi_hmat_set_param(hm, EPI_HMAT_ROBUST, epi__rr_kind(rc->kind)) == EPI_OK &&
         epi_hmat_set_param(hm, EPI_HMAT_ROBUST_THRESHOLD, s->t_used) == EPI_OK &&
         epi_hmat_set_param(hm, EPI_HMAT_ROBUST_CONFIDENCE, rc->confidence) == EPI_OK &&
         epi_hmat_set_param(hm, EPI_HMAT_ROBUST_MAX_TRIALS, rc->max_trials) == EPI_OK &&
         epi_hmat_set_param(hm, EPI_HMAT_SEED, rc->seed) == EPI_OK &&
-        epi_hmat_estimate(hm, x1, x2, n, s->H) >= 0 && epi_hmat_inliers(hm, hmask, n) == EPI_OK &&
+        (st = epi_hmat_estimate(hm, x1, x2, n, s->H)) >= 0 && epi_hmat_inliers(hm, hmask, n) == EPI_OK &&
         epi_hmat_get_info(hm, EPI_HMAT_INFO_INLIERS, &v) == EPI_OK) {
         s->has_h = 1;
         s->m_h = (size_t)v;
@@ -127,7 +129,10 @@ static void epi__rr_hmat(const epi__recon_robust_config *rc, const double *x1, c
         for (i = 0; i < n; i++)
             s->m_both += (hmask[i] && emask[i]);
     }
+    if (st == EPI_E_NO_MEMORY)
+        st = epi__fail(msg, st, "robust H search: %s", epi_hmat_last_message(hm));
     epi_hmat_free(hm);
+    return st == EPI_E_NO_MEMORY ? st : EPI_OK;
 }
 
 /* The rows of the chosen inliers into xc1, xc2; the scale points' indices
@@ -265,7 +270,9 @@ epi_status epi__recon_robust(epi__msg *msg, epi_fmat *fm, const epi__allocator *
         goto done;
     model = known ? EPI_RECON_MODEL_ESSENTIAL : EPI_RECON_MODEL_FUNDAMENTAL;
     if (rc->model_selection != EPI__RECON_MS_OFF) {
-        epi__rr_hmat(rc, x1, x2, n, hmask, mask, &s);
+        st = epi__rr_hmat(msg, rc, x1, x2, n, hmask, mask, &s);
+        if (st < 0)
+            goto done;
         if (s.has_h)
             model = epi__recon_model_choice(x1, x2, n, &s, rc->model_selection, gric, &selected);
     }

@@ -146,6 +146,7 @@ static epi_status call(ctx *c)
         EPI_TRY(epi_recon_points(c->r, o + 40, sc.n));
         EPI_TRY(epi_recon_corrected_points(c->r, o + 400, o + 700, sc.n));
         EPI_TRY(epi_recon_errors(c->r, o + 1000, sc.n));
+        EPI_TRY(epi_recon_inliers(c->r, c->mask, sc.n));
         return epi_recon_in_front(c->r, c->mask, sc.n);
     }
     case S_FOCAL:
@@ -174,6 +175,8 @@ static epi_status call(ctx *c)
                                sc.pp1[1], 0, 0, 1 };
         const double K2[9] = { sc.f2, c->variant ? -9.0 : 0.0, sc.pp2[0], 0, sc.f2, sc.pp2[1], 0, 0, 1 };
         EPI_TRY(epi_recon_set_cameras(c->r, K1, K2));
+        if (c->variant) /* and the robust path: E, H and the model choice */
+            EPI_TRY(epi_recon_set_param(c->r, EPI_RECON_ROBUST, EPI_RECON_ROBUST_LO_RANSAC));
         return epi_recon_run(c->r, nx1, nx2, sc.n);
     }
     default:

@@ -44,6 +44,7 @@ static void expect_no_result(void)
     ck_assert(epi_recon_errors(rec, out, sc.n) < 0);
     ck_assert(epi_recon_corrected_points(rec, out, out + 2 * sc.n, sc.n) < 0);
     ck_assert(epi_recon_in_front(rec, mask, 4) < 0);
+    ck_assert(epi_recon_inliers(rec, mask, 4) < 0);
     ck_assert(rel_untouched(&v, 1) && rel_untouched(out, REL_COUNT(out)));
     ck_assert(mask[0] == 0xAA && mask[3] == 0xAA);
 }
@@ -100,6 +101,9 @@ START_TEST(null_getters)
     ck_assert_int_eq(epi_recon_points(rec, NULL, sc.n), EPI_E_INVALID_ARG);
     ck_assert_int_eq(epi_recon_errors(NULL, out, sc.n), EPI_E_INVALID_ARG);
     ck_assert_int_eq(epi_recon_in_front(rec, NULL, sc.n), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_recon_inliers(rec, NULL, sc.n), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_recon_inliers(NULL, mask, 1), EPI_E_INVALID_ARG);
+    ck_assert_int_eq(epi_recon_inliers(rec, mask, sc.n + 1), EPI_E_INVALID_ARG);
     ck_assert_int_eq(epi_recon_corrected_points(rec, NULL, out, sc.n), EPI_E_INVALID_ARG);
     ck_assert_int_eq(epi_recon_get_principal_points(rec, NULL, out), EPI_E_INVALID_ARG);
     ck_assert_int_eq(epi_recon_get_principal_points(rec, out, NULL), EPI_E_INVALID_ARG);

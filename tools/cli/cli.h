@@ -237,6 +237,7 @@ typedef struct epi_cli_recon_result {
     double focal_method, fmat_method; /* the handle's parameters */
     double F[9], R[9], t[3], axis[3], angle;
     double f1, f2, f1_sd, f2_sd, focal_used, E, n_front, scale, fmat_status, sigma, warnings, hres, J;
+    double model; /* enum epi_recon_model (EPI_RECON_INFO_MODEL) */
     double t0, seconds;
     double *X;            /* 3n */
     double *err;          /* n, px^2 */
@@ -249,8 +250,11 @@ typedef struct epi_cli_recon_result {
 int epi_cli_recon_compute(const epi_cli_opts *o, const double *x1, const double *x2, size_t n, const double pp1[2],
                           const double pp2[2], epi_cli_recon_result *r);
 void epi_cli_recon_result_free(epi_cli_recon_result *r);
-/** The human-readable result block (focal lengths, R, t, errors). */
+/** The human-readable result block (focal lengths, R, t, errors, model;
+ *  reconstruct_out.c). */
 void epi_cli_recon_print(FILE *f, const epi_cli_recon_result *r);
+/** "essential (known cameras)", ... for an enum epi_recon_model value. */
+const char *epi_cli_model_name(int model);
 
 /** Apply the fundamental-matrix options (robust ones included) to a handle.
  *  @return 0 or exit code. */

@@ -13,17 +13,6 @@ static double epi_cli_rinfo(const epi_recon *r, epi_recon_info k)
     return epi_recon_get_info(r, k, &v) == EPI_OK ? v : NAN;
 }
 
-void epi_cli_recon_result_free(epi_cli_recon_result *r)
-{
-    if (r == NULL)
-        return;
-    free(r->X);
-    free(r->err);
-    free(r->front);
-    r->X = r->err = NULL;
-    r->front = NULL;
-}
-
 /* A handle with the options' parameters and principal points; r gets them
  * (and n). @return 0 or an exit code (message printed). */
 static int epi_cli_recon_setup(const epi_cli_opts *o, size_t n, const double pp1[2], const double pp2[2],
@@ -136,6 +125,7 @@ int epi_cli_recon_compute(const epi_cli_opts *o, const double *x1, const double 
         r->warnings = epi_cli_rinfo(rec, EPI_RECON_INFO_WARNINGS);
         r->hres = epi_cli_rinfo(rec, EPI_RECON_INFO_HOMOGRAPHY_RESIDUAL);
         r->J = epi_cli_rinfo(rec, EPI_RECON_INFO_FMAT_RESIDUAL);
+        r->model = epi_cli_rinfo(rec, EPI_RECON_INFO_MODEL);
         epi_cli_axis_angle(r->R, r->axis, &r->angle);
     }
     epi_recon_free(rec);
@@ -156,32 +146,6 @@ static void epi_cli_recon_warnings(const epi_cli_recon_result *r)
             if (epi_cli_status_advice(w)[0])
                 fprintf(stderr, "  what to do: %s\n", epi_cli_status_advice(w));
         }
-}
-
-void epi_cli_recon_print(FILE *f, const epi_cli_recon_result *r)
-{
-    size_t i;
-    double rms = r->n > 0 ? sqrt(r->E / (double)r->n) : NAN, mx = 0;
-    for (i = 0; i < r->n; i++)
-        if (r->err[i] > mx)
-            mx = r->err[i];
-    fprintf(f, "F step         %s: %s, residual J = %.6g px^2, sigma = %.4g px\n",
-            epi_cli_method_title((int)r->fmat_method), r->fmat_status == 0 ? "ok" : epi_status_message((int)r->fmat_status),
-            r->J, r->sigma);
-    fprintf(f, "Focal lengths  f1 = %.2f +- %.2f px, f2 = %.2f +- %.2f px  (%s", r->f1, r->f1_sd, r->f2, r->f2_sd,
-            epi_cli_focal_name((int)r->focal_used));
-    if ((int)r->focal_used != (int)r->focal_method)
-        fprintf(f, ", chosen by %s", epi_cli_focal_name((int)r->focal_method));
-    fprintf(f, " method; +- one standard deviation)\n");
-    fprintf(f, "Rotation R     (X2 = R X1 + t; camera x right, y down, z forward)\n");
-    epi_cli_print_mat(f, "               ", r->R);
-    fprintf(f, "               = %.4f deg about the axis (%.4f, %.4f, %.4f)\n", r->angle, r->axis[0], r->axis[1],
-            r->axis[2]);
-    fprintf(f, "Translation t  (%.6f, %.6f, %.6f), |t| = %.6g%s\n", r->t[0], r->t[1], r->t[2], r->scale,
-            fabs(r->scale - 1.0) < 1e-12 ? " (unit: the scale is unknown; give --baseline)" : "");
-    fprintf(f, "Reprojection   E = %.6g px^2 in total, %.4g px RMS per point, %.4g px at most\n", r->E, rms,
-            sqrt(mx));
-    fprintf(f, "In front       %.0f of %zu points are in front of both cameras\n", r->n_front, r->n);
 }
 
 /* Ground truth of VGG data (the camera matrices): focal lengths, principal

@@ -459,7 +459,7 @@ def reconstruct(x1: Any, x2: Any, principal_point: Any = None, focal_lengths: An
     ``robust="lo_ransac"`` (or "ransac", "msac") runs a robust search first
     (5-point E with known cameras, else 7-point F; ``threshold=`` px, default
     the search's) and the pipeline on its inliers (``.inlier_mask``);
-    ``model_selection`` ("guarded" by default, "gric", "off") may answer
+    ``model_selection`` ("gric" by default, "guarded", "off") may answer
     through a homography instead (``.model``, ``.plane_normal``).
     """
     a, b = _arrays.point_pair(x1, x2)  # before any C call
