@@ -21,83 +21,7 @@
 
 #include "testutil.h"
 #include "vgg.h"
-
-
-typedef struct gt_cam {
-    double K[9], R[9], t[3];
-} gt_cam;
-
-static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-/* P (3x4, row-major) = lambda K [R | t], K upper triangular with positive
- * diagonal and K33 = 1, the sign of lambda chosen so that the world point
- * Xw has positive depth. RQ by Gram-Schmidt on the rows from the bottom.
- * @return 0, or -1 if R is not a proper rotation. */
-static int gt_from_P(const double P[12], int mirror, const double Xw[3], gt_cam *c)
-{
-    double M[9], p4[3], lam, w, r1[3], r2[3], r3[3], det, X[3];
-    int i;
-    for (i = 0; i < 3; i++) {
-        M[3 * i] = P[4 * i]; M[3 * i + 1] = P[4 * i + 1]; M[3 * i + 2] = P[4 * i + 2];
-        p4[i] = P[4 * i + 3];
-        X[i] = mirror ? -Xw[i] : Xw[i];
-    }
-    if (mirror)
-        for (i = 0; i < 9; i++)
-            M[i] = -M[i];
-    w = dot3(M + 6, X) + p4[2];
-    lam = sqrt(dot3(M + 6, M + 6)) * (w > 0 ? 1 : -1);
-    for (i = 0; i < 9; i++)
-        M[i] /= lam;
-    for (i = 0; i < 3; i++)
-        p4[i] /= lam;
-    memset(c->K, 0, sizeof c->K);
-    c->K[8] = 1;
-    for (i = 0; i < 3; i++)
-        r3[i] = M[6 + i];
-    c->K[5] = dot3(M + 3, r3);
-    for (i = 0; i < 3; i++)
-        r2[i] = M[3 + i] - c->K[5] * r3[i];
-    c->K[4] = sqrt(dot3(r2, r2));
-    for (i = 0; i < 3; i++)
-        r2[i] /= c->K[4];
-    c->K[2] = dot3(M, r3);
-    c->K[1] = dot3(M, r2);
-    for (i = 0; i < 3; i++)
-        r1[i] = M[i] - c->K[2] * r3[i] - c->K[1] * r2[i];
-    c->K[0] = sqrt(dot3(r1, r1));
-    for (i = 0; i < 3; i++) {
-        r1[i] /= c->K[0];
-        c->R[i] = r1[i]; c->R[3 + i] = r2[i]; c->R[6 + i] = r3[i];
-    }
-    c->t[2] = p4[2];
-    c->t[1] = (p4[1] - c->K[5] * c->t[2]) / c->K[4];
-    c->t[0] = (p4[0] - c->K[1] * c->t[1] - c->K[2] * c->t[2]) / c->K[0];
-    det = r1[0] * (r2[1] * r3[2] - r2[2] * r3[1]) - r1[1] * (r2[0] * r3[2] - r2[2] * r3[0]) +
-          r1[2] * (r2[0] * r3[1] - r2[1] * r3[0]);
-    return det > 0 ? 0 : -1;
-}
-
-static double gt_focal(const gt_cam *c) { return sqrt(c->K[0] * c->K[4]); }
-
-/* X2 = R X1 + t between the two ground-truth cameras, |t| = 1 */
-static void gt_relative(const gt_cam *a, const gt_cam *b, double R[9], double t[3])
-{
-    int i, j, k;
-    double n;
-    for (i = 0; i < 3; i++)
-        for (j = 0; j < 3; j++) {
-            double s = 0;
-            for (k = 0; k < 3; k++)
-                s += b->R[3 * i + k] * a->R[3 * j + k];
-            R[3 * i + j] = s;
-        }
-    for (i = 0; i < 3; i++)
-        t[i] = b->t[i] - dot3(R + 3 * i, a->t);
-    n = sqrt(dot3(t, t));
-    for (i = 0; i < 3; i++)
-        t[i] /= n;
-}
+#include "vgg_truth.h"
 
 /* map image points to the ideal camera of the same focal length */
 static void to_ideal(const gt_cam *c, double *x, size_t n)
@@ -219,46 +143,6 @@ static double similarity_rms(const double *Xs, const double *Ys, size_t n, doubl
 }
 
 /* ------------------------------------------------------------ fixture */
-
-typedef struct pair_data {
-    epi_vgg_pair p;
-    gt_cam a, b;
-    double Rg[9], tg[3], pp1[2], pp2[2], f1, f2;
-    double *Xw; /* world points of the pair's tracks, 3n (mirrored for Model House) */
-} pair_data;
-
-static void load_pair(const char *set, int vi, int vj, pair_data *d)
-{
-    char dir[1024], err[512];
-    double *P3 = NULL;
-    size_t n3 = 0, i;
-    int k, mirror = strstr(set, "house") != NULL;
-    snprintf(dir, sizeof dir, "%s/%s", EPI_SHARED_DATA, set);
-    ck_assert_msg(epi_vgg_load_pair(dir, vi, vj, &d->p, err, sizeof err) == 0, "%s", err);
-    ck_assert_msg(d->p.has_P, "no camera matrices for %s", set);
-    ck_assert_msg(epi_vgg_load_points3d(dir, &P3, &n3, err, sizeof err) == 0, "%s", err);
-    d->Xw = (double *)malloc(3 * d->p.n * sizeof(double));
-    ck_assert_ptr_nonnull(d->Xw);
-    for (i = 0; i < d->p.n; i++) {
-        ck_assert(d->p.track[i] < n3);
-        for (k = 0; k < 3; k++)
-            d->Xw[3 * i + k] = (mirror ? -1 : 1) * P3[3 * d->p.track[i] + k];
-    }
-    ck_assert_int_eq(gt_from_P(d->p.P1, mirror, P3 + 3 * d->p.track[0], &d->a), 0);
-    ck_assert_int_eq(gt_from_P(d->p.P2, mirror, P3 + 3 * d->p.track[0], &d->b), 0);
-    free(P3);
-    gt_relative(&d->a, &d->b, d->Rg, d->tg);
-    d->pp1[0] = d->a.K[2]; d->pp1[1] = d->a.K[5];
-    d->pp2[0] = d->b.K[2]; d->pp2[1] = d->b.K[5];
-    d->f1 = gt_focal(&d->a);
-    d->f2 = gt_focal(&d->b);
-}
-
-static void free_pair(pair_data *d)
-{
-    epi_vgg_free(&d->p);
-    free(d->Xw);
-}
 
 static epi_status run(const pair_data *d, int method, const double *x1, const double *x2, epi_recon **out)
 {
@@ -390,18 +274,6 @@ END_TEST
  * (translation direction) on the medians hold on Merton; Model House's
  * ground truth is farther from its corners (0.1-0.2 deg on its best pairs
  * with either route), so its medians are bounded where they are. */
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof(double), cmp_double);
-    return 0.5 * (v[(n - 1) / 2] + v[n / 2]);
-}
-
 START_TEST(known_cameras_every_pair)
 {
     static const struct { const char *set; int views; } sets[2] = { { "merton_college_1", 3 }, { "model_house", 10 } };
@@ -470,125 +342,6 @@ START_TEST(known_cameras_every_pair)
 }
 END_TEST
 
-/* Robust reconstruction with the cameras as given: in every pair of both
- * sets with at least 20 tracks, 30% of the correspondences (a seeded
- * choice) get a random point of image 2's bounding box instead. The robust
- * path (LO-RANSAC, defaults) on all of them against the plain fit on the
- * surviving true correspondences: >= 95% of the true ones kept, outliers'
- * 3-D points NaN, and on Merton median pose errors within 1.2x of the plain
- * fit's (plus 0.005 deg). Model House is printed and bounded at 1.6x: its
- * poses move by 0.2-0.5 deg when one true correspondence is dropped or one
- * mismatch that lies within a pixel of its epipolar line is kept (both
- * printed per pair), which is the size of its ground truth's own error. */
-START_TEST(robust_thirty_percent_mismatches)
-{
-    static const struct { const char *set; int views; } sets[2] = { { "merton_college_1", 3 }, { "model_house", 10 } };
-    double er[2][128], ep[2][128];
-    size_t kept = 0, truth = 0;
-    int si, vi, vj, np = 0, np_merton = 0;
-    unsigned long long rng = 12345;
-    for (si = 0; si < 2; si++)
-        for (vi = 0; vi < sets[si].views; vi++)
-            for (vj = vi + 1; vj < sets[si].views; vj++) {
-                pair_data d;
-                epi_recon *r = epi_recon_create(), *p = epi_recon_create();
-                double R[9], t[3], lo[2] = { HUGE_VAL, HUGE_VAL }, hi[2] = { -HUGE_VAL, -HUGE_VAL };
-                double *x2 = NULL, *y1 = NULL, *y2 = NULL, *X = NULL;
-                unsigned char *bad = NULL, *mask = NULL;
-                size_t n, i, m = 0, k, bad_kept = 0;
-                double model = -1.0, thr = 0.0;
-                load_pair(sets[si].set, vi, vj, &d);
-                n = d.p.n;
-                ck_assert_ptr_nonnull(r);
-                ck_assert_ptr_nonnull(p);
-                if (n >= 20) {
-                    ck_assert_int_lt(np, 128);
-                    x2 = (double *)malloc(2 * n * sizeof(double));
-                    y1 = (double *)malloc(2 * n * sizeof(double));
-                    y2 = (double *)malloc(2 * n * sizeof(double));
-                    X = (double *)malloc(3 * n * sizeof(double));
-                    bad = (unsigned char *)calloc(n, 1);
-                    mask = (unsigned char *)malloc(n);
-                    ck_assert(x2 && y1 && y2 && X && bad && mask);
-                    memcpy(x2, d.p.x2, 2 * n * sizeof(double));
-                    for (i = 0; i < n; i++)
-                        for (k = 0; k < 2; k++) {
-                            lo[k] = fmin(lo[k], x2[2 * i + k]);
-                            hi[k] = fmax(hi[k], x2[2 * i + k]);
-                        }
-                    for (k = 0; k < (3 * n) / 10;) { /* 30% distinct rows */
-                        rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
-                        i = (size_t)((rng >> 33) % n);
-                        if (bad[i])
-                            continue;
-                        bad[i] = 1;
-                        rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
-                        x2[2 * i] = lo[0] + (hi[0] - lo[0]) * (double)(rng >> 11) / 9007199254740992.0;
-                        rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
-                        x2[2 * i + 1] = lo[1] + (hi[1] - lo[1]) * (double)(rng >> 11) / 9007199254740992.0;
-                        k++;
-                    }
-                    for (i = 0; i < n; i++)
-                        if (!bad[i]) {
-                            memcpy(y1 + 2 * m, d.p.x1 + 2 * i, 2 * sizeof(double));
-                            memcpy(y2 + 2 * m, d.p.x2 + 2 * i, 2 * sizeof(double));
-                            m++;
-                        }
-                    ck_assert_int_eq(epi_recon_set_cameras(p, d.a.K, d.b.K), EPI_OK);
-                    ck_assert_int_ge(epi_recon_run(p, y1, y2, m), 0);
-                    epi_recon_pose(p, R, t);
-                    ep[0][np] = epi_t_rot_err_deg(R, d.Rg);
-                    ep[1][np] = epi_t_dir_err_deg(t, d.tg);
-                    ck_assert_int_eq(epi_recon_set_cameras(r, d.a.K, d.b.K), EPI_OK);
-                    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_ROBUST, EPI_RECON_ROBUST_LO_RANSAC), EPI_OK);
-                    ck_assert_msg(epi_recon_run(r, d.p.x1, x2, n) >= 0, "%s (%d,%d): %s", sets[si].set, vi, vj,
-                                  epi_recon_last_message(r));
-                    epi_recon_pose(r, R, t);
-                    er[0][np] = epi_t_rot_err_deg(R, d.Rg);
-                    er[1][np] = epi_t_dir_err_deg(t, d.tg);
-                    ck_assert_int_eq(epi_recon_inliers(r, mask, n), EPI_OK);
-                    ck_assert_int_eq(epi_recon_points(r, X, n), EPI_OK);
-                    for (i = 0; i < n; i++) {
-                        ck_assert(mask[i] ? isfinite(X[3 * i]) : isnan(X[3 * i]));
-                        if (!bad[i]) {
-                            truth++;
-                            kept += mask[i];
-                        }
-                        bad_kept += bad[i] && mask[i];
-                    }
-                    epi_recon_get_info(r, EPI_RECON_INFO_MODEL, &model);
-                    epi_recon_get_info(r, EPI_RECON_INFO_ROBUST_THRESHOLD, &thr);
-                    printf("%s (%d,%d) 30%% mismatches: n %zu, robust %.4f / %.4f deg, plain on the true %zu "
-                           "%.4f / %.4f deg; model %g, threshold %.3g px, mismatches kept %zu\n", sets[si].set, vi,
-                           vj, n, er[0][np], er[1][np], m, ep[0][np], ep[1][np], model, thr, bad_kept);
-                    np++;
-                    np_merton += si == 0;
-                }
-                free(x2); free(y1); free(y2); free(X); free(bad); free(mask);
-                epi_recon_free(r);
-                epi_recon_free(p);
-                free_pair(&d);
-            }
-    {
-        double mr = median(er[0], np_merton), mt = median(er[1], np_merton), pr = median(ep[0], np_merton),
-               pt = median(ep[1], np_merton); /* before the medians of all sort the arrays */
-        printf("robust, 30%% mismatches, Merton, %d pairs: median rotation %.4f deg (plain %.4f), translation "
-               "%.4f deg (%.4f)\n", np_merton, mr, pr, mt, pt);
-        ck_assert_double_le(mr, 1.2 * pr + 0.005);
-        ck_assert_double_le(mt, 1.2 * pt + 0.005);
-        mr = median(er[0], np);
-        mt = median(er[1], np);
-        pr = median(ep[0], np);
-        pt = median(ep[1], np);
-        printf("robust, 30%% mismatches, %d pairs: median rotation %.4f deg (plain on the true ones %.4f), "
-               "translation %.4f deg (%.4f); true correspondences kept %zu of %zu (%.1f%%)\n", np, mr, pr, mt, pt,
-               kept, truth, 100.0 * (double)kept / (double)truth);
-        ck_assert_double_le(mr, 1.6 * pr + 0.005);
-        ck_assert_double_le(mt, 1.6 * pt + 0.005);
-        ck_assert_double_ge((double)kept, 0.95 * (double)truth);
-    }
-}
-END_TEST
 
 int main(void)
 {
@@ -618,7 +371,6 @@ int main(void)
     tcase_add_loop_test(tc, merton_known_focal, 0, 3);
     tcase_add_loop_test(tc, model_house_adjacent, 0, 9);
     tcase_add_test(tc, known_cameras_every_pair);
-    tcase_add_test(tc, robust_thirty_percent_mismatches);
     tcase_set_timeout(tc, 120);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);
