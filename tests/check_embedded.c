@@ -182,6 +182,8 @@ START_TEST(handle_arena)
         ck_abort_msg("cannot create the %s handle on the arena", hk->name);
     }
     hk->all(h, n);
+    if (hk->all == recon_all)
+        emb_recon_robust_calls((epi_recon *)h, n);
     emb_utility_calls(n);
     hk->destroy(h);
     watching = 0;
@@ -358,7 +360,9 @@ START_TEST(arena_limits)
     /* emat: 4n doubles, n indices, 2n bytes and the n-byte mask */
     ck_assert_uint_ge(epi_emat_memory_bound(SIZE_MAX / 64), (35 + sizeof(size_t)) * (SIZE_MAX / 64));
     ck_assert_uint_ge(epi_fmat_memory_bound(SIZE_MAX / 256), 124 * (SIZE_MAX / 256));
-    ck_assert_uint_ge(epi_recon_memory_bound(SIZE_MAX / 256), 177 * (SIZE_MAX / 256));
+    /* recon: its own 177 bytes a point, the robust run's 98 and a search handle's */
+    ck_assert_int_eq(epi_recon_memory_bound(SIZE_MAX / 256), 0);
+    ck_assert_uint_ge(epi_recon_memory_bound(SIZE_MAX / 1024), 275 * (SIZE_MAX / 1024));
     ck_assert_uint_ge(epi_hmat_memory_bound(SIZE_MAX / 256), 65 * (SIZE_MAX / 256));
     arena_init(&a);
     e = epi_fmat_create_with_allocator(arena_alloc, arena_free, &a);

@@ -21,10 +21,8 @@
 
 #include "testutil.h"
 #include "vgg.h"
-#include "vgg_truth.h"
+#include "vgg_pair.h"
 
-
-static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 /* largest eigenvector of a symmetric 4x4 matrix (cyclic Jacobi) */
 static void eig4_max(double A[16], double v_out[4])
@@ -133,46 +131,6 @@ static double similarity_rms(const double *Xs, const double *Ys, size_t n, doubl
 }
 
 /* ------------------------------------------------------------ fixture */
-
-typedef struct pair_data {
-    epi_vgg_pair p;
-    gt_cam a, b;
-    double Rg[9], tg[3], pp1[2], pp2[2], f1, f2;
-    double *Xw; /* world points of the pair's tracks, 3n (mirrored for Model House) */
-} pair_data;
-
-static void load_pair(const char *set, int vi, int vj, pair_data *d)
-{
-    char dir[1024], err[512];
-    double *P3 = NULL;
-    size_t n3 = 0, i;
-    int k, mirror = strstr(set, "house") != NULL;
-    snprintf(dir, sizeof dir, "%s/%s", EPI_SHARED_DATA, set);
-    ck_assert_msg(epi_vgg_load_pair(dir, vi, vj, &d->p, err, sizeof err) == 0, "%s", err);
-    ck_assert_msg(d->p.has_P, "no camera matrices for %s", set);
-    ck_assert_msg(epi_vgg_load_points3d(dir, &P3, &n3, err, sizeof err) == 0, "%s", err);
-    d->Xw = (double *)malloc(3 * d->p.n * sizeof(double));
-    ck_assert_ptr_nonnull(d->Xw);
-    for (i = 0; i < d->p.n; i++) {
-        ck_assert(d->p.track[i] < n3);
-        for (k = 0; k < 3; k++)
-            d->Xw[3 * i + k] = (mirror ? -1 : 1) * P3[3 * d->p.track[i] + k];
-    }
-    ck_assert_int_eq(gt_from_P(d->p.P1, mirror, P3 + 3 * d->p.track[0], &d->a), 0);
-    ck_assert_int_eq(gt_from_P(d->p.P2, mirror, P3 + 3 * d->p.track[0], &d->b), 0);
-    free(P3);
-    gt_relative(&d->a, &d->b, d->Rg, d->tg);
-    d->pp1[0] = d->a.K[2]; d->pp1[1] = d->a.K[5];
-    d->pp2[0] = d->b.K[2]; d->pp2[1] = d->b.K[5];
-    d->f1 = gt_focal(&d->a);
-    d->f2 = gt_focal(&d->b);
-}
-
-static void free_pair(pair_data *d)
-{
-    epi_vgg_free(&d->p);
-    free(d->Xw);
-}
 
 static epi_status run(const pair_data *d, int method, const double *x1, const double *x2, epi_recon **out)
 {
@@ -304,18 +262,6 @@ END_TEST
  * (translation direction) on the medians hold on Merton; Model House's
  * ground truth is farther from its corners (0.1-0.2 deg on its best pairs
  * with either route), so its medians are bounded where they are. */
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof(double), cmp_double);
-    return 0.5 * (v[(n - 1) / 2] + v[n / 2]);
-}
-
 START_TEST(known_cameras_every_pair)
 {
     static const struct { const char *set; int views; } sets[2] = { { "merton_college_1", 3 }, { "model_house", 10 } };
@@ -383,6 +329,7 @@ START_TEST(known_cameras_every_pair)
     ck_assert_double_le(median(tr[0], np[0]), 0.3);
 }
 END_TEST
+
 
 int main(void)
 {

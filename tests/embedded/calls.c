@@ -178,6 +178,26 @@ void emb_recon_calls(epi_recon *r, size_t n, int focal, int fmethod)
     (void)epi_recon_last_message(r);
 }
 
+/* robust reconstruction (it allocates its search buffers and handles per
+ * run: not part of the steady state), with known focal lengths (5-point)
+ * and without (7-point), on the scene with outliers, model selection on */
+void emb_recon_robust_calls(epi_recon *r, size_t n)
+{
+    int known;
+    epi_status st;
+    if (n < 50)
+        return; /* no consensus to find among a handful of points with outliers */
+    OK(epi_recon_set_param(r, EPI_RECON_ROBUST, EPI_RECON_ROBUST_LO_RANSAC));
+    OK(epi_recon_set_param(r, EPI_RECON_ROBUST_MAX_TRIALS, 200));
+    for (known = 0; known < 2; known++) {
+        OK(epi_recon_set_param(r, EPI_RECON_FOCAL_METHOD, known ? EPI_FOCAL_KNOWN : EPI_FOCAL_FIXED));
+        st = epi_recon_run(r, emb_X1, emb_X2, n);
+        REQUIRE(st >= 0, "robust recon known %d n %zu: %s", known, n, epi_recon_last_message(r));
+        OK(epi_recon_inliers(r, mask, n));
+    }
+    OK(epi_recon_set_param(r, EPI_RECON_ROBUST, EPI_RECON_ROBUST_NONE));
+}
+
 /* ------------------------------------------------------------ emat, hmat */
 
 void emb_emat_calls(epi_emat *e, size_t n, int robust)

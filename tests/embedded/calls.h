@@ -34,6 +34,8 @@ void emb_make_scenes(size_t n);
  * settings (outputs go to static buffers). */
 void emb_fmat_calls(epi_fmat *e, size_t n, int method, int robust);
 void emb_recon_calls(epi_recon *r, size_t n, int focal, int fmethod);
+/* robust reconstruction (per-run allocations: not in the steady state) */
+void emb_recon_robust_calls(epi_recon *r, size_t n);
 void emb_emat_calls(epi_emat *e, size_t n, int robust);
 void emb_hmat_calls(epi_hmat *h, size_t n, int method, int robust);
 /* every function without a handle, of every module */
