@@ -646,7 +646,9 @@ typedef enum epi_emat_param {
                                          same result on any thread), default 0 */
     EPI_EMAT_MAX_ITER = 505,          /* iteration limit of the refit, default 100 */
     EPI_EMAT_TOL = 506,               /* convergence of the refit: relative decrease of the cost, default 1e-10 */
-    EPI_EMAT_DROP_BEHIND = 507        /* 1 = inliers behind a camera are dropped from the inlier set (default) */
+    EPI_EMAT_DROP_BEHIND = 507,       /* 1 = inliers behind a camera are dropped from the inlier set (default) */
+    EPI_EMAT_ROBUST_MIN_TRIALS = 508  /* samples of 5 drawn at least, whatever the confidence, default 1000;
+                                         [0, 1e9] */
 } epi_emat_param;
 
 /** Results of the last estimate (epi_emat_get_info). @since 1.1 */

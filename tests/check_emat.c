@@ -387,6 +387,23 @@ START_TEST(deterministic)
 }
 END_TEST
 
+/* at least robust_min_trials samples, and only the confidence's number
+ * without it (10% mismatches: some tens) */
+START_TEST(min_trials)
+{
+    static scene_e sc;
+    double E[9], v;
+    make_scene(&sc, 200, 0.1, 0.5, 5);
+    ck_assert_int_eq(epi_emat_estimate(est, sc.x1, sc.x2, sc.n, K1c, K2c, E), EPI_OK);
+    ck_assert_int_eq(epi_emat_get_info(est, EPI_EMAT_INFO_TRIALS, &v), EPI_OK);
+    ck_assert_msg(v == 1000.0, "trials %g", v);
+    ck_assert_int_eq(epi_emat_set_param(est, EPI_EMAT_ROBUST_MIN_TRIALS, 0), EPI_OK);
+    ck_assert_int_eq(epi_emat_estimate(est, sc.x1, sc.x2, sc.n, K1c, K2c, E), EPI_OK);
+    ck_assert_int_eq(epi_emat_get_info(est, EPI_EMAT_INFO_TRIALS, &v), EPI_OK);
+    ck_assert_msg(v >= 1.0 && v < 100.0, "trials %g", v);
+}
+END_TEST
+
 /* bad input: a status, E_out untouched, no result */
 START_TEST(bad_input)
 {
@@ -455,7 +472,7 @@ START_TEST(params)
     ck_assert(v == 2.5);
     ck_assert_int_eq(epi_emat_param_bounds(EPI_EMAT_ROBUST, &lo, &hi), EPI_OK);
     ck_assert(lo == 0.0 && hi == 4.0);
-    ck_assert_uint_eq(epi_emat_param_count(), 8);
+    ck_assert_uint_eq(epi_emat_param_count(), 9);
     for (k = 0; k < epi_emat_param_count(); k++) {
         ck_assert_int_eq(epi_emat_param_key(k, &key), EPI_OK);
         ck_assert_int_eq(key, 500 + (int)k);
@@ -486,6 +503,7 @@ static Suite *emat_suite(void)
         tcase_add_loop_test(e, exact_pose, 0, 8);
         tcase_add_loop_test(e, noisy_robust, 0, 4);
         tcase_add_test(e, deterministic);
+        tcase_add_test(e, min_trials);
         tcase_add_test(e, repeated_points);
         tcase_add_test(e, bad_input);
         tcase_add_test(e, params);

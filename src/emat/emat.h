@@ -95,12 +95,25 @@ typedef struct epi__emat_search {
     unsigned char *mask;     /* n scratch */
 } epi__emat_search;
 
-/** The best E of the search. @return EPI_OK, EPI_E_DEGENERATE (no sample
- *  gave an E). */
+/** Samples drawn at least by default (EPI_EMAT_ROBUST_MIN_TRIALS): on
+ *  plane-dominated pairs most all-inlier samples lie on the plane and fix
+ *  nothing off it, so the confidence bound alone stops too early. */
+#define EPI__EMAT_MIN_TRIALS 1000
+
+/** The best E of the search, at least EPI__EMAT_MIN_TRIALS samples (at
+ *  most s->max_trials). @return EPI_OK, EPI_E_DEGENERATE (no sample gave
+ *  an E). */
 epi_status epi__emat_search_run(const epi__emat_search *s, double E_out[9], long *trials_out);
+/** The same with at least min_trials samples. */
+epi_status epi__emat_search_run_min(const epi__emat_search *s, double min_trials, double E_out[9],
+                                    long *trials_out);
 /** Cost of E over all points: RANSAC the outliers, otherwise
  *  sum min(d^2, t2); stops early once above bound. */
 double epi__emat_cost(const epi__emat_search *s, const double E[9], double bound);
+/** Cost of E as epi__emat_cost, with the points in mask-less scratch
+ *  s->mask: an inlier behind a camera for E's pose (epi__emat_pose_select
+ *  on the inliers) costs as an outlier. Never below epi__emat_cost. */
+double epi__emat_cost_front(const epi__emat_search *s, const double E[9], double bound);
 /** Inliers d^2 <= t2 of E into mask (and their indices into idx if not
  *  NULL). @return their number. */
 size_t epi__emat_inliers_of(const double *x1, const double *x2, size_t n, const double Ki1[9],

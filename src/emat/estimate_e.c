@@ -178,7 +178,7 @@ epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size
         st = epi__emat_initial(&s, Eh);
         memset(est->mask, 1, n);
     } else {
-        st = epi__emat_search_run(&s, Eh, &trials);
+        st = epi__emat_search_run_min(&s, EPI__EMAT_P(est, EPI_EMAT_ROBUST_MIN_TRIALS), Eh, &trials);
         if (st == EPI_E_DEGENERATE)
             (void)epi__fail(&est->msg, st, "no sample of 5 out of %ld gave an essential matrix", trials);
         else if (st == EPI_OK)
