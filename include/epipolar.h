@@ -639,7 +639,8 @@ typedef enum epi_emat_robust {
 /** Parameters of epi_emat (keys 500..599). @since 1.1 */
 typedef enum epi_emat_param {
     EPI_EMAT_ROBUST = 500,            /* enum epi_emat_robust, default LO_RANSAC */
-    EPI_EMAT_ROBUST_THRESHOLD = 501,  /* inlier threshold on the Sampson distance, px, default 1; [1e-6, 1e6] */
+    EPI_EMAT_ROBUST_THRESHOLD = 501,  /* inlier threshold on the Sampson distance, px; 0 = automatic (default):
+                                         3 x the noise level estimated from the data; [0, 1e6] */
     EPI_EMAT_ROBUST_CONFIDENCE = 502, /* probability of drawing one outlier-free sample, default 0.999; [0, 1] */
     EPI_EMAT_ROBUST_MAX_TRIALS = 503, /* samples of 5 at most, default 10000; [1, 1e9] */
     EPI_EMAT_SEED = 504,              /* seed of the handle's generator, reset at every estimate (same seed,
@@ -647,8 +648,10 @@ typedef enum epi_emat_param {
     EPI_EMAT_MAX_ITER = 505,          /* iteration limit of the refit, default 100 */
     EPI_EMAT_TOL = 506,               /* convergence of the refit: relative decrease of the cost, default 1e-10 */
     EPI_EMAT_DROP_BEHIND = 507,       /* 1 = inliers behind a camera are dropped from the inlier set (default) */
-    EPI_EMAT_ROBUST_MIN_TRIALS = 508  /* samples of 5 drawn at least, whatever the confidence, default 1000;
+    EPI_EMAT_ROBUST_MIN_TRIALS = 508, /* samples of 5 drawn at least, whatever the confidence, default 1000;
                                          [0, 1e9] */
+    EPI_EMAT_ROBUST_THRESHOLD_MIN = 509, /* automatic threshold at least this, px, default 0.1 */
+    EPI_EMAT_ROBUST_THRESHOLD_MAX = 510  /* automatic threshold at most this, px, default 20 */
 } epi_emat_param;
 
 /** Results of the last estimate (epi_emat_get_info). @since 1.1 */

@@ -382,7 +382,11 @@ START_TEST(deterministic)
     ck_assert_int_eq(epi_emat_estimate(est, sc.x1, sc.x2, sc.n, K1c, K2c, E2), EPI_OK);
     ck_assert(memcmp(E1, E2, sizeof E1) == 0);
     ck_assert_int_eq(epi_emat_get_info(est, EPI_EMAT_INFO_ROBUST_THRESHOLD, &v), EPI_OK);
-    ck_assert(v == 1.0);
+    ck_assert_msg(v > 2.5 && v < 3.5, "automatic threshold %g px for sigma 1 px", v);
+    ck_assert_int_eq(epi_emat_set_param(est, EPI_EMAT_ROBUST_THRESHOLD, 1.5), EPI_OK);
+    ck_assert_int_eq(epi_emat_estimate(est, sc.x1, sc.x2, sc.n, K1c, K2c, E2), EPI_OK);
+    ck_assert_int_eq(epi_emat_get_info(est, EPI_EMAT_INFO_ROBUST_THRESHOLD, &v), EPI_OK);
+    ck_assert(v == 1.5);
     epi_emat_free(b);
 }
 END_TEST
@@ -394,6 +398,7 @@ START_TEST(min_trials)
     static scene_e sc;
     double E[9], v;
     make_scene(&sc, 200, 0.1, 0.5, 5);
+    ck_assert_int_eq(epi_emat_set_param(est, EPI_EMAT_ROBUST_THRESHOLD, 1.5), EPI_OK);
     ck_assert_int_eq(epi_emat_estimate(est, sc.x1, sc.x2, sc.n, K1c, K2c, E), EPI_OK);
     ck_assert_int_eq(epi_emat_get_info(est, EPI_EMAT_INFO_TRIALS, &v), EPI_OK);
     ck_assert_msg(v == 1000.0, "trials %g", v);
@@ -401,6 +406,44 @@ START_TEST(min_trials)
     ck_assert_int_eq(epi_emat_estimate(est, sc.x1, sc.x2, sc.n, K1c, K2c, E), EPI_OK);
     ck_assert_int_eq(epi_emat_get_info(est, EPI_EMAT_INFO_TRIALS, &v), EPI_OK);
     ck_assert_msg(v >= 1.0 && v < 100.0, "trials %g", v);
+}
+END_TEST
+
+/* the automatic threshold (the default) lands near 3 sigma for sigma
+ * from 0.3 to 3 px with 40% mismatches, within its bounds, and the pose
+ * is within 4 x the KCR bound as with the threshold set to 3 sigma */
+START_TEST(auto_threshold)
+{
+    static const double sig[4] = { 0.3, 0.7, 1.5, 3.0 };
+    static scene_e sc;
+    static double a[2000], b[2000];
+    double E[9], R[9], t[3], v, er_auto, kcr[36], bound;
+    size_t i, m = 0;
+    make_scene(&sc, 400, 0.4, sig[_i], 900 + (uint64_t)_i);
+    for (i = 0; i < sc.n; i++)
+        if (!sc.out[i]) {
+            a[2 * m] = sc.X1t[2 * i]; a[2 * m + 1] = sc.X1t[2 * i + 1];
+            b[2 * m] = sc.X2t[2 * i]; b[2 * m + 1] = sc.X2t[2 * i + 1];
+            m++;
+        }
+    ck_assert_int_eq(epi_emat_kcr_bound(a, b, m, K1c, K2c, sc.R, sc.t, sig[_i], kcr), EPI_OK);
+    bound = sqrt(kcr[0] + kcr[7] + kcr[14]);
+    ck_assert_int_eq(epi_emat_estimate(est, sc.x1, sc.x2, sc.n, K1c, K2c, E), EPI_OK);
+    ck_assert_int_eq(epi_emat_get_info(est, EPI_EMAT_INFO_ROBUST_THRESHOLD, &v), EPI_OK);
+    ck_assert_msg(fabs(v / (3.0 * sig[_i]) - 1.0) < 0.15, "sigma %g px: threshold %g px", sig[_i], v);
+    ck_assert_int_eq(epi_emat_pose(est, R, t), EPI_OK);
+    er_auto = rot_err(R, sc.R);
+    ck_assert_int_eq(epi_emat_set_param(est, EPI_EMAT_ROBUST_THRESHOLD, 3.0 * sig[_i]), EPI_OK);
+    ck_assert_int_eq(epi_emat_estimate(est, sc.x1, sc.x2, sc.n, K1c, K2c, E), EPI_OK);
+    ck_assert_int_eq(epi_emat_pose(est, R, t), EPI_OK);
+    ck_assert_msg(er_auto < 4.0 * bound && rot_err(R, sc.R) < 4.0 * bound,
+                  "rotation error %g (automatic), %g (3 sigma), bound %g", er_auto, rot_err(R, sc.R), bound);
+    /* the bounds hold */
+    ck_assert_int_eq(epi_emat_set_param(est, EPI_EMAT_ROBUST_THRESHOLD, 0.0), EPI_OK);
+    ck_assert_int_eq(epi_emat_set_param(est, EPI_EMAT_ROBUST_THRESHOLD_MAX, 0.5), EPI_OK);
+    ck_assert_int_eq(epi_emat_estimate(est, sc.x1, sc.x2, sc.n, K1c, K2c, E), EPI_OK);
+    ck_assert_int_eq(epi_emat_get_info(est, EPI_EMAT_INFO_ROBUST_THRESHOLD, &v), EPI_OK);
+    ck_assert_msg(v <= 0.5 && (sig[_i] < 0.2 || v == 0.5), "threshold %g above its maximum", v);
 }
 END_TEST
 
@@ -472,7 +515,7 @@ START_TEST(params)
     ck_assert(v == 2.5);
     ck_assert_int_eq(epi_emat_param_bounds(EPI_EMAT_ROBUST, &lo, &hi), EPI_OK);
     ck_assert(lo == 0.0 && hi == 4.0);
-    ck_assert_uint_eq(epi_emat_param_count(), 9);
+    ck_assert_uint_eq(epi_emat_param_count(), 11);
     for (k = 0; k < epi_emat_param_count(); k++) {
         ck_assert_int_eq(epi_emat_param_key(k, &key), EPI_OK);
         ck_assert_int_eq(key, 500 + (int)k);
@@ -504,6 +547,7 @@ static Suite *emat_suite(void)
         tcase_add_loop_test(e, noisy_robust, 0, 4);
         tcase_add_test(e, deterministic);
         tcase_add_test(e, min_trials);
+        tcase_add_loop_test(e, auto_threshold, 0, 4);
         tcase_add_test(e, repeated_points);
         tcase_add_test(e, bad_input);
         tcase_add_test(e, params);

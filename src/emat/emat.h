@@ -119,4 +119,15 @@ double epi__emat_cost_front(const epi__emat_search *s, const double E[9], double
 size_t epi__emat_inliers_of(const double *x1, const double *x2, size_t n, const double Ki1[9],
                             const double Ki2[9], const double E[9], double t2, unsigned char *mask, size_t *idx);
 
+/* ---------------------------------------------------------------------
+ * Noise level (noise_e.c)
+ * --------------------------------------------------------------------- */
+
+/** The noise level sigma, px, of the correspondences under E: the fixed
+ *  point of the truncated second moment of the Sampson distances within
+ *  3 sigma, corrected for the mismatches near the epipolar lines, from
+ *  sigma0 > 0. Returns sigma0 when fewer than 20 points lie near E. */
+double epi__emat_noise_level(const double *x1, const double *x2, size_t n, const double Ki1[9], const double Ki2[9],
+                             const double E[9], double sigma0);
+
 #endif /* EPI_EMAT_H */

@@ -4,6 +4,11 @@
  * E (the robust search, or the linear 8-point solution / the best 5-point
  * solution when every point is an inlier), the pose by cheirality, and the
  * Sampson refit on the inliers, repeated while the inlier set changes.
+ * With the automatic threshold (EPI_EMAT_ROBUST_THRESHOLD = 0) the search
+ * starts at EPI__EMAT_AUTO_START px; the noise level under its best
+ * hypothesis (noise_e.c) sets the threshold to 3 sigma, and the search is
+ * repeated while that moves the threshold by more than a factor
+ * EPI__EMAT_AUTO_SETTLE.
  * When the refit cannot be trusted (it fails, too few inliers remain, or
  * it keeps less than half of the search's inliers), the search's best
  * hypothesis is returned with EPI_W_UNREFINED.
@@ -16,6 +21,9 @@
 
 #define EPI__EMAT_REFITS 4        /* refits while the inlier set changes */
 #define EPI__EMAT_KEEP_FRACTION 0.5 /* a refit keeping fewer of the search's inliers is not trusted */
+#define EPI__EMAT_AUTO_START 0.5    /* px: the automatic threshold's first search */
+#define EPI__EMAT_AUTO_SETTLE 1.25  /* a new threshold within this factor of the last keeps the search */
+#define EPI__EMAT_AUTO_ROUNDS 4     /* searches at most */
 
 typedef struct epi__emat_work {
     double *y;          /* 4n: y1 (2n) then y2 (2n) */
@@ -138,6 +146,41 @@ static epi_status epi__emat_refit(epi_emat *est, const epi__emat_search *s, int 
     return st;
 }
 
+static double epi__emat_clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+/* the search, and with the automatic threshold its repetitions; s->t2 and
+ * *thr end as the threshold used */
+static epi_status epi__emat_search_auto(epi_emat *est, epi__emat_search *s, double *thr, double Eh[9], long *trials)
+{
+    const double lo = EPI__EMAT_P(est, EPI_EMAT_ROBUST_THRESHOLD_MIN), hi = EPI__EMAT_P(est, EPI_EMAT_ROBUST_THRESHOLD_MAX),
+                 least = EPI__EMAT_P(est, EPI_EMAT_ROBUST_MIN_TRIALS);
+    const int automatic = *thr == 0.0;
+    int round;
+    epi_status st = EPI_OK;
+    *trials = 0;
+    if (automatic)
+        *thr = epi__emat_clamp(EPI__EMAT_AUTO_START, lo, hi > lo ? hi : lo);
+    for (round = 0; round < EPI__EMAT_AUTO_ROUNDS; round++) {
+        long k = 0;
+        double tn;
+        s->t2 = *thr * *thr;
+        st = epi__emat_search_run_min(s, least, Eh, &k);
+        *trials += k;
+        if (st != EPI_OK || !automatic)
+            return st;
+        tn = epi__emat_clamp(3.0 * epi__emat_noise_level(s->x1, s->x2, s->n, s->Ki1, s->Ki2, Eh, *thr / 3.0), lo,
+                             hi > lo ? hi : lo);
+        if (tn <= EPI__EMAT_AUTO_SETTLE * *thr && tn * EPI__EMAT_AUTO_SETTLE >= *thr) {
+            *thr = tn; /* the refit's inlier set uses the settled estimate */
+            s->t2 = tn * tn;
+            return st;
+        }
+        *thr = tn;
+    }
+    s->t2 = *thr * *thr;
+    return st;
+}
+
 epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size_t n, const double Ki1[9],
                          const double Ki2[9])
 {
@@ -178,7 +221,7 @@ epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size
         st = epi__emat_initial(&s, Eh);
         memset(est->mask, 1, n);
     } else {
-        st = epi__emat_search_run_min(&s, EPI__EMAT_P(est, EPI_EMAT_ROBUST_MIN_TRIALS), Eh, &trials);
+        st = epi__emat_search_auto(est, &s, &thr, Eh, &trials);
         if (st == EPI_E_DEGENERATE)
             (void)epi__fail(&est->msg, st, "no sample of 5 out of %ld gave an essential matrix", trials);
         else if (st == EPI_OK)

@@ -67,6 +67,17 @@ def test_mismatches_are_rejected(robust):
     assert r.covariance.shape == (6, 6)
 
 
+@pytest.mark.parametrize("sigma", [0.4, 1.0, 2.5])
+def test_automatic_threshold(sigma):
+    # the default threshold is 3 x the noise level estimated from the data
+    x1, x2, R, t, bad, _, _ = scene(400, outliers=0.3, sigma=sigma, seed=11)
+    r = epipolar.find_essential(x1, x2, K1, K2)
+    assert abs(r.threshold / (3.0 * sigma) - 1.0) < 0.15, r.threshold
+    assert r.inlier_mask[~bad].mean() > 0.95
+    assert np.degrees(rot_err(r.R, R)) < 0.5 * sigma
+    assert epipolar.EssentialEstimator().get("robust_threshold") == 0.0
+
+
 def test_covariance_matches_kcr_bound():
     x1, x2, R, t, _, t1, t2 = scene(200, sigma=1.0, seed=5)
     r = epipolar.find_essential(x1, x2, K1, K2, robust="none")
