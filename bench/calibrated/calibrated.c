@@ -10,6 +10,8 @@
  * a fraction of the correspondences replaced by uniform random points of
  * image 2 (mismatches). Every method gets the same inlier threshold
  * FACTOR x sigma px (OpenCV in normalised units: px / mean focal length).
+ * "epi_emat defaults" runs with every parameter at its default: the
+ * automatic threshold, which is not told sigma.
  * Success: rotation and translation errors both within 5 x the square
  * root of their KCR bound (the traces of its 3 x 3 blocks). On outlier-free
  * data, also: the RMS pose error of the refit (robust "none") over the
@@ -182,8 +184,9 @@ static int make_scene(scene *sc, size_t n, double outliers, double sigma, uint64
 
 /* ------------------------------------------------------------ methods */
 
-enum { M_EPI, M_EPI_NONE, M_CV_RANSAC, M_CV_MAGSAC, NMETH };
-static const char *mname[NMETH] = { "epi_emat lo_ransac", "epi_emat none (refit on all)",
+enum { M_EPI, M_EPI_AUTO, M_EPI_NONE, M_CV_RANSAC, M_CV_MAGSAC, NMETH };
+static const char *mname[NMETH] = { "epi_emat lo_ransac", "epi_emat defaults (automatic threshold)",
+                                    "epi_emat none (refit on all)",
                                     "OpenCV findEssentialMat RANSAC + recoverPose",
                                     "OpenCV findEssentialMat USAC_MAGSAC + recoverPose" };
 
@@ -209,7 +212,7 @@ static int run(int m, epi_emat *h, const scene *sc, double thr, double R[9], dou
     double E[9], t0 = now_s();
     int rc = -1;
     epi_status st;
-    if (m == M_EPI || m == M_EPI_NONE) {
+    if (m == M_EPI || m == M_EPI_AUTO || m == M_EPI_NONE) {
         st = epi_emat_estimate(h, sc->x1, sc->x2, sc->n, K1, K2, E);
         if (st >= 0 && epi_emat_pose(h, R, t) == EPI_OK)
             rc = 0;
@@ -273,7 +276,7 @@ int main(int argc, char **argv)
     double factor = 2.5;
     const char *save = NULL;
     static scene sc;
-    epi_emat *h[2];
+    epi_emat *h[3];
     stats st[NMETH];
     for (i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--no-opencv") == 0)
@@ -306,7 +309,8 @@ int main(int argc, char **argv)
 #endif
     h[0] = epi_emat_create();
     h[1] = epi_emat_create();
-    if (h[0] == NULL || h[1] == NULL)
+    h[2] = epi_emat_create(); /* every parameter at its default */
+    if (h[0] == NULL || h[1] == NULL || h[2] == NULL)
         return 1;
     epi_emat_set_param(h[1], EPI_EMAT_ROBUST, EPI_EMAT_ROBUST_NONE);
     for (m = 0; m < NMETH; m++) {
@@ -367,7 +371,7 @@ int main(int argc, char **argv)
                         if ((m == M_CV_RANSAC || m == M_CV_MAGSAC) && !use_cv)
                             continue;
                         st[m].runs++;
-                        if (run(m, h[m == M_EPI_NONE], &sc, thr, R, t, &sec, m == M_EPI_NONE ? cov : NULL) != 0) {
+                        if (run(m, h[m == M_EPI_NONE ? 1 : (m == M_EPI_AUTO ? 2 : 0)], &sc, thr, R, t, &sec, m == M_EPI_NONE ? cov : NULL) != 0) {
                             st[m].fail++;
                             st[m].er[k] = st[m].et[k] = HUGE_VAL;
                             st[m].tm[k] = sec;
@@ -419,5 +423,6 @@ int main(int argc, char **argv)
     }
     epi_emat_free(h[0]);
     epi_emat_free(h[1]);
+    epi_emat_free(h[2]);
     return 0;
 }
