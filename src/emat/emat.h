@@ -126,8 +126,9 @@ size_t epi__emat_inliers_of(const double *x1, const double *x2, size_t n, const 
 /** The noise level sigma, px, of the correspondences under E: the fixed
  *  point of the truncated second moment of the Sampson distances within
  *  3 sigma, corrected for the mismatches near the epipolar lines, from
- *  sigma0 > 0. Returns sigma0 when fewer than 20 points lie near E. */
+ *  sigma0 > 0. *few_out = 1 when fewer than 20 points lie within 3 x the
+ *  current estimate (which is returned; E may fit them exactly), else 0. */
 double epi__emat_noise_level(const double *x1, const double *x2, size_t n, const double Ki1[9], const double Ki2[9],
-                             const double E[9], double sigma0);
+                             const double E[9], double sigma0, int *few_out);
 
 #endif /* EPI_EMAT_H */

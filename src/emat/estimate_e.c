@@ -6,8 +6,10 @@
  * Sampson refit on the inliers, repeated while the inlier set changes.
  * With the automatic threshold (EPI_EMAT_ROBUST_THRESHOLD = 0) the search
  * starts at EPI__EMAT_AUTO_START px; the noise level under its best
- * hypothesis (noise_e.c) sets the threshold to 3 sigma, and the search is
- * repeated while that moves the threshold by more than a factor
+ * hypothesis (noise_e.c) sets the threshold to 3 sigma (or doubles it once
+ * when too few points lie within it to measure, and returns to the start
+ * if still too few), and the search is repeated
+ * while that moves the threshold by more than a factor
  * EPI__EMAT_AUTO_SETTLE.
  * When the refit cannot be trusted (it fails, too few inliers remain, or
  * it keeps less than half of the search's inliers), the search's best
@@ -155,11 +157,13 @@ static epi_status epi__emat_search_auto(epi_emat *est, epi__emat_search *s, doub
     const double lo = EPI__EMAT_P(est, EPI_EMAT_ROBUST_THRESHOLD_MIN), hi = EPI__EMAT_P(est, EPI_EMAT_ROBUST_THRESHOLD_MAX),
                  least = EPI__EMAT_P(est, EPI_EMAT_ROBUST_MIN_TRIALS);
     const int automatic = *thr == 0.0;
-    int round;
+    int round, widened = 0;
+    double start;
     epi_status st = EPI_OK;
     *trials = 0;
+    start = epi__emat_clamp(EPI__EMAT_AUTO_START, lo, hi > lo ? hi : lo);
     if (automatic)
-        *thr = epi__emat_clamp(EPI__EMAT_AUTO_START, lo, hi > lo ? hi : lo);
+        *thr = start;
     for (round = 0; round < EPI__EMAT_AUTO_ROUNDS; round++) {
         long k = 0;
         double tn;
@@ -168,8 +172,22 @@ static epi_status epi__emat_search_auto(epi_emat *est, epi__emat_search *s, doub
         *trials += k;
         if (st != EPI_OK || !automatic)
             return st;
-        tn = epi__emat_clamp(3.0 * epi__emat_noise_level(s->x1, s->x2, s->n, s->Ki1, s->Ki2, Eh, *thr / 3.0), lo,
-                             hi > lo ? hi : lo);
+        {
+            int few = 0;
+            tn = 3.0 * epi__emat_noise_level(s->x1, s->x2, s->n, s->Ki1, s->Ki2, Eh, *thr, &few);
+            if (few && round == 0 && round + 1 < EPI__EMAT_AUTO_ROUNDS) {
+                tn = 2.0 * *thr; /* too few points within the threshold to measure: widen it once */
+            } else if (few && round == 1 && widened) {
+                tn = start; /* still too few: a handful of inliers, keep the start */
+                *thr = tn;
+                s->t2 = tn * tn;
+                st = epi__emat_search_run_min(s, least, Eh, &k);
+                *trials += k;
+                return st;
+            }
+            widened = few && round == 0;
+            tn = epi__emat_clamp(tn, lo, hi > lo ? hi : lo);
+        }
         if (tn <= EPI__EMAT_AUTO_SETTLE * *thr && tn * EPI__EMAT_AUTO_SETTLE >= *thr) {
             *thr = tn; /* the refit's inlier set uses the settled estimate */
             s->t2 = tn * tn;

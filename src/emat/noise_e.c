@@ -13,8 +13,9 @@
  * truncated Gaussian and the iteration grows (up to sqrt(3 / c) per step);
  * above it the mismatches' share is removed, so it settles near the true
  * sigma. Below sigma the ring holds inliers and the correction would
- * remove them: it is applied only when the ring has less than half the
- * core's points.
+ * remove them: it is applied only when the ring has less than a tenth of
+ * the core's points (a Gaussian has 0.4 of it at T = sigma, 0.05 at
+ * T = 2 sigma, 0.003 at T = 3 sigma).
  */
 #include <math.h>
 
@@ -25,10 +26,11 @@
 #define EPI__EMAT_NOISE_MIN_POINTS 20.0 /* fewer near E: E may fit them exactly (5 DOF), no estimate */
 
 double epi__emat_noise_level(const double *x1, const double *x2, size_t n, const double Ki1[9], const double Ki2[9],
-                             const double E[9], double sigma0)
+                             const double E[9], double sigma0, int *few_out)
 {
     double F[9], s = sigma0;
     int it;
+    *few_out = 0;
     epi__emat_f_from_e(E, Ki1, Ki2, F);
     for (it = 0; it < EPI__EMAT_NOISE_ITER; it++) {
         const double T = 3.0 * s, T2 = T * T;
@@ -43,10 +45,12 @@ double epi__emat_noise_level(const double *x1, const double *x2, size_t n, const
                 ring += 1.0;
             }
         }
-        if (!(core >= EPI__EMAT_NOISE_MIN_POINTS))
-            return s; /* too few points near the hypothesis to say more */
+        if (!(core >= EPI__EMAT_NOISE_MIN_POINTS)) {
+            *few_out = 1; /* too few points near the hypothesis to say more */
+            return s;
+        }
         rho = ring / T;
-        if (ring < 0.5 * core && core - rho * T >= EPI__EMAT_NOISE_MIN_POINTS && sum - rho * T * T2 / 3.0 > 0.0) {
+        if (ring < 0.1 * core && core - rho * T >= EPI__EMAT_NOISE_MIN_POINTS && sum - rho * T * T2 / 3.0 > 0.0) {
             core -= rho * T;
             sum -= rho * T * T2 / 3.0;
         } /* else T lies inside the inliers' bulk (the ring about as dense as the core): no correction, the
