@@ -91,7 +91,7 @@ class EssentialTest {
       assertEquals(0, h.inliers(mask));
       double[] v = new double[1];
       assertEquals(0, h.getInfo(EmatInfo.ROBUST_THRESHOLD, v));
-      assertEquals(1.0, v[0]);
+      assertEquals(0.1, v[0]); // noise-free: the automatic threshold at its minimum, ROBUST_THRESHOLD_MIN
     }
   }
 
