@@ -30,6 +30,8 @@ from ._emat import *  # noqa: F401,F403
 from ._emat import __all__ as _emat_all
 from ._batch import *  # noqa: F401,F403
 from ._batch import __all__ as _batch_all
+from ._many import *  # noqa: F401,F403
+from ._many import __all__ as _many_all
 
 #: version of the C header this package was built against ("MAJOR.MINOR.PATCH")
 __version__ = "%d.%d.%d" % (lib.EPI_VERSION_MAJOR, lib.EPI_VERSION_MINOR, lib.EPI_VERSION_PATCH)
@@ -40,4 +42,5 @@ __all__ = ["ffi", "lib", "library_version"] + list(_errors_all) + list(_fmat_all
 __all__ += list(_emat_all)
 __all__ += list(_batch_all)
 __all__ += list(_hmat_all)
+__all__ += list(_many_all)
 
