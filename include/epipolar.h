@@ -871,9 +871,10 @@ typedef enum epi_recon_param {
     EPI_RECON_ROBUST_CONFIDENCE = 322, /* probability of drawing one outlier-free sample, default 0.999 */
     EPI_RECON_ROBUST_MAX_TRIALS = 323, /* samples at most, default 10000 */
     EPI_RECON_SEED = 324,              /* seed of the searches, default 0 (same seed, same result) */
-    EPI_RECON_MODEL_SELECTION = 325,   /* with ROBUST on: 2 = also search a homography and answer through it
-                                          whenever GRIC prefers it (default); 1 = only when, besides, fewer
-                                          than 5% of the epipolar inliers lie off it; 0 = E or F only */
+    EPI_RECON_MODEL_SELECTION = 325,   /* with ROBUST on: 1 = also search a homography and answer through it
+                                          when GRIC prefers it and fewer than 5% (and 20) of the epipolar
+                                          inliers lie off it (default); 2 = whenever GRIC prefers it; 0 = E
+                                          or F only */
     /* focal lengths by maximum likelihood (@since 1.1; docs/reconstruction.md) */
     EPI_RECON_FOCAL_CRITERION = 340,  /* enum epi_focal_criterion of EPI_FOCAL_AUTO, default MDL */
     EPI_RECON_FOCAL_ML = 341,         /* 1 = refine (f, R, t) jointly by the reprojection error for the f1 = f2

@@ -18,8 +18,8 @@ Methods, each on the same matches of a pair, with its default settings:
                 f = sqrt(fx fy) per image (the square-pixel model)
   ours E        epipolar.find_essential(x1, x2, K1, K2), when the binding has it
   ours rec E, ours rec MS, ours rec GRIC   epipolar.reconstruct(x1, x2, K1=, K2=,
-                robust="lo_ransac") with model_selection "off", "guarded" and
-                "gric" (the default): the robust reconstruction, E alone or E
+                robust="lo_ransac") with model_selection "off", "guarded" (the
+                default) and "gric": the robust reconstruction, E alone or E
                 against a homography; its AUC is also printed on the Castle
                 pairs dominated by a plane (H/F >= PLANE_DOMINATED)
   OpenCV RANSAC, OpenCV MAGSAC   cv2.findEssentialMat (RANSAC / USAC_MAGSAC,
@@ -308,14 +308,14 @@ def inner(args: argparse.Namespace) -> int:
     if "ours rec E" in names:
         plane = [k for k, p in enumerate(plist) if p.set == "castle" and rows[k]["H_over_F"] >= PLANE_DOMINATED]
         print("robust reconstruction (reconstruct(robust='lo_ransac', K1=, K2=)): model selection off (E), "
-              "guarded, GRIC alone (default); AUC@1/2/5/10:")
+              "guarded (default), GRIC alone; AUC@1/2/5/10:")
         for label, idx in (("all %d pairs" % len(plist), range(len(plist))),
                            ("Castle plane-dominated (H/F >= %.2f), %d pairs" % (PLANE_DOMINATED, len(plane)), plane)):
             a = {m: pose_auc([err[m][k] for k in idx]) for m in ("ours rec E", "ours rec MS", "ours rec GRIC")}
             print("  %s:" % label)
             for m in a:
                 print("    %-14s %s" % (m, " ".join("%.4f" % v for v in a[m])))
-            print("    guarded >= E alone at every threshold: %s; GRIC alone (default) >= E alone: %s" % (
+            print("    guarded (default) >= E alone at every threshold: %s; GRIC alone >= E alone: %s" % (
                 "yes" if all(x >= y for x, y in zip(a["ours rec MS"], a["ours rec E"])) else "no",
                 "yes" if all(x >= y for x, y in zip(a["ours rec GRIC"], a["ours rec E"])) else "no"))
         for m in ("ours rec MS", "ours rec GRIC"):

@@ -4,16 +4,17 @@
  * both robust searches (robust_recon.c), by Torr's GRIC (epi_model_select)
  * over all n correspondences at the epipolar refit's noise level.
  *
- * The default follows GRIC alone. GRIC prefers H until about a third of
- * the correspondences are off the plane, and a minority of off-plane points
- * is what makes E accurate, so a guard (H only when fewer than
- * EPI__MC_OFF_PLANE_FRACTION, and fewer than EPI__MC_OFF_PLANE_MIN, of the
- * epipolar inliers lie off H) looked safer; measured on real pairs it is
- * not (bench/realpairs, "robust reconstruction" lines): GRIC alone answers
- * through H only on the plane-dominated Castle pairs, where H's pose is the
- * more accurate one, and the guard keeps E there. The guard stays
- * available (EPI__RECON_MS_GUARDED) for scenes where a wrong H costs more
- * than a weak E.
+ * GRIC prefers H until about a third of the correspondences are off the
+ * plane, and a minority of off-plane points is what makes E accurate on a
+ * plane-dominated pair. The default therefore takes H only when GRIC
+ * prefers it and, besides, fewer than EPI__MC_OFF_PLANE_FRACTION (and
+ * fewer than EPI__MC_OFF_PLANE_MIN) of the epipolar inliers lie off H:
+ * a plane, or a rotation, with nothing else to measure the pose from.
+ * Measured on real pairs (bench/realpairs, "robust reconstruction" lines)
+ * with the 5-point search of epi_emat, GRIC alone answers the
+ * plane-dominated Castle pairs through H and loses to E there; the guard
+ * keeps E and is at least as accurate as E alone on every pair. GRIC
+ * alone stays available (EPI__RECON_MS_GRIC).
  */
 #include "recon.h"
 
