@@ -57,7 +57,7 @@ int main(int argc, char **argv)
     void *sym = dlsym(RTLD_DEFAULT, "dsbev_");
     int expect_openblas = argc > 1 && strcmp(argv[1], "--expect-openblas") == 0;
     int threads = openblas_threads(config, sizeof config), k, m, failures = 0;
-    epi_fmat *h = epi_fmat_create();
+    epi_fmat *h;
 
     if (sym != NULL && dladdr(sym, &info) != 0 && info.dli_fname != NULL)
         snprintf(path, sizeof path, "%s", info.dli_fname);
@@ -69,6 +69,7 @@ int main(int argc, char **argv)
         printf("OpenBLAS is not the loaded BLAS: skipped\n");
         return 77;
     }
+    h = epi_fmat_create(); /* after the skip: LeakSanitizer checks the skipped run too */
     if (h == NULL)
         return 1;
     epi_synth_make(&sc, EPI_SYNTH_RANDOM, 1200.0);

@@ -288,9 +288,11 @@ static int read_keypoints(epi_colmap_db *db)
             rc = DBFAIL(db, "%s: no such image", what);
         else if (epi_colmap_parse_keypoints(rows, cols, blob, len, &im->xy, err, sizeof err) < 0)
             rc = DBFAIL(db, "%s: %s", what, err);
-        else if (read_camera(db, st, im) < 0)
+        else if (read_camera(db, st, im) < 0) {
+            free(im->xy); /* not counted in n_images: epi_colmap_close would not free it */
+            im->xy = NULL;
             rc = -1;
-        else {
+        } else {
             im->n = (size_t)rows;
             db->n_images++;
         }
