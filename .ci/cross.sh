@@ -46,9 +46,14 @@ for a in $ARCHES; do
   # consumer builds a host program against the installed library: not for a cross build.
   # Check's per-test time limits are for native speed: qemu-user is several times slower.
   # bitid fingerprints the x86-64 reference build: another architecture rounds differently.
+  # armhf also leaves out the two longest suites under emulation (check_accuracy,
+  # check_recon: half of its time), which run natively and under arm64, to keep
+  # the stage within CI's time; CROSS_FULL=1 runs them there too.
+  skip='consumer|bitid'
+  if [ "$a" = armhf ] && [ -z "${CROSS_FULL:-}" ]; then skip="$skip|check_accuracy|check_recon"; fi
   st=0
   CK_TIMEOUT_MULTIPLIER=${CK_TIMEOUT_MULTIPLIER:-10} \
-    ctest --test-dir "$b" -j"$JOBS" --output-on-failure -E '^(consumer|bitid)$' || st=$?
+    ctest --test-dir "$b" -j"$JOBS" --output-on-failure -E "^($skip)\$" || st=$?
   t2=$(date +%s)
   echo "cross $a: build $((t1 - t0)) s, ctest under $(basename "$(grep -m1 '^EPI_QEMU:' "$b/CMakeCache.txt" | cut -d= -f2)") $((t2 - t1)) s, total $((t2 - t0)) s$([ "$st" -eq 0 ] || echo ", FAILED")"
   [ "$st" -eq 0 ] || exit "$st"
