@@ -103,6 +103,10 @@ epi_status epi__ws_reserve(epi__workspace *ws, size_t bytes);
 const epi__allocator *epi__ws_allocator(const epi__workspace *ws);
 /** Release the workspace to its parent allocator. */
 void epi__ws_free(epi__workspace *ws);
+/** Grow a handle's inlier mask to at least @p n bytes: the old block is
+ *  released first, so the peak is the new size only. @return EPI_OK, or
+ *  EPI_E_NO_MEMORY with *mask NULL and *cap 0. */
+epi_status epi__mask_grow(const epi__allocator *a, unsigned char **mask, size_t *cap, size_t n);
 
 /* ---------------------------------------------------------------------
  * Handles built on other handles' allocators (recon owns an fmat).

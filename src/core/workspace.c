@@ -87,3 +87,16 @@ void epi__ws_free(epi__workspace *ws)
     ws->cap = 0;
     ws->used = 0;
 }
+
+epi_status epi__mask_grow(const epi__allocator *a, unsigned char **mask, size_t *cap, size_t n)
+{
+    if (*cap >= n)
+        return EPI_OK;
+    epi__release(a, *mask);
+    *cap = 0;
+    *mask = (unsigned char *)epi__alloc_array(a, n, 1);
+    if (*mask == NULL)
+        return EPI_E_NO_MEMORY;
+    *cap = n;
+    return EPI_OK;
+}

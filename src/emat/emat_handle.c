@@ -60,13 +60,8 @@ size_t epi_emat_memory_bound(size_t n)
  * size only. */
 static epi_status epi__emat_grow(epi_emat *est, size_t n)
 {
-    if (est->mask_cap < n) {
-        epi__release(&est->alloc, est->mask);
-        est->mask_cap = 0;
-        est->mask = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
-        EPI_FAIL_IF(est->mask == NULL, &est->msg, EPI_E_NO_MEMORY, "out of memory (inlier mask of %zu)", n);
-        est->mask_cap = n;
-    }
+    EPI_FAIL_IF(epi__mask_grow(&est->alloc, &est->mask, &est->mask_cap, n) < 0, &est->msg, EPI_E_NO_MEMORY,
+                "out of memory (inlier mask of %zu)", n);
     EPI_FAIL_IF(epi__ws_reserve(&est->ws, epi__emat_ws_need(n)) < 0, &est->msg, EPI_E_NO_MEMORY,
                 "out of memory (work arrays for %zu points)", n);
     return EPI_OK;

@@ -183,14 +183,8 @@ size_t epi_fmat_memory_bound(size_t n)
  * for n points. */
 static epi_status epi__fmat_grow(epi_fmat *est, size_t n, int robust, int gold)
 {
-    if (robust && est->mask_cap < n) {
-        epi__release(&est->alloc, est->mask);
-        est->mask_cap = 0;
-        est->mask = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
-        EPI_FAIL_IF(est->mask == NULL, &est->msg, EPI_E_NO_MEMORY, "cannot allocate the inlier mask of %zu bytes",
-                    n);
-        est->mask_cap = n;
-    }
+    EPI_FAIL_IF(robust && epi__mask_grow(&est->alloc, &est->mask, &est->mask_cap, n) < 0, &est->msg,
+                EPI_E_NO_MEMORY, "cannot allocate the inlier mask of %zu bytes", n);
     EPI_FAIL_IF(epi__ws_reserve(&est->ws, epi__fmat_ws_need(n, robust, gold)) < 0, &est->msg, EPI_E_NO_MEMORY,
                 "cannot allocate the workspace for %zu correspondences", n);
     return EPI_OK;

@@ -94,13 +94,8 @@ size_t epi_hmat_memory_bound(size_t n)
  * size only. */
 static epi_status epi__hmat_grow(epi_hmat *est, size_t n)
 {
-    if (est->mask_cap < n) {
-        epi__release(&est->alloc, est->mask);
-        est->mask_cap = 0;
-        est->mask = (unsigned char *)epi__alloc_array(&est->alloc, n, 1);
-        EPI_FAIL_IF(est->mask == NULL, &est->msg, EPI_E_NO_MEMORY, "out of memory (%lu bytes)", (unsigned long)n);
-        est->mask_cap = n;
-    }
+    EPI_FAIL_IF(epi__mask_grow(&est->alloc, &est->mask, &est->mask_cap, n) < 0, &est->msg, EPI_E_NO_MEMORY,
+                "out of memory (%lu bytes)", (unsigned long)n);
     EPI_FAIL_IF(epi__ws_reserve(&est->ws, epi__hmat_ws_need(n)) < 0, &est->msg, EPI_E_NO_MEMORY,
                 "out of memory (%lu doubles)", (unsigned long)(8 * n));
     return EPI_OK;
