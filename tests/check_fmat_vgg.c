@@ -180,6 +180,7 @@ int main(void)
     f = fopen(probe, "r");
     if (f == NULL) {
         printf("skipped: %s not found\n", probe);
+        srunner_free(srunner_create(s)); /* frees the suite: LeakSanitizer checks the skip too */
         return 77;
     }
     fclose(f);
