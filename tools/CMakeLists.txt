@@ -3,7 +3,7 @@
 add_executable(epipolar_cli
   epipolar.c
   cli/names.c cli/json.c cli/geom.c cli/input.c cli/files.c cli/scene.c cli/cameras.c
-  cli/fundamental.c cli/reconstruct.c cli/reconstruct_out.c cli/demo.c cli/suggest.c cli/params.c cli/progress.c
+  cli/fundamental.c cli/reconstruct.c cli/reconstruct_out.c cli/reconstruct_robust.c cli/demo.c cli/suggest.c cli/params.c cli/progress.c
   cli/estargs.c cli/essential.c cli/homography.c cli/help.c)
 target_include_directories(epipolar_cli PRIVATE cli)
 # colmap-verify reads and writes COLMAP databases with libsqlite3

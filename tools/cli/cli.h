@@ -260,11 +260,15 @@ typedef struct epi_cli_recon_result {
     unsigned char *front; /* n */
 } epi_cli_recon_result;
 
+struct epi_cli_robust;
 /** Run the pipeline with the options' parameters; pp1/pp2 may be NULL (then
  *  the run fails with EPI_E_NO_PRINCIPAL_POINT). r->st holds the library's
- *  status. @return 0, or an exit code if the options are invalid. */
+ *  status. With rb non-NULL and --robust given, the handle's robust search
+ *  runs first and rb gets its parameters and (on success) its results; the
+ *  per-point arrays of r then hold n entries, NaN / 0 for the outliers.
+ *  @return 0, or an exit code if the options are invalid. */
 int epi_cli_recon_compute(const epi_cli_opts *o, const double *x1, const double *x2, size_t n, const double pp1[2],
-                          const double pp2[2], epi_cli_recon_result *r);
+                          const double pp2[2], epi_cli_recon_result *r, struct epi_cli_robust *rb);
 void epi_cli_recon_result_free(epi_cli_recon_result *r);
 /** The human-readable result block (focal lengths, R, t, errors, model;
  *  reconstruct_out.c). */
@@ -287,6 +291,8 @@ typedef struct epi_cli_robust {
     int have_result;
     size_t n;
     double inliers, trials, score, threshold, degenerate_samples;
+    int sample_size;      /* correspondences per sample: 7 (F), 5 (E) */
+    int model_selected;   /* reconstruct: enum epi_recon_model GRIC chose, -1 without selection */
     unsigned char *mask;  /* n flags (owned) */
 } epi_cli_robust;
 
@@ -296,6 +302,19 @@ void epi_cli_robust_params(const epi_fmat *e, epi_cli_robust *rb);
  *  mask. @return 0 or EPI_EXIT_FAILED (message printed). */
 int epi_cli_robust_results(const epi_fmat *e, size_t n, epi_cli_robust *rb);
 void epi_cli_robust_free(epi_cli_robust *rb);
+/* reconstruct --robust (reconstruct_robust.c): the reconstruction's own search. */
+/** enum epi_recon_robust of an enum epi_fmat_robust value, -1 for LMedS. */
+int epi_cli_recon_robust_method(int fmat_robust);
+/** Usage errors of --robust in reconstruct. @return 0 or EPI_EXIT_USAGE (printed). */
+int epi_cli_recon_robust_check(const epi_cli_opts *o);
+/** The robust parameters of rec, reported under the name of fmat_robust. */
+void epi_cli_recon_robust_params(const epi_recon *rec, int fmat_robust, epi_cli_robust *rb);
+/** After a successful run on n correspondences: the search's results and
+ *  the mask. @return 0 or EPI_EXIT_FAILED (message printed). */
+int epi_cli_recon_robust_results(const epi_recon *rec, size_t n, epi_cli_robust *rb);
+/** Keep the inliers' entries of r's per-point arrays, in input order;
+ *  *index_out (owned): the input correspondence of each. @return 0 or EPI_EXIT_FAILED. */
+int epi_cli_recon_keep_inliers(epi_cli_recon_result *r, const unsigned char *mask, size_t n, size_t **index_out);
 /** "robust": {...} and "inlier_mask": [...] (nothing when robust is off). */
 void epi_cli_robust_json(epi_json *j, const epi_cli_robust *rb, int per_point);
 /** The text lines "Robust ..." (nothing when robust is off). */

@@ -284,7 +284,8 @@ int epi_cli_demo(const epi_cli_opts *o)
         ro.method = ro.focal_method = -1;
         ro.max_iter = ro.tol = ro.baseline = ro.focal_sd_warn = -1.0;
         ro.n_focal = 0;
-        if (epi_cli_recon_compute(&ro, rx1, rx2, n_rec, s.pp, s.pp, &rec) != 0)
+        ro.robust = -1; /* the demo's own robust step chose rx1, rx2 */
+        if (epi_cli_recon_compute(&ro, rx1, rx2, n_rec, s.pp, s.pp, &rec, NULL) != 0)
             rc = EPI_EXIT_FAILED;
         else
             have_rec = 1;
@@ -323,7 +324,8 @@ int epi_cli_demo(const epi_cli_opts *o)
         ko.max_iter = ko.tol = ko.baseline = ko.focal_sd_warn = -1.0;
         ko.n_focal = 2;
         ko.focal[0] = ko.focal[1] = s.f;
-        if (epi_cli_recon_compute(&ko, rx1, rx2, n_rec, s.pp, s.pp, &kr) == 0 && kr.st >= 0) {
+        ko.robust = -1;
+        if (epi_cli_recon_compute(&ko, rx1, rx2, n_rec, s.pp, s.pp, &kr, NULL) == 0 && kr.st >= 0) {
             double tn = sqrt(kr.t[0] * kr.t[0] + kr.t[1] * kr.t[1] + kr.t[2] * kr.t[2]), tu[3];
             for (k = 0; k < 3; k++)
                 tu[k] = kr.t[k] / tn;

@@ -97,6 +97,8 @@ void epi_cli_robust_params(const epi_fmat *e, epi_cli_robust *rb)
     epi_fmat_get_param(e, EPI_FMAT_ROBUST_MAX_TRIALS, &rb->max_trials);
     epi_fmat_get_param(e, EPI_FMAT_SEED, &rb->seed);
     epi_fmat_get_param(e, EPI_FMAT_ROBUST_DEGENERACY_CHECK, &rb->degeneracy_check);
+    rb->sample_size = 7;
+    rb->model_selected = -1;
 }
 
 int epi_cli_robust_results(const epi_fmat *e, size_t n, epi_cli_robust *rb)
@@ -157,13 +159,17 @@ void epi_cli_robust_json(epi_json *j, const epi_cli_robust *rb, int per_point)
         epi_json_num(j, "score", rb->score);
         epi_json_str(j, "score_kind", epi_cli_score_kind(rb->method));
         epi_json_num(j, "degenerate_samples", rb->degenerate_samples);
+        epi_json_int(j, "sample_size", rb->sample_size);
+        if (rb->model_selected >= 0)
+            epi_json_name(j, "model_selected", epi_cli_model_name(rb->model_selected));
     }
     epi_json_obj(j, "parameters");
     epi_json_num(j, "threshold", rb->threshold_param);
     epi_json_num(j, "confidence", rb->confidence);
     epi_json_num(j, "max_trials", rb->max_trials);
     epi_json_num(j, "seed", rb->seed);
-    epi_json_bool(j, "degeneracy_check", rb->degeneracy_check != 0.0);
+    if (!isnan(rb->degeneracy_check))
+        epi_json_bool(j, "degeneracy_check", rb->degeneracy_check != 0.0);
     epi_json_obj_end(j);
     epi_json_obj_end(j);
     if (rb->have_result && per_point)
@@ -177,9 +183,13 @@ void epi_cli_robust_print(FILE *f, const epi_cli_robust *rb, const char *uses)
     fprintf(f, "Robust         %s: %.0f of %zu correspondences are inliers (%.1f%%), %zu outliers\n",
             epi_cli_robust_title(rb->method), rb->inliers, rb->n, rb->n ? 100.0 * rb->inliers / (double)rb->n : 0.0,
             rb->n - (size_t)rb->inliers);
-    fprintf(f, "               %.0f trials of 7, threshold %.4g px (Sampson distance%s), score %.6g (%s)\n",
-            rb->trials, rb->threshold, rb->method == EPI_FMAT_ROBUST_LMEDS ? ", 2.5 robust sigma" : "", rb->score,
-            epi_cli_score_kind(rb->method));
+    fprintf(f, "               %.0f trials of %d, threshold %.4g px (Sampson distance%s)", rb->trials,
+            rb->sample_size, rb->threshold, rb->method == EPI_FMAT_ROBUST_LMEDS ? ", 2.5 robust sigma" : "");
+    if (!isnan(rb->score))
+        fprintf(f, ", score %.6g (%s)", rb->score, epi_cli_score_kind(rb->method));
+    fputc('\n', f);
+    if (rb->model_selected >= 0)
+        fprintf(f, "               model chosen by GRIC: %s\n", epi_cli_model_name(rb->model_selected));
     if (uses != NULL)
         fprintf(f, "               %s\n", uses);
 }

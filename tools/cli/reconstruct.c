@@ -23,7 +23,7 @@ static int epi_cli_recon_setup(const epi_cli_opts *o, size_t n, const double pp1
         epi_recon_param p;
         double v;
         const char *name;
-    } set[14];
+    } set[20];
     int k = 0, i;
     memset(r, 0, sizeof *r);
     r->n = n;
@@ -54,6 +54,19 @@ static int epi_cli_recon_setup(const epi_cli_opts *o, size_t n, const double pp1
         set[k].p = EPI_RECON_FOCAL_PRIOR_SD1; set[k].v = o->prior[1]; set[k++].name = "--focal-prior";
         set[k].p = EPI_RECON_FOCAL_PRIOR_F2; set[k].v = o->prior[2]; set[k++].name = "--focal-prior";
         set[k].p = EPI_RECON_FOCAL_PRIOR_SD2; set[k].v = o->prior[3]; set[k++].name = "--focal-prior";
+    }
+    if (o->robust > 0) {
+        set[k].p = EPI_RECON_ROBUST; set[k].v = epi_cli_recon_robust_method(o->robust); set[k++].name = "--robust";
+        if (o->threshold >= 0) {
+            set[k].p = EPI_RECON_ROBUST_THRESHOLD; set[k].v = o->threshold; set[k++].name = "--threshold";
+        }
+        if (o->confidence >= 0) {
+            set[k].p = EPI_RECON_ROBUST_CONFIDENCE; set[k].v = o->confidence; set[k++].name = "--confidence";
+        }
+        if (o->max_trials >= 0) {
+            set[k].p = EPI_RECON_ROBUST_MAX_TRIALS; set[k].v = o->max_trials; set[k++].name = "--max-trials";
+        }
+        if (o->fmat_seed >= 0) { set[k].p = EPI_RECON_SEED; set[k].v = o->fmat_seed; set[k++].name = "--seed"; }
     }
     for (i = 0; i < k; i++) {
         epi_status st = epi_recon_set_param(rec, set[i].p, set[i].v);
@@ -89,12 +102,14 @@ static int epi_cli_recon_setup(const epi_cli_opts *o, size_t n, const double pp1
 }
 
 int epi_cli_recon_compute(const epi_cli_opts *o, const double *x1, const double *x2, size_t n, const double pp1[2],
-                          const double pp2[2], epi_cli_recon_result *r)
+                          const double pp2[2], epi_cli_recon_result *r, epi_cli_robust *rb)
 {
     epi_recon *rec = NULL;
     int rc = epi_cli_recon_setup(o, n, pp1, pp2, r, &rec);
     if (rc != 0)
         return rc;
+    if (rb != NULL && o->robust > 0)
+        epi_cli_recon_robust_params(rec, o->robust, rb);
     r->t0 = epi_cli_now();
     r->st = epi_recon_run(rec, x1, x2, n);
     r->seconds = epi_cli_now() - r->t0;
@@ -133,9 +148,11 @@ int epi_cli_recon_compute(const epi_cli_opts *o, const double *x1, const double 
         r->J = epi_cli_rinfo(rec, EPI_RECON_INFO_FMAT_RESIDUAL);
         r->model = epi_cli_rinfo(rec, EPI_RECON_INFO_MODEL);
         epi_cli_axis_angle(r->R, r->axis, &r->angle);
+        if (rb != NULL && o->robust > 0 && (rc = epi_cli_recon_robust_results(rec, n, rb)) != 0)
+            epi_cli_recon_result_free(r);
     }
     epi_recon_free(rec);
-    return 0;
+    return rc;
 }
 
 /* Every warning raised (bit w - 1 of EPI_RECON_INFO_WARNINGS), most serious last. */
@@ -334,31 +351,6 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_opts *o, const epi_cli_i
     epi_json_end(&j);
 }
 
-/* Robust estimation of F on every correspondence; its inlier mask chooses
- * what the reconstruction gets (epi_recon has no robust step of its own).
- * *st: the estimate's status. @return 0 or an exit code. */
-static int epi_cli_robust_step(const epi_cli_opts *o, const epi_cli_input *in, epi_cli_robust *rb, epi_status *st,
-                               char *detail, size_t cap)
-{
-    double F[9];
-    epi_fmat *e = epi_fmat_create();
-    int rc;
-    if (e == NULL) {
-        epi_cli_error("out of memory");
-        return EPI_EXIT_FAILED;
-    }
-    rc = epi_cli_apply_fmat_opts(e, o);
-    if (rc == 0) {
-        epi_cli_robust_params(e, rb);
-        *st = epi_fmat_estimate(e, in->x1, in->x2, in->n, F);
-        snprintf(detail, cap, "%s", epi_fmat_last_message(e));
-        if (*st >= 0)
-            rc = epi_cli_robust_results(e, in->n, rb);
-    }
-    epi_fmat_free(e);
-    return rc;
-}
-
 int epi_cli_reconstruct(const epi_cli_opts *o)
 {
     epi_cli_input in;
@@ -367,8 +359,6 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
     double pp[4], isz[4];
     epi_cli_robust rb;
     const char *pp_source = "none";
-    const double *ux1, *ux2; /* the correspondences reconstructed: all, or the inliers (rx1, rx2) */
-    double *rx1 = NULL, *rx2 = NULL;
     size_t *index = NULL, m; /* index[k]: the input correspondence of reconstructed point k */
     int rc, rc_mask, have_pp = 0, v, show, robust_failed = 0;
     memset(&rb, 0, sizeof rb);
@@ -379,7 +369,7 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
                       epi_cli_focal_name(o->focal_method));
         return EPI_EXIT_USAGE;
     }
-    if (epi_cli_cameras_check(o) != 0)
+    if (epi_cli_cameras_check(o) != 0 || epi_cli_recon_robust_check(o) != 0)
         return EPI_EXIT_USAGE;
     if (o->focal_method == EPI_FOCAL_KNOWN && o->n_focal == 0) {
         epi_cli_error("--focal-method known needs --focal F1[,F2]");
@@ -388,8 +378,6 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
     rc = epi_cli_load_input(o, &in);
     if (rc != 0)
         return rc;
-    ux1 = in.x1;
-    ux2 = in.x2;
     m = in.n;
     show = !o->json && !o->quiet;
     /* principal points: given, or the centre of the image size (given, or
@@ -422,73 +410,24 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
             have_pp = 1;
         }
     }
-    if (o->robust > 0) {
-        epi_status fst = EPI_OK;
-        char fdetail[512];
-        rc = epi_cli_robust_step(o, &in, &rb, &fst, fdetail, sizeof fdetail);
-        if (rc == 0 && fst < 0) {
-            /* nothing to reconstruct: report the robust step's failure as the run's */
-            epi_recon *rec = NULL;
-            rc = epi_cli_recon_setup(o, 0, have_pp ? pp : NULL, have_pp ? pp + 2 : NULL, &r, &rec);
-            epi_recon_free(rec);
-            r.st = fst;
-            /* which step failed, unless the library's message says so already
-             * (its messages are far shorter than either buffer) */
-            snprintf(r.detail, sizeof r.detail, "%s%.480s",
-                     strncmp(fdetail, "robust", 6) == 0 ? "" : "robust estimation of F: ",
-                     fdetail[0] ? fdetail : epi_status_message(fst));
-            robust_failed = 1;
-        } else if (rc == 0) {
-            size_t i, k = 0;
-            /* the reconstruction's own homography test diagnoses planar scenes */
-            if (fst > 0 && fst != EPI_W_HOMOGRAPHY)
-                epi_cli_warn("robust estimation of F: %s [%s]", fdetail[0] ? fdetail : epi_status_message(fst),
-                             epi_status_name(fst));
-            for (i = 0; i < in.n; i++)
-                k += rb.mask[i] != 0;
-            rx1 = (double *)malloc(2 * k * sizeof(double) + 1);
-            rx2 = (double *)malloc(2 * k * sizeof(double) + 1);
-            index = (size_t *)malloc(k * sizeof(size_t) + 1);
-            if (rx1 == NULL || rx2 == NULL || index == NULL) {
-                epi_cli_error("out of memory");
-                rc = EPI_EXIT_FAILED;
-            } else {
-                for (i = k = 0; i < in.n; i++)
-                    if (rb.mask[i]) {
-                        memcpy(rx1 + 2 * k, in.x1 + 2 * i, 2 * sizeof(double));
-                        memcpy(rx2 + 2 * k, in.x2 + 2 * i, 2 * sizeof(double));
-                        index[k++] = i;
-                    }
-                ux1 = rx1;
-                ux2 = rx2;
-                m = k;
-            }
-        }
-        if (rc != 0) {
-            free(rx1);
-            free(rx2);
-            free(index);
-            epi_cli_robust_free(&rb);
-            epi_cli_input_free(&in);
-            return rc;
-        }
+    /* with --robust the handle searches all n correspondences and
+     * reconstructs its inliers; the per-point arrays keep those */
+    rc = epi_cli_recon_compute(o, in.x1, in.x2, in.n, have_pp ? pp : NULL, have_pp ? pp + 2 : NULL, &r, &rb);
+    if (rc == 0 && o->robust > 0 && r.st >= 0)
+        rc = epi_cli_recon_keep_inliers(&r, rb.mask, in.n, &index);
+    if (rc != 0) {
+        epi_cli_recon_result_free(&r);
+        epi_cli_robust_free(&rb);
+        epi_cli_input_free(&in);
+        return rc;
     }
-    if (!robust_failed) {
-        rc = epi_cli_recon_compute(o, ux1, ux2, m, have_pp ? pp : NULL, have_pp ? pp + 2 : NULL, &r);
-        if (rc != 0) {
-            free(rx1);
-            free(rx2);
-            free(index);
-            epi_cli_robust_free(&rb);
-            epi_cli_input_free(&in);
-            return rc;
-        }
-    }
+    m = r.n;
+    robust_failed = o->robust > 0 && r.st < 0;
     epi_cli_progress_stop();
     epi_cli_vgg_truth(&in, &g);
     if (o->json)
         epi_cli_recon_json(stdout, o, &in, &r, &g, pp_source, &rb);
-    /* the mask is the robust step's result: written even when the reconstruction then fails */
+    /* the mask: all 1 without --robust; none when the robust run failed */
     rc_mask = 0;
     if (o->inliers != NULL && !robust_failed)
         rc_mask = epi_cli_write_mask(o->inliers, rb.have_result ? rb.mask : NULL, in.n);
@@ -499,8 +438,6 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
             fprintf(stderr, "  what to do: %s\n", epi_cli_status_advice(r.st));
         if (robust_failed)
             epi_cli_robust_advice(stderr, &rb, r.st);
-        free(rx1);
-        free(rx2);
         free(index);
         epi_cli_recon_result_free(&r);
         epi_cli_robust_free(&rb);
@@ -569,8 +506,6 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
         else if (show)
             printf("Wrote          %s\n", o->svg);
     }
-    free(rx1);
-    free(rx2);
     free(index);
     epi_cli_robust_free(&rb);
     epi_cli_recon_result_free(&r);

@@ -1097,6 +1097,19 @@ def test_robust_reconstruct():
     with open(ply) as fh:
         check("input_index" not in fh.read(), "PLY without --robust has input_index")
     check("robust" not in jp and "inlier_mask" not in jp, "robust fields without --robust")
+    # with known cameras the reconstruction's search samples 5 points for E (its automatic threshold)
+    jk, _ = run_json(["reconstruct", "--K1", "800,800,320,240", "--robust", "lo-ransac", "--seed", "1", path])
+    mk = jk["inlier_mask"]
+    found, false = mask_quality(mk, intact)
+    check(jk["status"]["code"] >= 0 and jk["robust"]["sample_size"] == 5
+          and jk["robust"]["model_selected"].startswith("essential") and jk["robust"]["threshold"] > 0
+          and found >= 0.95 and false <= 2 and rot_angle_deg(flat(jk["R"]), s.R) < 0.5
+          and vec_angle_deg(jk["t"], s.t_unit) < 1.0,
+          "robust with --K1: %s, mask keeps %.1f%% and %d mismatches" % (jk["robust"], 100 * found, false))
+    for extra, what in ((["--robust", "lmeds"], "ransac, msac or lo-ransac"),
+                        (["--robust", "msac", "--no-degeneracy-check"], "--no-degeneracy-check")):
+        rc, out, err = run(["reconstruct", "--principal-point", "320,240"] + extra + [path])
+        check(rc == 2 and what in err, "%s: exit %d\n%s" % (extra, rc, err))
     # a failing robust step: exit 1, its status in the JSON, no mask written
     gone = os.path.join(WORK, "rr_failed.mask")
     jf, err = run_json(args[:-4] + ["--robust", "msac", "--threshold", "1e-9", "--inliers", gone, path], expect_rc=1)
