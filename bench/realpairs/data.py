@@ -78,7 +78,7 @@ def _strecha(folder: str) -> List[View]:
     return views
 
 
-def _rq(M: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+def rq(M: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
     """M = K R, K upper triangular with positive diagonal, R orthonormal."""
     P = np.flipud(np.eye(3))
     Q, U = np.linalg.qr((P @ M).T)
@@ -94,7 +94,7 @@ def _merton(folder: str) -> List[View]:
         P = np.loadtxt(os.path.join(folder, "2D", "%03d.P" % k))
         if np.linalg.det(P[:, :3]) < 0:
             P = -P
-        K, R = _rq(P[:, :3])
+        K, R = rq(P[:, :3])
         t = np.linalg.solve(K, P[:, 3])
         s = K[2, 2]
         views.append(View(os.path.join(folder, "images", "%03d.jpg" % k), K / s, R, t, (1024, 768)))
