@@ -4,6 +4,10 @@
  *   EPI__PARAM_DEF      the .def file, a string literal relative to src/ ("fmat/fmat_params.def")
  *   EPI__PARAM_TABLE    the name of the table (a static const epi__param_table)
  *   EPI__PARAM_HANDLE   the handle's name for messages ("epi_fmat")
+ *   EPI__PARAM_PUBLIC   optional: the public prefix (epi_fmat); then the table's
+ *                       public static queries are defined here:
+ *                       <prefix>_param_bounds, _param_count, _param_key,
+ *                       _param_info and _param_choice (epipolar.h)
  * Row macros of a .def file:
  *   EPI_PARAM_ENUM(key, "name", default, "doc")        one of its EPI_CHOICE values
  *   EPI_PARAM_FLAG(key, "name", default, "doc")        0 or 1
@@ -53,6 +57,38 @@ static const epi__param_table EPI__PARAM_TABLE = {
     EPI__PT_CAT(EPI__PARAM_TABLE, _choices),
     sizeof EPI__PT_CAT(EPI__PARAM_TABLE, _choices) / sizeof EPI__PT_CAT(EPI__PARAM_TABLE, _choices)[0] - 1,
 };
+
+#ifdef EPI__PARAM_PUBLIC
+#define EPI__PT_FN(suffix) EPI__PT_CAT(EPI__PARAM_PUBLIC, suffix)
+#define EPI__PT_KEY EPI__PT_FN(_param) /* the public enum type: epi_fmat_param */
+
+epi_status EPI__PT_FN(_param_bounds)(EPI__PT_KEY p, double *lo_out, double *hi_out)
+{
+    return epi__param_bounds(&EPI__PARAM_TABLE, (int)p, lo_out, hi_out);
+}
+
+size_t EPI__PT_FN(_param_count)(void) { return epi__param_count(&EPI__PARAM_TABLE); }
+
+epi_status EPI__PT_FN(_param_key)(size_t index, int *key_out)
+{
+    return epi__param_key(&EPI__PARAM_TABLE, index, key_out);
+}
+
+epi_status EPI__PT_FN(_param_info)(EPI__PT_KEY p, const char **name_out, int *kind_out, double *default_out,
+                                   double *lo_out, double *hi_out, const char **doc_out)
+{
+    return epi__param_info(&EPI__PARAM_TABLE, (int)p, name_out, kind_out, default_out, lo_out, hi_out, doc_out);
+}
+
+epi_status EPI__PT_FN(_param_choice)(EPI__PT_KEY p, size_t index, const char **name_out, double *value_out,
+                                     const char **doc_out)
+{
+    return epi__param_choice(&EPI__PARAM_TABLE, (int)p, index, name_out, value_out, doc_out);
+}
+
+#undef EPI__PT_KEY
+#undef EPI__PT_FN
+#endif
 
 #undef EPI__PT_CAT
 #undef EPI__PT_CAT2

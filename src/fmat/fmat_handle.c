@@ -11,6 +11,7 @@
 #define EPI__PARAM_DEF "fmat/fmat_params.def" /* relative to src/ */
 #define EPI__PARAM_TABLE epi__fmat_param_table
 #define EPI__PARAM_HANDLE "epi_fmat"
+#define EPI__PARAM_PUBLIC epi_fmat /* defines epi_fmat_param_bounds, _count, _key, _info, _choice */
 #include "../core/param_table.inc"
 
 #define EPI__NPARAM (sizeof epi__fmat_param_table_defs / sizeof epi__fmat_param_table_defs[0])
@@ -76,31 +77,6 @@ void epi_fmat_free(epi_fmat *est)
     epi__ws_free(&est->ws);
     epi__release(&a, est->mask);
     epi__release(&a, est);
-}
-
-epi_status epi_fmat_param_bounds(epi_fmat_param p, double *lo_out, double *hi_out)
-{
-    return epi__param_bounds(&epi__fmat_param_table, (int)p, lo_out, hi_out);
-}
-
-size_t epi_fmat_param_count(void) { return epi__param_count(&epi__fmat_param_table); }
-
-epi_status epi_fmat_param_key(size_t index, int *key_out)
-{
-    return epi__param_key(&epi__fmat_param_table, index, key_out);
-}
-
-epi_status epi_fmat_param_info(epi_fmat_param p, const char **name_out, int *kind_out, double *default_out,
-                               double *lo_out, double *hi_out, const char **doc_out)
-{
-    return epi__param_info(&epi__fmat_param_table, (int)p, name_out, kind_out, default_out, lo_out, hi_out,
-                           doc_out);
-}
-
-epi_status epi_fmat_param_choice(epi_fmat_param p, size_t index, const char **name_out, double *value_out,
-                                 const char **doc_out)
-{
-    return epi__param_choice(&epi__fmat_param_table, (int)p, index, name_out, value_out, doc_out);
 }
 
 epi_status epi_fmat_set_param(epi_fmat *est, epi_fmat_param p, double value)

@@ -9,6 +9,7 @@
 #define EPI__PARAM_DEF "hmat/hmat_params.def" /* relative to src/ */
 #define EPI__PARAM_TABLE epi__hmat_param_table
 #define EPI__PARAM_HANDLE "epi_hmat"
+#define EPI__PARAM_PUBLIC epi_hmat /* defines epi_hmat_param_bounds, _count, _key, _info, _choice */
 #include "../core/param_table.inc"
 
 #define EPI__HNPARAM (sizeof epi__hmat_param_table_defs / sizeof epi__hmat_param_table_defs[0])
@@ -110,31 +111,6 @@ epi_status epi_hmat_reserve(epi_hmat *est, size_t n)
     EPI_FAIL_IF(n > SIZE_MAX / (8 * sizeof(double)), &est->msg, EPI_E_OVERFLOW,
                 "n = %lu correspondences overflow the buffer sizes", (unsigned long)n);
     return epi__hmat_grow(est, n);
-}
-
-epi_status epi_hmat_param_bounds(epi_hmat_param p, double *lo_out, double *hi_out)
-{
-    return epi__param_bounds(&epi__hmat_param_table, (int)p, lo_out, hi_out);
-}
-
-size_t epi_hmat_param_count(void) { return epi__param_count(&epi__hmat_param_table); }
-
-epi_status epi_hmat_param_key(size_t index, int *key_out)
-{
-    return epi__param_key(&epi__hmat_param_table, index, key_out);
-}
-
-epi_status epi_hmat_param_info(epi_hmat_param p, const char **name_out, int *kind_out, double *default_out,
-                               double *lo_out, double *hi_out, const char **doc_out)
-{
-    return epi__param_info(&epi__hmat_param_table, (int)p, name_out, kind_out, default_out, lo_out, hi_out,
-                           doc_out);
-}
-
-epi_status epi_hmat_param_choice(epi_hmat_param p, size_t index, const char **name_out, double *value_out,
-                                 const char **doc_out)
-{
-    return epi__param_choice(&epi__hmat_param_table, (int)p, index, name_out, value_out, doc_out);
 }
 
 epi_status epi_hmat_set_param(epi_hmat *est, epi_hmat_param p, double value)

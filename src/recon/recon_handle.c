@@ -12,6 +12,7 @@
 #define EPI__PARAM_DEF "recon/recon_params.def" /* relative to src/ */
 #define EPI__PARAM_TABLE epi__recon_param_table
 #define EPI__PARAM_HANDLE "epi_recon"
+#define EPI__PARAM_PUBLIC epi_recon /* defines epi_recon_param_bounds, _count, _key, _info, _choice */
 #include "../core/param_table.inc"
 
 #define EPI__RNPARAM (sizeof epi__recon_param_table_defs / sizeof epi__recon_param_table_defs[0])
@@ -92,31 +93,6 @@ void epi_recon_free(epi_recon *rec)
     epi__release(&a, rec->X);
     epi__release(&a, rec->front);
     epi__release(&a, rec);
-}
-
-epi_status epi_recon_param_bounds(epi_recon_param p, double *lo_out, double *hi_out)
-{
-    return epi__param_bounds(&epi__recon_param_table, (int)p, lo_out, hi_out);
-}
-
-size_t epi_recon_param_count(void) { return epi__param_count(&epi__recon_param_table); }
-
-epi_status epi_recon_param_key(size_t index, int *key_out)
-{
-    return epi__param_key(&epi__recon_param_table, index, key_out);
-}
-
-epi_status epi_recon_param_info(epi_recon_param p, const char **name_out, int *kind_out, double *default_out,
-                                double *lo_out, double *hi_out, const char **doc_out)
-{
-    return epi__param_info(&epi__recon_param_table, (int)p, name_out, kind_out, default_out, lo_out, hi_out,
-                           doc_out);
-}
-
-epi_status epi_recon_param_choice(epi_recon_param p, size_t index, const char **name_out, double *value_out,
-                                  const char **doc_out)
-{
-    return epi__param_choice(&epi__recon_param_table, (int)p, index, name_out, value_out, doc_out);
 }
 
 epi_status epi_recon_set_param(epi_recon *rec, epi_recon_param p, double value)
