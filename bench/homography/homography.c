@@ -333,20 +333,31 @@ static void pose(int trials, size_t n, unsigned long seed, const char *dump)
     }
 }
 
+/* The 0.975 quantile of Student's t with nu degrees of freedom (Cornish-Fisher
+ * expansion about the normal quantile; 1e-5 accurate for nu >= 20): the sd
+ * uses sigma^2 estimated from 2N - 4 residuals, so f +- t sd is the 95%
+ * interval (f +- 1.96 sd covers 94.9% at N = 100). */
+static double t975(double nu)
+{
+    const double z = 1.959963984540054, z3 = z * z * z, z5 = z3 * z * z;
+    return z + (z3 + z) / (4.0 * nu) + (5.0 * z5 + 16.0 * z3 + 3.0 * z) / (96.0 * nu * nu);
+}
+
 static void rotation(int trials, size_t n, unsigned long seed, const char *dump)
 {
+    const double tq = t975(2.0 * (double)n - 4.0);
     static const double sigmas[3] = { 0.5, 1.0, 2.0 }, zero[3] = { 0, 0, 0 };
     static double x1[1024], x2[1024];
     int is, t;
     printf("\n3. pure rotation, N = %lu, %d trials: mean rotation error (deg); focal length with f unknown\n",
            (unsigned long)n, trials);
-    printf("%5s %12s %12s %12s %12s %10s %10s %10s\n", "sigma", "ours fit R", "ours R of H", "OpenCV R", "ours f: err",
-           "mean sd", "<= 1 sd", "<= 1.96 sd");
+    printf("%5s %12s %12s %12s %12s %10s %10s %10s %10s\n", "sigma", "ours fit R", "ours R of H", "OpenCV R",
+           "ours f: err", "mean sd", "<= 1 sd", "<= 1.96 sd", "<= t sd");
     for (is = 0; is < 3; is++) {
         epi_planar_scene s;
         epi_synth_rng r;
         double eo = 0, eh = 0, ec = 0, ef = 0, esd = 0;
-        int ok = 0, okh = 0, cvok = 0, fok = 0, in1 = 0, in2 = 0;
+        int ok = 0, okh = 0, cvok = 0, fok = 0, in1 = 0, in2 = 0, in_t = 0;
         epi_synth_seed(&r, seed + 31 + (unsigned long)is);
         FILE *fd;
         char name[64];
@@ -370,6 +381,7 @@ static void rotation(int trials, size_t n, unsigned long seed, const char *dump)
                 esd += sd;
                 in1 += fabs(f - s.f) <= sd;
                 in2 += fabs(f - s.f) <= 1.96 * sd;
+                in_t += fabs(f - s.f) <= tq * sd;
                 fok++;
             }
 #ifdef EPI_BENCH_OPENCV
@@ -387,13 +399,16 @@ static void rotation(int trials, size_t n, unsigned long seed, const char *dump)
             }
 #endif
         }
-        printf("%5.1f %12.5f %12.5f %12.5f %12.3f %10.3f %9.1f%% %9.1f%%\n", sigmas[is], eo / ok, eh / okh,
-               cvok ? ec / cvok : NAN, ef / fok, esd / fok, 100.0 * in1 / fok, 100.0 * in2 / fok);
+        printf("%5.1f %12.5f %12.5f %12.5f %12.3f %10.3f %9.1f%% %9.1f%% %9.1f%%\n", sigmas[is], eo / ok, eh / okh,
+               cvok ? ec / cvok : NAN, ef / fok, esd / fok, 100.0 * in1 / fok, 100.0 * in2 / fok,
+               100.0 * in_t / fok);
         if (fd != NULL) {
             fprintf(fd, "ours %.17g\n", eo / ok);
             fclose(fd);
         }
     }
+    printf("t = %.4f (0.975 quantile of Student's t, %lu degrees of freedom); Monte-Carlo standard error of a "
+           "95%% coverage: %.2f%%\n", tq, (unsigned long)(2 * n - 4), 100.0 * sqrt(0.95 * 0.05 / trials));
 }
 
 int main(int argc, char **argv)
@@ -401,7 +416,7 @@ int main(int argc, char **argv)
     int trials = 1000, i;
     size_t n = 100;
     unsigned long seed = 1;
-    const char *dump = NULL;
+    const char *dump = NULL, *sections = "1,2,3";
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--trials") && i + 1 < argc)
             trials = atoi(argv[++i]);
@@ -411,8 +426,10 @@ int main(int argc, char **argv)
             seed = strtoul(argv[++i], NULL, 10);
         else if (!strcmp(argv[i], "--dump") && i + 1 < argc)
             dump = argv[++i];
+        else if (!strcmp(argv[i], "--sections") && i + 1 < argc)
+            sections = argv[++i];
         else {
-            fprintf(stderr, "usage: %s [--trials T] [--n N] [--seed S] [--dump DIR]\n", argv[0]);
+            fprintf(stderr, "usage: %s [--trials T] [--n N] [--seed S] [--dump DIR] [--sections 1,2,3]\n", argv[0]);
             return 2;
         }
     }
@@ -425,8 +442,11 @@ int main(int argc, char **argv)
 #else
     printf("OpenCV not built in: its columns stay empty\n");
 #endif
-    accuracy(trials, n, seed, dump);
-    pose(trials, n, seed, dump);
-    rotation(trials, n, seed, dump);
+    if (strchr(sections, '1') != NULL)
+        accuracy(trials, n, seed, dump);
+    if (strchr(sections, '2') != NULL)
+        pose(trials, n, seed, dump);
+    if (strchr(sections, '3') != NULL)
+        rotation(trials, n, seed, dump);
     return 0;
 }
