@@ -149,6 +149,7 @@ install(FILES ${PROJECT_BINARY_DIR}/libepipolar.pc DESTINATION ${CMAKE_INSTALL_L
 
 # ---------------------------------------------------------------- the rest
 include(cmake/epi_parts.cmake)
+include(cmake/epi_bench_opencv.cmake)
 if(EPI_BUILD_TESTS)
   enable_testing()
   # every source file carries the licence (cmake/spdx.cmake); a test of its
