@@ -170,20 +170,15 @@ END_TEST
 
 int main(void)
 {
-    char probe[1024];
-    FILE *f;
-    Suite *s = suite_create("fmat_vgg");
-    TCase *tc = tcase_create("real");
+    static const char *const need[] = { "merton_college_1/2D/nview-corners" };
+    Suite *s;
+    TCase *tc;
     SRunner *sr;
     int failed;
-    snprintf(probe, sizeof probe, "%s/merton_college_1/2D/nview-corners", EPI_SHARED_DATA);
-    f = fopen(probe, "r");
-    if (f == NULL) {
-        printf("skipped: %s not found\n", probe);
-        srunner_free(srunner_create(s)); /* frees the suite: LeakSanitizer checks the skip too */
+    if (!epi_t_have_data(EPI_SHARED_DATA, need, 1))
         return 77;
-    }
-    fclose(f);
+    s = suite_create("fmat_vgg");
+    tc = tcase_create("real");
     tcase_set_timeout(tc, 120);
     tcase_add_loop_test(tc, same_minimum, 0, (int)NCASES);
     tcase_add_loop_test(tc, ground_truth_epipolar_geometry, 0, (int)NCASES);

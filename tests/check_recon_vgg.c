@@ -333,26 +333,13 @@ END_TEST
 
 int main(void)
 {
-    char probe[1024];
-    FILE *f;
+    static const char *const need[] = { "merton_college_1/2D/001.P", "model_house/3D/house.000.P" };
     Suite *s;
     TCase *tc;
     SRunner *sr;
     int failed;
-    snprintf(probe, sizeof probe, "%s/merton_college_1/2D/001.P", EPI_SHARED_DATA);
-    f = fopen(probe, "r");
-    if (f == NULL) {
-        printf("%s not found: skipped\n", probe);
+    if (!epi_t_have_data(EPI_SHARED_DATA, need, 2))
         return 77;
-    }
-    fclose(f);
-    snprintf(probe, sizeof probe, "%s/model_house/3D/house.000.P", EPI_SHARED_DATA);
-    f = fopen(probe, "r");
-    if (f == NULL) {
-        printf("%s not found: skipped\n", probe);
-        return 77;
-    }
-    fclose(f);
     s = suite_create("recon_vgg");
     tc = tcase_create("real");
     tcase_add_loop_test(tc, merton_focal_lengths, 0, 3);

@@ -126,22 +126,13 @@ END_TEST
 
 int main(void)
 {
-    const char *probes[2] = { "merton_college_1/2D/001.P", "model_house/3D/house.000.P" };
-    char probe[1024];
+    static const char *const need[] = { "merton_college_1/2D/001.P", "model_house/3D/house.000.P" };
     Suite *s;
     TCase *tc;
     SRunner *sr;
-    int failed, k;
-    for (k = 0; k < 2; k++) {
-        FILE *f;
-        snprintf(probe, sizeof probe, "%s/%s", EPI_SHARED_DATA, probes[k]);
-        f = fopen(probe, "r");
-        if (f == NULL) {
-            printf("%s not found: skipped\n", probe);
-            return 77;
-        }
-        fclose(f);
-    }
+    int failed;
+    if (!epi_t_have_data(EPI_SHARED_DATA, need, 2))
+        return 77;
     s = suite_create("recon_vgg_robust");
     tc = tcase_create("real");
     tcase_add_test(tc, robust_thirty_percent_mismatches);

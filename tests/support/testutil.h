@@ -4,6 +4,7 @@
 #define EPI_TESTUTIL_H
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "epipolar.h"
@@ -68,6 +69,26 @@ static inline int epi_t_all_equal(const double *v, size_t n, double x)
     for (i = 0; i < n; i++)
         if (memcmp(&v[i], &x, sizeof x) != 0)
             return 0;
+    return 1;
+}
+
+/* 1 when every file rel[0..n-1] exists under root (../shared/data); else
+ * says which is missing and returns 0, and the suite exits 77 (skipped)
+ * before it has created anything, so that a skip leaks nothing. */
+static inline int epi_t_have_data(const char *root, const char *const *rel, int n)
+{
+    char path[1024];
+    int k;
+    for (k = 0; k < n; k++) {
+        FILE *f;
+        snprintf(path, sizeof path, "%s/%s", root, rel[k]);
+        f = fopen(path, "r");
+        if (f == NULL) {
+            printf("%s not found: skipped\n", path);
+            return 0;
+        }
+        fclose(f);
+    }
     return 1;
 }
 
