@@ -37,21 +37,6 @@ enum {
     SC_NEAR_FIXATING  /* the optical axes pass 0.1 apart at 10 m: the free method is unstable */
 };
 
-static void rot_from_vec(const double w[3], double R[9])
-{
-    double th = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]), k[3], c, s, v;
-    if (th == 0.0) {
-        memset(R, 0, 9 * sizeof(double));
-        R[0] = R[4] = R[8] = 1.0;
-        return;
-    }
-    k[0] = w[0] / th; k[1] = w[1] / th; k[2] = w[2] / th;
-    c = cos(th); s = sin(th); v = 1.0 - c;
-    R[0] = c + k[0] * k[0] * v;        R[1] = k[0] * k[1] * v - k[2] * s; R[2] = k[0] * k[2] * v + k[1] * s;
-    R[3] = k[1] * k[0] * v + k[2] * s; R[4] = c + k[1] * k[1] * v;        R[5] = k[1] * k[2] * v - k[0] * s;
-    R[6] = k[2] * k[0] * v - k[1] * s; R[7] = k[2] * k[1] * v + k[0] * s; R[8] = c + k[2] * k[2] * v;
-}
-
 /* camera 2 at C (camera-1 frame) looking at P, rolled: the rows of R are its axes */
 static void look_at(const double C[3], const double P[3], double roll, double R[9])
 {
@@ -91,9 +76,9 @@ static void scene_make(scene *s, int kind, double f1, double f2)
     case SC_GENERAL_C: C[0] = 1.5; C[1] = 2; C[2] = -0.5; P[0] = 1; P[1] = -1; P[2] = 11; look_at(C, P, 0.3, s->R); break;
     case SC_FIXATING: C[0] = 2.5; C[1] = 0.4; C[2] = 3; look_at(C, P, 0.1, s->R); break;
     case SC_SYMMETRIC: C[0] = 10 * sin(0.3); C[2] = 10 - 10 * cos(0.3); look_at(C, P, 0.2, s->R); break;
-    case SC_ADVANCING: C[2] = 1.5; w[0] = 0.05; w[1] = 0.2; w[2] = 0.1; rot_from_vec(w, s->R); break;
-    case SC_TRANSLATION: C[0] = 1; C[1] = 0.2; C[2] = -0.1; rot_from_vec(w, s->R); break;
-    case SC_ROTATION: w[0] = 0.02; w[1] = 0.1; w[2] = 0.05; rot_from_vec(w, s->R); break;
+    case SC_ADVANCING: C[2] = 1.5; w[0] = 0.05; w[1] = 0.2; w[2] = 0.1; epi_synth_rotation(w, s->R); break;
+    case SC_TRANSLATION: C[0] = 1; C[1] = 0.2; C[2] = -0.1; epi_synth_rotation(w, s->R); break;
+    case SC_ROTATION: w[0] = 0.02; w[1] = 0.1; w[2] = 0.05; epi_synth_rotation(w, s->R); break;
     case SC_PLANAR: C[0] = 2; C[1] = 0.3; C[2] = 0.5; P[0] = 0.3; P[1] = 1; look_at(C, P, 0.05, s->R); break;
     case SC_NEAR_FIXATING: C[0] = 2.5; C[1] = 0.4; C[2] = 3; P[1] = 0.1; look_at(C, P, 0.1, s->R); break;
     default: /* SC_FAR */ C[0] = 3; C[1] = -1; C[2] = 1; P[0] = 0.5; P[1] = 1.5; look_at(C, P, 0.1, s->R); far = 1e4; break;
@@ -529,7 +514,7 @@ START_TEST(scale_and_world_frame)
     epi_recon_pose(r, R, t);
     ck_assert_double_eq_tol(sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]), s, 1e-12);
     /* world frame, eq. (4.60): X_w = Rc X + tc; the pose stays relative */
-    rot_from_vec(w, Rc);
+    epi_synth_rotation(w, Rc);
     epi_recon_set_param(r, EPI_RECON_SCALE, EPI_SCALE_UNIT);
     ck_assert_int_eq(epi_recon_set_world_frame(r, Rc, tc), EPI_OK);
     ck_assert_int_ge(epi_recon_run(r, n1, n2, sc.n), 0);

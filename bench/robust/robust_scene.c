@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 #include "robust_scene.h"
+#include "synth.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -49,16 +50,6 @@ void epi_rs_free(epi_rs_data *d)
     memset(d, 0, sizeof *d);
 }
 
-static void epi_rs_rot(const double w[3], double R[9])
-{
-    double th = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]), k[3], c, s, v;
-    k[0] = w[0] / th; k[1] = w[1] / th; k[2] = w[2] / th;
-    c = cos(th); s = sin(th); v = 1.0 - c;
-    R[0] = c + k[0] * k[0] * v;        R[1] = k[0] * k[1] * v - k[2] * s; R[2] = k[0] * k[2] * v + k[1] * s;
-    R[3] = k[1] * k[0] * v + k[2] * s; R[4] = c + k[1] * k[1] * v;        R[5] = k[1] * k[2] * v - k[0] * s;
-    R[6] = k[2] * k[0] * v - k[1] * s; R[7] = k[2] * k[1] * v + k[0] * s; R[8] = c + k[2] * k[2] * v;
-}
-
 /* the fixed set-up: X2 = R X1 + t and F = K^-T [t]x R K^-1 */
 static void epi_rs_setup(double R[9], double t[3], double F[9])
 {
@@ -66,7 +57,7 @@ static void epi_rs_setup(double R[9], double t[3], double F[9])
     const double f = 800.0, cx = 0.5 * (EPI_RS_WIDTH - 1.0), cy = 0.5 * (EPI_RS_HEIGHT - 1.0);
     double Ki[9] = { 1.0 / f, 0, -cx / f, 0, 1.0 / f, -cy / f, 0, 0, 1 }, E[9], tx[9], M[9], nrm = 0, big = 0;
     int a, b, c;
-    epi_rs_rot(w, R);
+    epi_synth_rotation(w, R);
     for (a = 0; a < 3; a++)
         t[a] = -(R[3 * a] * C2[0] + R[3 * a + 1] * C2[1] + R[3 * a + 2] * C2[2]);
     memset(tx, 0, sizeof tx);

@@ -4,21 +4,6 @@
 #include <math.h>
 #include <string.h>
 
-static void rodrigues(const double w[3], double R[9])
-{
-    double th = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]), k[3], c, s, v;
-    if (th < 1e-300) {
-        memset(R, 0, 9 * sizeof(double));
-        R[0] = R[4] = R[8] = 1.0;
-        return;
-    }
-    k[0] = w[0] / th; k[1] = w[1] / th; k[2] = w[2] / th;
-    c = cos(th); s = sin(th); v = 1.0 - c;
-    R[0] = c + k[0] * k[0] * v;        R[1] = k[0] * k[1] * v - k[2] * s; R[2] = k[0] * k[2] * v + k[1] * s;
-    R[3] = k[1] * k[0] * v + k[2] * s; R[4] = c + k[1] * k[1] * v;        R[5] = k[1] * k[2] * v - k[0] * s;
-    R[6] = k[2] * k[0] * v - k[1] * s; R[7] = k[2] * k[1] * v + k[0] * s; R[8] = c + k[2] * k[2] * v;
-}
-
 static void mul3(const double *A, const double *B, double *C)
 {
     int i, j;
@@ -38,7 +23,7 @@ void epi_planar_make(epi_planar_scene *s, epi_synth_rng *r, size_t n, double til
     memset(s, 0, sizeof *s);
     s->n = n > 512 ? 512 : n;
     s->f = f;
-    rodrigues(rot, s->R);
+    epi_synth_rotation(rot, s->R);
     memcpy(s->t, t, sizeof s->t);
     s->nrm[0] = 0.0;
     s->nrm[1] = sin(th);

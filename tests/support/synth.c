@@ -25,7 +25,7 @@ double epi_synth_gauss(epi_synth_rng *r)
     return sqrt(-2.0 * log(u1)) * cos(6.283185307179586 * u2);
 }
 
-static void epi_synth_rot(const double w[3], double R[9])
+void epi_synth_rotation(const double w[3], double R[9])
 {
     double th = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]), k[3], c, s, v;
     if (th == 0.0) {
@@ -45,7 +45,7 @@ void epi_synth_project(epi_synth_scene *s, const double rot[3], const double t[3
     double K1i[9], K2i[9], tx[9], M[9], Ft[9], nrm = 0.0, big = 0.0;
     size_t i;
     int a, b, c;
-    epi_synth_rot(rot, s->R);
+    epi_synth_rotation(rot, s->R);
     memcpy(s->t, t, sizeof s->t);
     for (i = 0; i < s->n; i++) {
         const double *X = s->X + 3 * i;
@@ -146,7 +146,7 @@ void epi_synth_make(epi_synth_scene *s, int kind, double f)
     {
         /* centre C2 = (2.5, 0.2, 0.4) in camera-1 frame: t = -R C2 */
         double C2[3] = { 2.5, 0.2, 0.4 }, R[9];
-        epi_synth_rot(rot, R);
+        epi_synth_rotation(rot, R);
         for (i = 0; i < 3; i++)
             t[i] = -(R[3 * i] * C2[0] + R[3 * i + 1] * C2[1] + R[3 * i + 2] * C2[2]);
     }
