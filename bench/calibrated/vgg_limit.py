@@ -11,7 +11,16 @@ predicts (first order, at the noise level sigma the fit measures), and
 (points optimally corrected to its F) above the fit's, which is ~ chi^2(5)
 when the ground truth is exact and the noise Gaussian (median 4.35).
 
-    python3 bench/calibrated/vgg_limit.py [--data ../shared/data]
+    python3 bench/calibrated/vgg_limit.py [--data ../shared/data] [--mismatches 0.3 --draws 5]
+
+With --mismatches FRACTION it also runs the robust path on every pair with
+at least 20 tracks: in each of --draws draws that fraction of the
+correspondences gets its image-2 point replaced by a uniform point of the
+corners' bounding box, and ``epipolar.reconstruct(..., K1=, K2=,
+robust="lo_ransac")`` (default threshold) is compared with the plain
+reconstruction of the surviving true correspondences, pooled over all
+draws: median rotation errors, their ratio, the share of true
+correspondences kept in the mask and the mismatches kept.
 
 Exit 77 when the data are absent.
 """
@@ -72,6 +81,8 @@ def main() -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--data", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
                                                   "shared", "data"))
+    p.add_argument("--mismatches", type=float, default=0.0)
+    p.add_argument("--draws", type=int, default=5)
     a = p.parse_args()
     if not all(os.path.isdir(os.path.join(a.data, s)) for s in SETS):
         print("vgg_limit: %s has not the VGG sets: skipped" % a.data)
@@ -111,7 +122,45 @@ def main() -> int:
               "(chi^2(5): 4.35)" % (label, len(sub), np.median(arr[:, 1]), np.median(arr[:, 2]), np.median(arr[:, 3]),
                                     np.median(arr[:, 4]), np.sqrt(np.mean((arr[:, 1] / arr[:, 2]) ** 2)),
                                     np.sqrt(np.mean((arr[:, 3] / arr[:, 4]) ** 2)), np.median(arr[:, 5])))
+    if a.mismatches > 0:
+        robust(a.data, a.mismatches, a.draws)
     return 0
+
+
+def robust(data: str, fraction: float, draws: int) -> None:
+    sets = {name: load(os.path.join(data, name)) for name in SETS}
+    plain, rob = [], []
+    kept = true = false = 0
+    for draw in range(draws):
+        rng = np.random.default_rng(1 + draw)
+        for name in SETS:
+            corners, tracks, cams = sets[name]
+            for i, j in itertools.combinations(range(len(cams)), 2):
+                sel = (tracks[:, i] >= 0) & (tracks[:, j] >= 0)
+                n = int(sel.sum())
+                if n < 20:
+                    continue
+                x1, x2 = corners[i][tracks[sel, i]], corners[j][tracks[sel, j]]
+                R = cams[j][1] @ cams[i][1].T
+                bad = rng.permutation(n)[: int(fraction * n)]
+                y2 = x2.copy()
+                y2[bad] = rng.uniform(x2.min(0), x2.max(0), size=(len(bad), 2))
+                good = np.ones(n, bool)
+                good[bad] = False
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    p = epipolar.reconstruct(x1[good], x2[good], K1=cams[i][0], K2=cams[j][0])
+                    r = epipolar.reconstruct(x1, y2, K1=cams[i][0], K2=cams[j][0], robust="lo_ransac")
+                plain.append(angle_deg(p.R @ R.T))
+                rob.append(angle_deg(r.R @ R.T))
+                mask = np.asarray(r.inlier_mask)
+                kept += int((mask & good).sum())
+                true += int(good.sum())
+                false += int((mask & ~good).sum())
+    print("robust, %.0f%% mismatches, %d draws x %d pairs: median rotation error %.4f deg against %.4f deg of the "
+          "plain fit on the true correspondences (ratio %.3f); true correspondences kept %.1f%%, mismatches kept %d "
+          "(%.2f per fit)" % (100 * fraction, draws, len(plain) // draws, np.median(rob), np.median(plain),
+                              np.median(rob) / np.median(plain), 100.0 * kept / true, false, false / len(plain)))
 
 
 if __name__ == "__main__":
