@@ -665,7 +665,10 @@ typedef enum epi_emat_param {
     EPI_EMAT_ROBUST_MIN_TRIALS = 508, /* samples of 5 drawn at least, whatever the confidence, default 1000;
                                          [0, 1e9] */
     EPI_EMAT_ROBUST_THRESHOLD_MIN = 509, /* automatic threshold at least this, px, default 0.1 */
-    EPI_EMAT_ROBUST_THRESHOLD_MAX = 510  /* automatic threshold at most this, px, default 20 */
+    EPI_EMAT_ROBUST_THRESHOLD_MAX = 510, /* automatic threshold at most this, px, default 20 */
+    EPI_EMAT_GOLD_STANDARD = 511         /* 1 = after the Sampson refit, minimise the reprojection error on the
+                                            essential manifold, the points eliminated by optimal correction
+                                            (default); 0 = the Sampson refit. @since 1.1 */
 } epi_emat_param;
 
 /** Results of the last estimate (epi_emat_get_info). @since 1.1 */
@@ -678,7 +681,9 @@ typedef enum epi_emat_info {
     EPI_EMAT_INFO_TRIALS = 605,           /* samples of 5 drawn (0 when ROBUST is NONE) */
     EPI_EMAT_INFO_ROBUST_THRESHOLD = 606, /* inlier threshold used, px */
     EPI_EMAT_INFO_REFINED = 607,          /* 1 if E is the refit, 0 if the search's hypothesis (EPI_W_UNREFINED) */
-    EPI_EMAT_INFO_IN_FRONT = 608          /* inliers in front of both cameras for the returned pose */
+    EPI_EMAT_INFO_IN_FRONT = 608,         /* inliers in front of both cameras for the returned pose */
+    EPI_EMAT_INFO_REPROJECTION = 609      /* reprojection error sum |x - x^|^2 over the inliers, px^2, of the
+                                             Gold Standard (0 without it). @since 1.1 */
 } epi_emat_info;
 
 /** Create an estimator with default parameters.

@@ -515,7 +515,7 @@ START_TEST(params)
     ck_assert(v == 2.5);
     ck_assert_int_eq(epi_emat_param_bounds(EPI_EMAT_ROBUST, &lo, &hi), EPI_OK);
     ck_assert(lo == 0.0 && hi == 4.0);
-    ck_assert_uint_eq(epi_emat_param_count(), 11);
+    ck_assert_uint_eq(epi_emat_param_count(), 12);
     for (k = 0; k < epi_emat_param_count(); k++) {
         ck_assert_int_eq(epi_emat_param_key(k, &key), EPI_OK);
         ck_assert_int_eq(key, 500 + (int)k);

@@ -8,18 +8,25 @@
  * rotation of up to 15 degrees, a random unit translation, N points at
  * depth 3..12 seen by both, Gaussian noise sigma px on every coordinate,
  * a fraction of the correspondences replaced by uniform random points of
- * image 2 (mismatches). Every method gets the same inlier threshold
- * FACTOR x sigma px (OpenCV in normalised units: px / mean focal length).
- * "epi_emat defaults" runs with every parameter at its default: the
- * automatic threshold, which is not told sigma.
+ * image 2 (mismatches). "epi_emat defaults" (the reference of the ratio
+ * columns) runs with every parameter at its default: the automatic
+ * threshold, which is not told sigma. OpenCV (and, with --fixed, epi_emat)
+ * gets the inlier threshold FACTOR x sigma px (OpenCV in normalised units:
+ * px / mean focal length).
  * Success: rotation and translation errors both within 5 x the square
  * root of their KCR bound (the traces of its 3 x 3 blocks). On outlier-free
- * data, also: the RMS pose error of the refit (robust "none") over the
- * bound's, and the covariance's predicted error over the Monte Carlo one.
+ * data, also, over KT trials: the RMS pose error of the refit (robust
+ * "none", the other parameters at their defaults) over the bound's, and
+ * the covariance's predicted error over the Monte Carlo one, each with its
+ * standard error (delta method for a ratio of sums).
  *
- * Usage: calibrated [--trials T] [--n N,...] [--outliers f,...]
- *                   [--sigma s,...] [--factor F] [--save DIR] [--no-opencv]
- * --save writes each configuration's scenes for bench/calibrated/run_poselib.py.
+ * Usage: calibrated [--trials T] [--kcr-trials KT] [--n N,...] [--outliers f,...]
+ *                   [--sigma s,...] [--factor F] [--gold 0|1] [--fixed] [--save DIR] [--no-opencv]
+ * --gold sets EPI_EMAT_GOLD_STANDARD on every epi_emat handle (default: the
+ * library's default). --save writes each configuration's scenes for
+ * bench/calibrated/run_poselib.py (calibrated_*.bin) and, beside them, the
+ * pose and time of "epi_emat defaults" on each (calibrated_*.ours: R, t,
+ * ms per trial, 13 doubles; R NaN when it failed).
  */
 #define _XOPEN_SOURCE 700 /* clock_gettime */
 #include <math.h>
@@ -184,8 +191,8 @@ static int make_scene(scene *sc, size_t n, double outliers, double sigma, uint64
 
 /* ------------------------------------------------------------ methods */
 
-enum { M_EPI, M_EPI_AUTO, M_EPI_NONE, M_CV_RANSAC, M_CV_MAGSAC, NMETH };
-static const char *mname[NMETH] = { "epi_emat lo_ransac", "epi_emat defaults (automatic threshold)",
+enum { M_EPI_AUTO, M_EPI, M_EPI_NONE, M_CV_RANSAC, M_CV_MAGSAC, NMETH };
+static const char *mname[NMETH] = { "epi_emat defaults (automatic threshold)", "epi_emat lo_ransac, fixed threshold",
                                     "epi_emat none (refit on all)",
                                     "OpenCV findEssentialMat RANSAC + recoverPose",
                                     "OpenCV findEssentialMat USAC_MAGSAC + recoverPose" };
@@ -193,8 +200,26 @@ static const char *mname[NMETH] = { "epi_emat lo_ransac", "epi_emat defaults (au
 typedef struct stats {
     double *er, *et, *tm;
     long ok, runs, fail;
-    double mse, bound2, pred2; /* outlier-free refit: sum err^2, sum trace bound, sum trace cov */
+    double *e2, *b2, *p2; /* outlier-free refit, per trial: err^2, trace of the bound, trace of the covariance */
 } stats;
+
+/* sqrt(sum a / sum b) and its standard error over k trials: the ratio
+ * estimator's variance sum (a_i - r^2 b_i)^2 / (sum b)^2 for r^2, then
+ * d sqrt(r^2) = d(r^2) / (2 r) */
+static double ratio_se(const double *a, const double *b, long k, double *se_out)
+{
+    double sa = 0.0, sb = 0.0, r2, v = 0.0;
+    long i;
+    for (i = 0; i < k; i++) {
+        sa += a[i];
+        sb += b[i];
+    }
+    r2 = sa / sb;
+    for (i = 0; i < k; i++)
+        v += (a[i] - r2 * b[i]) * (a[i] - r2 * b[i]);
+    *se_out = sqrt(v) / sb / (2.0 * sqrt(r2));
+    return sqrt(r2);
+}
 
 static void normalise(const double K[9], const double *x, double *y, size_t n)
 {
@@ -264,15 +289,15 @@ static int parse_list(const char *s, double *v)
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: calibrated [--trials T] [--n N,...] [--outliers f,...] [--sigma s,...] [--factor F] "
-                    "[--save DIR] [--no-opencv]\n");
+    fprintf(stderr, "usage: calibrated [--trials T] [--kcr-trials KT] [--n N,...] [--outliers f,...] [--sigma s,...] "
+                    "[--factor F] [--gold 0|1] [--fixed] [--save DIR] [--no-opencv]\n");
     exit(2);
 }
 
 int main(int argc, char **argv)
 {
     double ns[MAXLIST] = { 100, 1000 }, outs[MAXLIST] = { 0.0, 0.1, 0.3, 0.5, 0.7 }, sigs[MAXLIST] = { 0.5, 1.0, 2.0 };
-    int nn = 2, no = 5, nsg = 3, trials = 500, use_cv = 1, a, b, c, i, m;
+    int nn = 2, no = 5, nsg = 3, trials = 500, kcr_trials = -1, gold = -1, fixed = 0, use_cv = 1, a, b, c, i, m;
     double factor = 2.5;
     const char *save = NULL;
     static scene sc;
@@ -281,8 +306,14 @@ int main(int argc, char **argv)
     for (i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--no-opencv") == 0)
             use_cv = 0;
+        else if (strcmp(argv[i], "--fixed") == 0)
+            fixed = 1;
         else if (i + 1 < argc && strcmp(argv[i], "--trials") == 0)
             trials = atoi(argv[++i]);
+        else if (i + 1 < argc && strcmp(argv[i], "--kcr-trials") == 0)
+            kcr_trials = atoi(argv[++i]);
+        else if (i + 1 < argc && strcmp(argv[i], "--gold") == 0)
+            gold = atoi(argv[++i]);
         else if (i + 1 < argc && strcmp(argv[i], "--factor") == 0)
             factor = atof(argv[++i]);
         else if (i + 1 < argc && strcmp(argv[i], "--save") == 0)
@@ -296,7 +327,9 @@ int main(int argc, char **argv)
         else
             usage();
     }
-    if (trials < 1 || nn < 1 || no < 1 || nsg < 1 || !(factor > 0.0))
+    if (kcr_trials < 0)
+        kcr_trials = trials;
+    if (trials < 1 || kcr_trials < 1 || nn < 1 || no < 1 || nsg < 1 || !(factor > 0.0) || gold < -1 || gold > 1)
         usage();
     for (a = 0; a < nn; a++)
         if (ns[a] < 5 || ns[a] > MAXN)
@@ -313,15 +346,29 @@ int main(int argc, char **argv)
     if (h[0] == NULL || h[1] == NULL || h[2] == NULL)
         return 1;
     epi_emat_set_param(h[1], EPI_EMAT_ROBUST, EPI_EMAT_ROBUST_NONE);
+    if (gold >= 0)
+        for (i = 0; i < 3; i++)
+            epi_emat_set_param(h[i], EPI_EMAT_GOLD_STANDARD, gold);
     for (m = 0; m < NMETH; m++) {
-        st[m].er = (double *)malloc((size_t)trials * sizeof(double));
-        st[m].et = (double *)malloc((size_t)trials * sizeof(double));
-        st[m].tm = (double *)malloc((size_t)trials * sizeof(double));
-        if (st[m].er == NULL || st[m].et == NULL || st[m].tm == NULL)
+        const size_t cap = (size_t)(trials > kcr_trials ? trials : kcr_trials);
+        st[m].er = (double *)malloc(cap * sizeof(double));
+        st[m].et = (double *)malloc(cap * sizeof(double));
+        st[m].tm = (double *)malloc(cap * sizeof(double));
+        st[m].e2 = (double *)malloc(cap * sizeof(double));
+        st[m].b2 = (double *)malloc(cap * sizeof(double));
+        st[m].p2 = (double *)malloc(cap * sizeof(double));
+        if (st[m].er == NULL || st[m].et == NULL || st[m].tm == NULL || st[m].e2 == NULL || st[m].b2 == NULL ||
+            st[m].p2 == NULL)
             return 1;
     }
-    printf("# bench/calibrated: %d trials per configuration, threshold %.2f sigma px for every method%s\n\n",
-           trials, factor, use_cv ? "" : " (OpenCV not compared)");
+    {
+        double g = 0.0;
+        epi_emat_get_param(h[2], EPI_EMAT_GOLD_STANDARD, &g);
+        printf("# bench/calibrated: %d trials per configuration (%d for the refit against the bound), epi_emat "
+               "defaults with the automatic threshold, gold_standard %d; OpenCV%s at %.2f sigma px%s\n\n",
+               trials, kcr_trials, (int)g, fixed ? " and epi_emat lo_ransac" : "", factor,
+               use_cv ? "" : " (OpenCV not compared)");
+    }
     printf("Success: rotation and translation errors within 5 x the KCR bound. Errors: median, degrees. "
            "Time: median thread CPU time per call, ms.\n\n");
     printf("| N | mismatches | sigma px | method | success %% | rot err deg | t err deg | ms | rot / ours | t / ours |\n");
@@ -331,9 +378,9 @@ int main(int argc, char **argv)
             for (c = 0; c < nsg; c++) {
                 const size_t n = (size_t)ns[a];
                 const double thr = factor * sigs[c];
-                FILE *fp = NULL;
+                FILE *fp = NULL, *fo = NULL;
                 double med_r[NMETH], med_t[NMETH];
-                int tr;
+                int tr, ntr = outs[b] > 0.0 || kcr_trials < trials ? trials : kcr_trials;
                 if (save != NULL) {
                     char path[1024];
                     int32_t hdr[2] = { (int32_t)n, (int32_t)trials };
@@ -341,7 +388,9 @@ int main(int argc, char **argv)
                     snprintf(path, sizeof path, "%s/calibrated_n%zu_o%02d_s%.2f.bin", save, n,
                              (int)lround(100.0 * outs[b]), sigs[c]);
                     fp = fopen(path, "wb");
-                    if (fp == NULL) {
+                    snprintf(path + strlen(path) - 4, 6, ".ours");
+                    fo = fopen(path, "wb");
+                    if (fp == NULL || fo == NULL) {
                         fprintf(stderr, "calibrated: cannot write %s\n", path);
                         return 1;
                     }
@@ -352,21 +401,22 @@ int main(int argc, char **argv)
                 }
                 for (m = 0; m < NMETH; m++) {
                     st[m].ok = st[m].runs = st[m].fail = 0;
-                    st[m].mse = st[m].bound2 = st[m].pred2 = 0.0;
                 }
                 epi_emat_set_param(h[0], EPI_EMAT_ROBUST_THRESHOLD, thr);
-                for (tr = 0; tr < trials; tr++) {
+                for (tr = 0; tr < ntr; tr++) {
                     uint64_t seed = 1000003ull * (uint64_t)(a * 100 + b * 10 + c) + (uint64_t)tr;
                     if (make_scene(&sc, n, outs[b], sigs[c], seed) != 0) {
                         fprintf(stderr, "calibrated: scene generation failed\n");
                         return 1;
                     }
-                    if (fp != NULL)
+                    if (fp != NULL && tr < trials)
                         save_scene(fp, &sc);
                     for (m = 0; m < NMETH; m++) {
                         double R[9], t[3], sec, cov[36], er, et;
                         long k = st[m].runs;
-                        if (m == M_EPI_NONE && outs[b] > 0.0)
+                        if (m == M_EPI_NONE ? outs[b] > 0.0 || tr >= kcr_trials : tr >= trials)
+                            continue;
+                        if (m == M_EPI && !fixed)
                             continue;
                         if ((m == M_CV_RANSAC || m == M_CV_MAGSAC) && !use_cv)
                             continue;
@@ -374,7 +424,11 @@ int main(int argc, char **argv)
                         if (run(m, h[m == M_EPI_NONE ? 1 : (m == M_EPI_AUTO ? 2 : 0)], &sc, thr, R, t, &sec, m == M_EPI_NONE ? cov : NULL) != 0) {
                             st[m].fail++;
                             st[m].er[k] = st[m].et[k] = HUGE_VAL;
-                            st[m].tm[k] = sec;
+                            st[m].tm[k] = 1e3 * sec;
+                            if (m == M_EPI_AUTO && fo != NULL) {
+                                const double bad[13] = { NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, 0, 0, 0, 1e3 * sec };
+                                fwrite(bad, sizeof(double), 13, fo);
+                            }
                             continue;
                         }
                         er = rot_angle(R, sc.R);
@@ -383,20 +437,29 @@ int main(int argc, char **argv)
                         st[m].et[k] = et * 57.29577951308232;
                         st[m].tm[k] = 1e3 * sec;
                         st[m].ok += er <= 5.0 * sc.bound_r && et <= 5.0 * sc.bound_t;
+                        if (m == M_EPI_AUTO && fo != NULL) {
+                            const double ms = 1e3 * sec;
+                            fwrite(R, sizeof(double), 9, fo);
+                            fwrite(t, sizeof(double), 3, fo);
+                            fwrite(&ms, sizeof ms, 1, fo);
+                        }
                         if (m == M_EPI_NONE) {
                             int q;
                             double dt2 = 0.0;
                             for (q = 0; q < 3; q++)
                                 dt2 += (t[q] - sc.t[q]) * (t[q] - sc.t[q]);
-                            st[m].mse += er * er + dt2;
-                            st[m].bound2 += sc.bound_r * sc.bound_r + sc.bound_t * sc.bound_t;
+                            st[m].e2[k] = er * er + dt2;
+                            st[m].b2[k] = sc.bound_r * sc.bound_r + sc.bound_t * sc.bound_t;
+                            st[m].p2[k] = 0.0;
                             for (q = 0; q < 6; q++)
-                                st[m].pred2 += cov[7 * q];
+                                st[m].p2[k] += cov[7 * q];
                         }
                     }
                 }
                 if (fp != NULL)
                     fclose(fp);
+                if (fo != NULL)
+                    fclose(fo);
                 for (m = 0; m < NMETH; m++) {
                     med_r[m] = median(st[m].er, (size_t)st[m].runs);
                     med_t[m] = median(st[m].et, (size_t)st[m].runs);
@@ -406,20 +469,30 @@ int main(int argc, char **argv)
                         continue;
                     printf("| %zu | %.0f%% | %.1f | %s | %.1f | %.4f | %.4f | %.2f | %.2f | %.2f |\n", n,
                            100.0 * outs[b], sigs[c], mname[m], 100.0 * (double)st[m].ok / (double)st[m].runs,
-                           med_r[m], med_t[m], median(st[m].tm, (size_t)st[m].runs), med_r[m] / med_r[M_EPI],
-                           med_t[m] / med_t[M_EPI]);
+                           med_r[m], med_t[m], median(st[m].tm, (size_t)st[m].runs), med_r[m] / med_r[M_EPI_AUTO],
+                           med_t[m] / med_t[M_EPI_AUTO]);
                 }
-                if (st[M_EPI_NONE].runs > 0)
-                    printf("| | | | refit on outlier-free data: RMS error / KCR bound %.3f, covariance-predicted / "
-                           "Monte Carlo error %.3f | | | | | | |\n",
-                           sqrt(st[M_EPI_NONE].mse / st[M_EPI_NONE].bound2),
-                           sqrt(st[M_EPI_NONE].pred2 / st[M_EPI_NONE].mse));
+                if (st[M_EPI_NONE].runs > 0 && st[M_EPI_NONE].fail == 0) {
+                    double se_b, se_c, rb, rc;
+                    const stats *q = &st[M_EPI_NONE];
+                    rb = ratio_se(q->e2, q->b2, q->runs, &se_b);
+                    rc = ratio_se(q->p2, q->e2, q->runs, &se_c);
+                    printf("| | | | refit on outlier-free data, %ld trials: RMS error / KCR bound %.3f +- %.3f, "
+                           "covariance-predicted / Monte Carlo error %.3f +- %.3f | | | | | | |\n",
+                           q->runs, rb, se_b, rc, se_c);
+                } else if (st[M_EPI_NONE].runs > 0) {
+                    printf("| | | | refit on outlier-free data: %ld of %ld failed | | | | | | |\n",
+                           st[M_EPI_NONE].fail, st[M_EPI_NONE].runs);
+                }
                 fflush(stdout);
             }
     for (m = 0; m < NMETH; m++) {
         free(st[m].er);
         free(st[m].et);
         free(st[m].tm);
+        free(st[m].e2);
+        free(st[m].b2);
+        free(st[m].p2);
     }
     epi_emat_free(h[0]);
     epi_emat_free(h[1]);

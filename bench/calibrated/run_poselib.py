@@ -1,17 +1,20 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""PoseLib's estimate_relative_pose and epipolar.find_essential, both from
-Python, on the scenes that `calibrated --save DIR` wrote (same data as the
-C benchmark's table), printed side by side.
+"""PoseLib's estimate_relative_pose against epi_emat with its default
+settings (the automatic threshold) on the scenes that `calibrated --save
+DIR` wrote (same data as the C benchmark's table), printed side by side.
 
 Usage: python run_poselib.py DIR [DIR/calibrated_*.bin files are read]
-Needs poselib (pip install poselib) and the epipolar package.
+Needs poselib (pip install poselib); the epipolar package only when the
+C benchmark's results (calibrated_*.ours beside each .bin) are absent.
 
-PoseLib's PINHOLE camera has no skew, so both libraries get the points in
-normalised coordinates y = K^-1 x with a unit camera; PoseLib's threshold
-is then the pixel threshold over the mean focal length. epipolar gets the
-pixels and K (its own convention) with the pixel threshold. Success,
-errors and the bound are as in calibrated.c; times are thread CPU times
-(both libraries run on the calling thread).
+epi_emat's poses and times are those that the C benchmark measured and
+saved (calibrated_*.ours; the same library, called from C), or else
+epipolar.EssentialEstimator() with its defaults run here. PoseLib's PINHOLE
+camera has no skew, so it gets the points in normalised coordinates
+y = K^-1 x with a unit camera, and the threshold of the saved scenes
+(FACTOR x sigma px, as OpenCV in calibrated.c) over the mean focal length;
+its RANSAC and bundle options are otherwise its defaults. Success, errors
+and the bound are as in calibrated.c; times are thread CPU times.
 """
 from __future__ import annotations
 
@@ -23,7 +26,6 @@ import time
 
 import numpy as np
 
-import epipolar
 import poselib
 
 
@@ -44,6 +46,36 @@ def t_deg(a, b):
     return np.degrees(np.arccos(np.clip(a @ b / np.linalg.norm(a) / np.linalg.norm(b), -1, 1)))
 
 
+def read_ours(path, trials):
+    """(R, t, seconds) per trial from the .ours file beside path, or None."""
+    side = path[:-4] + ".ours"
+    if not os.path.exists(side):
+        return None
+    a = np.fromfile(side, dtype="<f8").reshape(-1, 13)
+    if len(a) != trials:
+        return None
+    return [(None if np.isnan(r[0]) else r[0:9].reshape(3, 3), r[9:12], 1e-3 * r[12]) for r in a]
+
+
+def run_ours(data, n):
+    """epipolar.EssentialEstimator() with its defaults on each scene."""
+    import epipolar
+    est = epipolar.EssentialEstimator()
+    out = []
+    for row in data:
+        K1, K2 = row[0:9].reshape(3, 3), row[9:18].reshape(3, 3)
+        x1 = np.ascontiguousarray(row[32:32 + 2 * n].reshape(n, 2))
+        x2 = np.ascontiguousarray(row[32 + 2 * n:].reshape(n, 2))
+        t0 = time.thread_time()
+        try:
+            r = est.estimate(x1, x2, K1, K2)
+            Rr, tr = r.R, r.t
+        except epipolar.EpipolarError:
+            Rr, tr = None, None
+        out.append((Rr, tr, time.thread_time() - t0))
+    return out
+
+
 def normalise(K, x):
     h = np.column_stack([x, np.ones(len(x))]) @ np.linalg.inv(K).T
     return np.ascontiguousarray(h[:, :2] / h[:, 2:])
@@ -56,27 +88,23 @@ def main(d):
     for path in sorted(glob.glob(os.path.join(d, "calibrated_*.bin")), key=lambda p: (
             int(p.split("_n")[1].split("_")[0]), p)):
         n, sigma, frac, thr, data = read(path)
-        res = {"epipolar.find_essential": [], "poselib.estimate_relative_pose": []}
-        est = epipolar.EssentialEstimator(robust="lo_ransac", robust_threshold=thr)
-        for row in data:
+        ours_name = "epi_emat defaults (automatic threshold)"
+        res = {ours_name: [], "poselib.estimate_relative_pose": []}
+        ours_all = read_ours(path, len(data))
+        if ours_all is None:
+            ours_all = run_ours(data, n)
+        for row, (Rr, tr, ours) in zip(data, ours_all):
             K1, K2 = row[0:9].reshape(3, 3), row[9:18].reshape(3, 3)
             R, t = row[18:27].reshape(3, 3), row[27:30]
             br, bt = row[30], row[31]
             x1 = np.ascontiguousarray(row[32:32 + 2 * n].reshape(n, 2))
             x2 = np.ascontiguousarray(row[32 + 2 * n:].reshape(n, 2))
-            t0 = time.thread_time()
-            try:
-                r = est.estimate(x1, x2, K1, K2)
-                Rr, tr = r.R, r.t
-            except epipolar.EpipolarError:
-                Rr, tr = None, None
-            ours = time.thread_time() - t0
             f = 0.25 * (K1[0, 0] + K1[1, 1] + K2[0, 0] + K2[1, 1])
             y1, y2 = normalise(K1, x1), normalise(K2, x2)
             t0 = time.thread_time()
             pose, _ = poselib.estimate_relative_pose(y1, y2, unit, unit, {"max_epipolar_error": thr / f}, {})
             theirs = time.thread_time() - t0
-            for name, RR, tt, sec in (("epipolar.find_essential", Rr, tr, ours),
+            for name, RR, tt, sec in ((ours_name, Rr, tr, ours),
                                       ("poselib.estimate_relative_pose", pose.R, pose.t, theirs)):
                 if RR is None:
                     res[name].append((np.inf, np.inf, sec, False))
@@ -85,7 +113,7 @@ def main(d):
                 ok = np.radians(er) <= 5 * br and np.radians(et) <= 5 * bt
                 res[name].append((er, et, sec, ok))
         med = {k: np.median(np.array(v)[:, :3], axis=0) for k, v in res.items()}
-        base = med["epipolar.find_essential"]
+        base = med[ours_name]
         for name, v in res.items():
             a = np.array(v)
             m = med[name]

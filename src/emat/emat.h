@@ -62,6 +62,10 @@ typedef struct epi__emat_problem {
     const double *Ki1, *Ki2; /* K1^-1, K2^-1 */
     const size_t *idx;       /* the points used, m of them (NULL: 0..m-1) */
     size_t m;
+    /* NULL: the Sampson distances; else 4m corrections (x~, y~, x~', y~')
+     * in px of the points used, in their order: the distances are then the
+     * first-order ones at x^ = x - x~ of the Gold Standard (gold_e.c) */
+    const double *tilde;
 } epi__emat_problem;
 
 /** Levenberg-Marquardt from (R, t), at most max_iter steps, stop on a
@@ -74,6 +78,17 @@ epi_status epi__emat_refine(const epi__emat_problem *pb, int max_iter, double to
  *  sphere). @return EPI_OK, EPI_E_NUMERICAL (H singular). */
 epi_status epi__emat_covariance(const epi__emat_problem *pb, const double R[9], const double t[3],
                                 double sigma2, double cov_out[36]);
+
+/** The reprojection-error Gold Standard on the essential manifold from
+ *  the Sampson refit (R, t) of pb (pb->tilde ignored): the points are
+ *  eliminated by optimal correction (x~ of 000 eq. (99), the kernels of
+ *  F's Gold Standard) and the pose refitted by epi__emat_refine on the
+ *  corrected distances, alternately, until the pose settles. tilde: 4 pb->m
+ *  scratch, the final corrections (px). E_out: the reprojection error
+ *  sum |x~|^2, px^2. @return EPI_OK, EPI_W_NOT_CONVERGED (R, t, E_out
+ *  valid), EPI_E_NUMERICAL (R, t untouched). */
+epi_status epi__emat_gold_standard(const epi__emat_problem *pb, int max_iter, double tol, double *tilde,
+                                   double R[9], double t[3], double *E_out, int *rounds_out);
 
 /* ---------------------------------------------------------------------
  * Robust search (robust_e.c): samples of 5, each E of the 5-point solver

@@ -7,7 +7,7 @@
 #include "emat.h"
 
 #define EPI__EMAT_NPARAM 16
-#define EPI__EMAT_NINFO 9 /* EPI_EMAT_INFO_RESIDUAL .. EPI_EMAT_INFO_IN_FRONT */
+#define EPI__EMAT_NINFO 10 /* EPI_EMAT_INFO_RESIDUAL .. EPI_EMAT_INFO_REPROJECTION */
 
 struct epi_emat {
     epi__allocator alloc; /* the caller's, or malloc/free */

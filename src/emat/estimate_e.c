@@ -3,7 +3,9 @@
  * The estimation pipeline of epi_emat: normalised coordinates, an initial
  * E (the robust search, or the linear 8-point solution / the best 5-point
  * solution when every point is an inlier), the pose by cheirality, and the
- * Sampson refit on the inliers, repeated while the inlier set changes.
+ * Sampson refit on the inliers, repeated while the inlier set changes,
+ * then the reprojection-error Gold Standard on the final inliers
+ * (gold_e.c; EPI_EMAT_GOLD_STANDARD).
  * With the automatic threshold (EPI_EMAT_ROBUST_THRESHOLD = 0) the search
  * starts at EPI__EMAT_AUTO_START px; the noise level under its best
  * hypothesis (noise_e.c) sets the threshold to 3 sigma (or doubles it once
@@ -29,6 +31,7 @@
 
 typedef struct epi__emat_work {
     double *y;          /* 4n: y1 (2n) then y2 (2n) */
+    double *tilde;      /* 4n: the Gold Standard's corrections */
     size_t *idx;        /* n */
     unsigned char *m2;  /* 2n: a refit's inliers, then the search's */
 } epi__emat_work;
@@ -37,6 +40,7 @@ size_t epi__emat_ws_need(size_t n)
 {
     /* the slices of epi__emat_work, as epi__emat_run takes them */
     size_t b = epi__ws_bytes(4 * n, sizeof(double));
+    b = epi__size_add(b, epi__ws_bytes(4 * n, sizeof(double)));
     b = epi__size_add(b, epi__ws_bytes(n, sizeof(size_t)));
     return epi__size_add(b, epi__ws_bytes(2 * n, 1));
 }
@@ -131,7 +135,7 @@ static epi_status epi__emat_refit(epi_emat *est, const epi__emat_search *s, int 
         int same = 1;
         if (drop)
             (void)epi__emat_drop_behind(R, t, s->y1, s->y2, s->n, mask);
-        pb.x1 = s->x1; pb.x2 = s->x2; pb.Ki1 = s->Ki1; pb.Ki2 = s->Ki2; pb.idx = s->idx;
+        pb.x1 = s->x1; pb.x2 = s->x2; pb.Ki1 = s->Ki1; pb.Ki2 = s->Ki2; pb.idx = s->idx; pb.tilde = NULL;
         pb.m = epi__emat_indices(mask, s->n, s->idx);
         if (pb.m < 5)
             return EPI_E_TOO_FEW_POINTS;
@@ -154,6 +158,40 @@ static epi_status epi__emat_refit(epi_emat *est, const epi__emat_search *s, int 
         memcpy(mask, m2, s->n);
     }
     return st;
+}
+
+/* sum of squared Sampson distances of the masked points (indices into idx) at (R, t), px^2 */
+static double epi__emat_sampson_sum(const epi__emat_search *s, const double R[9], const double t[3],
+                                    const unsigned char *mask, size_t *idx)
+{
+    double E[9], F[9], J = 0.0;
+    size_t k, mm = epi__emat_indices(mask, s->n, idx);
+    epi__emat_e_from_pose(R, t, E);
+    epi__emat_f_from_e(E, s->Ki1, s->Ki2, F);
+    for (k = 0; k < mm; k++)
+        J += epi__emat_sampson2(F, s->x1 + 2 * idx[k], s->x2 + 2 * idx[k]);
+    return J;
+}
+
+/* the reprojection-error Gold Standard from the Sampson refit (R, t) on the
+ * inliers of mask; R, t and *J (Sampson, px^2) follow it when it succeeds.
+ * @return the reprojection error, px^2, or 0 when it failed (R, t kept) */
+static double epi__emat_gold(epi_emat *est, const epi__emat_search *s, const unsigned char *mask, double *tilde,
+                             double R[9], double t[3], double *J)
+{
+    epi__emat_problem pb;
+    double Rg[9], tg[3], Eg = 0.0;
+    pb.x1 = s->x1; pb.x2 = s->x2; pb.Ki1 = s->Ki1; pb.Ki2 = s->Ki2; pb.idx = s->idx; pb.tilde = NULL;
+    pb.m = epi__emat_indices(mask, s->n, s->idx);
+    memcpy(Rg, R, sizeof Rg);
+    memcpy(tg, t, sizeof tg);
+    if (pb.m <= 5 || epi__emat_gold_standard(&pb, (int)EPI__EMAT_P(est, EPI_EMAT_MAX_ITER),
+                                             EPI__EMAT_P(est, EPI_EMAT_TOL), tilde, Rg, tg, &Eg, NULL) < 0)
+        return 0.0;
+    memcpy(R, Rg, sizeof Rg);
+    memcpy(t, tg, sizeof tg);
+    *J = epi__emat_sampson_sum(s, R, t, mask, s->idx);
+    return Eg;
 }
 
 static double epi__emat_clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
@@ -213,7 +251,7 @@ epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size
     const epi__allocator *al = epi__ws_allocator(&est->ws);
     epi__emat_search s;
     epi__emat_work w;
-    double Eh[9], R[9], t[3], Rh[9], th[3], J = 0.0, thr = EPI__EMAT_P(est, EPI_EMAT_ROBUST_THRESHOLD);
+    double Eh[9], R[9], t[3], Rh[9], th[3], J = 0.0, reproj = 0.0, thr = EPI__EMAT_P(est, EPI_EMAT_ROBUST_THRESHOLD);
     const int kind = (int)EPI__EMAT_P(est, EPI_EMAT_ROBUST), drop = EPI__EMAT_P(est, EPI_EMAT_DROP_BEHIND) != 0.0;
     size_t i, m_search, m = 0, front = 0;
     long trials = 0;
@@ -221,9 +259,10 @@ epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size
     epi_status st, out = EPI_OK;
 
     w.y = (double *)epi__alloc_array(al, 4 * n, sizeof(double));
+    w.tilde = (double *)epi__alloc_array(al, 4 * n, sizeof(double));
     w.idx = (size_t *)epi__alloc_array(al, n, sizeof(size_t));
     w.m2 = (unsigned char *)epi__alloc_array(al, 2 * n, 1);
-    if (w.y == NULL || w.idx == NULL || w.m2 == NULL) {
+    if (w.y == NULL || w.tilde == NULL || w.idx == NULL || w.m2 == NULL) {
         st = epi__fail(&est->msg, EPI_E_NO_MEMORY, "out of memory (work arrays for %zu points)", n);
         goto done;
     }
@@ -284,19 +323,15 @@ epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size
         m = m_search;
         if (drop)
             m = epi__emat_drop_behind(R, t, s.y1, s.y2, n, est->mask);
-        {
-            double E[9], F[9];
-            size_t k, mm = epi__emat_indices(est->mask, n, w.idx);
-            epi__emat_e_from_pose(R, t, E);
-            epi__emat_f_from_e(E, Ki1, Ki2, F);
-            J = 0.0;
-            for (k = 0; k < mm; k++)
-                J += epi__emat_sampson2(F, x1 + 2 * w.idx[k], x2 + 2 * w.idx[k]);
-        }
+        J = epi__emat_sampson_sum(&s, R, t, est->mask, w.idx);
         st = EPI_OK;
-    } else if (st == EPI_W_NOT_CONVERGED) {
-        (void)epi__fail(&est->msg, st, "the refit reached %d iterations", iter);
-        out = st;
+    } else {
+        if (st == EPI_W_NOT_CONVERGED) {
+            (void)epi__fail(&est->msg, st, "the refit reached %d iterations", iter);
+            out = st;
+        }
+        if (EPI__EMAT_P(est, EPI_EMAT_GOLD_STANDARD) != 0.0)
+            reproj = epi__emat_gold(est, &s, est->mask, w.tilde, R, t, &J);
     }
     if (!isfinite(J)) { /* hostile data: never a non-finite residual as a success */
         st = epi__fail(&est->msg, EPI_E_NUMERICAL, "the residual of the result is not finite");
@@ -315,7 +350,7 @@ epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size
     est->has_cov = 0;
     if (refined && m > 5) {
         epi__emat_problem pb;
-        pb.x1 = x1; pb.x2 = x2; pb.Ki1 = Ki1; pb.Ki2 = Ki2; pb.idx = w.idx;
+        pb.x1 = x1; pb.x2 = x2; pb.Ki1 = Ki1; pb.Ki2 = Ki2; pb.idx = w.idx; pb.tilde = NULL;
         pb.m = epi__emat_indices(est->mask, n, w.idx);
         est->has_cov = epi__emat_covariance(&pb, R, t, J / (double)(pb.m - 5), est->cov) == EPI_OK;
     }
@@ -328,11 +363,13 @@ epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size
     est->info[EPI_EMAT_INFO_ROBUST_THRESHOLD - EPI_EMAT_INFO_RESIDUAL] = kind == EPI_EMAT_ROBUST_NONE ? 0.0 : thr;
     est->info[EPI_EMAT_INFO_REFINED - EPI_EMAT_INFO_RESIDUAL] = refined;
     est->info[EPI_EMAT_INFO_IN_FRONT - EPI_EMAT_INFO_RESIDUAL] = (double)front;
+    est->info[EPI_EMAT_INFO_REPROJECTION - EPI_EMAT_INFO_RESIDUAL] = reproj;
     st = out;
 done:
     /* workspace slices go back in reverse order (LIFO) */
     epi__release(al, w.m2);
     epi__release(al, w.idx);
+    epi__release(al, w.tilde);
     epi__release(al, w.y);
     return st;
 }

@@ -43,7 +43,7 @@ epi_status epi_emat_kcr_bound(const double *x1, const double *x2, size_t n, cons
         return EPI_E_DEGENERATE;
     for (k = 0; k < 3; k++)
         tn[k] = t[k] / nt;
-    pb.x1 = x1; pb.x2 = x2; pb.Ki1 = Ki1; pb.Ki2 = Ki2; pb.idx = NULL; pb.m = n;
+    pb.x1 = x1; pb.x2 = x2; pb.Ki1 = Ki1; pb.Ki2 = Ki2; pb.idx = NULL; pb.tilde = NULL; pb.m = n;
     if (epi__emat_covariance(&pb, R, tn, sigma * sigma, cov) != EPI_OK)
         return EPI_E_DEGENERATE;
     for (k = 0; k < 36; k++)

@@ -12,7 +12,9 @@
  * t0; the chart is re-centred at every accepted step. The same Gauss-
  * Newton matrix H = sum grad d_i grad d_i^T gives the covariance
  * sigma^2 H^-1 of (w, a) at the estimate, and, at the true pose and true
- * points, the KCR lower bound (kcr_e.c).
+ * points, the KCR lower bound (kcr_e.c). With corrections x~ (the Gold
+ * Standard, gold_e.c) the distances are those of the corrected carrier
+ * xi^ of 000 eq. (94), in pixels, at x^ = x - x~.
  */
 #include <math.h>
 #include <string.h>
@@ -80,14 +82,22 @@ static epi_status epi__emat_normal(const epi__emat_problem *pb, const double R[9
     memset(grad, 0, 5 * sizeof(double));
     for (i = 0; i < pb->m; i++) {
         const size_t p = pb->idx != NULL ? pb->idx[i] : i;
-        const double u[3] = { pb->x1[2 * p], pb->x1[2 * p + 1], 1.0 };
-        const double v[3] = { pb->x2[2 * p], pb->x2[2 * p + 1], 1.0 };
+        /* u, v: the points x^ = x - x~ (the observed points without corrections) */
+        static const double zero[4] = { 0.0, 0.0, 0.0, 0.0 };
+        const double *tl = pb->tilde != NULL ? pb->tilde + 4 * i : zero;
+        const double u[3] = { pb->x1[2 * p] - tl[0], pb->x1[2 * p + 1] - tl[1], 1.0 };
+        const double v[3] = { pb->x2[2 * p] - tl[2], pb->x2[2 * p + 1] - tl[3], 1.0 };
+        const double vo[3] = { pb->x2[2 * p], pb->x2[2 * p + 1], 1.0 };
         double Fu[3], Ftv[3], e, g, sg, d, G[9], jd[5];
         int k;
         epi__matvec(3, F, u, Fu);
         Ftv[0] = F[0] * v[0] + F[3] * v[1] + F[6];
         Ftv[1] = F[1] * v[0] + F[4] * v[1] + F[7];
-        e = epi__dot3(v, Fu);
+        /* e = x^2^T F x^1 + x~2^T (F x^1)_12 + x~1^T (F^T x^2)_12 = x2^T F x^1 + x^2^T F x~1,
+         * the first-order residual of 000 eq. (94) (xi^ . u) in pixels; x~ = 0: the Sampson residual */
+        e = epi__dot3(vo, Fu);
+        if (pb->tilde != NULL)
+            e += tl[0] * Ftv[0] + tl[1] * Ftv[1];
         g = Fu[0] * Fu[0] + Fu[1] * Fu[1] + Ftv[0] * Ftv[0] + Ftv[1] * Ftv[1];
         if (!(g > 0.0))
             return EPI_E_NUMERICAL;
@@ -102,7 +112,7 @@ static epi_status epi__emat_normal(const epi__emat_problem *pb, const double R[9
                     dg += 2.0 * Fu[a] * u[b];
                 if (b < 2)
                     dg += 2.0 * Ftv[b] * v[a];
-                G[3 * a + b] = v[a] * u[b] / sg - 0.5 * d / g * dg;
+                G[3 * a + b] = (vo[a] * u[b] + (b < 2 ? v[a] * tl[b] : 0.0)) / sg - 0.5 * d / g * dg;
             }
         for (k = 0; k < 5; k++)
             jd[k] = epi__dot9(G, dF[k]);

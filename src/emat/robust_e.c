@@ -96,6 +96,7 @@ static void epi__emat_local_opt(const epi__emat_search *s, double E[9], double *
         if (m < 6 || epi__emat_pose_select(E, s->y1, s->y2, s->n, s->mask, R, t, &front) != 0)
             return;
         pb.x1 = s->x1; pb.x2 = s->x2; pb.Ki1 = s->Ki1; pb.Ki2 = s->Ki2; pb.idx = s->idx; pb.m = m;
+        pb.tilde = NULL;
         if (epi__emat_refine(&pb, EPI__EMAT_LO_ITER < s->max_iter ? EPI__EMAT_LO_ITER : s->max_iter, s->tol, R,
                              t, &J, NULL) < 0)
             return;

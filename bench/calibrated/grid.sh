@@ -1,0 +1,41 @@
+#!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
+# The grid of docs/calibrated.md: bench/calibrated on N = 100 and 1000,
+# 0-70% mismatches, sigma = 0.5, 1, 2 px, then PoseLib on the saved scenes.
+# Each configuration is one process (they run JOBS at a time, default 2);
+# every time is the thread CPU time of the call, so the processes do not
+# distort one another's ratios. Output: DIR/*.txt, one table per command,
+# and DIR/all.txt, all of them in order.
+#
+# Usage: bench/calibrated/grid.sh BUILD DIR [JOBS]
+#   BUILD: the build tree (BUILD/bench/calibrated/calibrated); DIR: output.
+# Trials: 500 per N = 100 outlier-free cell and 200 per N = 100 cell with
+# mismatches, 40 and 20 at N = 1000 (about 1 s and 3 s per call there
+# with 50% and 70% mismatches), 2000 for the refit against the bound.
+set -eu
+build=$1
+out=$2
+jobs=${3:-2}
+here=$(cd "$(dirname "$0")" && pwd)
+bin=$build/bench/calibrated/calibrated
+mkdir -p "$out"
+cmds="$out/commands"
+: > "$cmds"
+for s in 0.5 1 2; do
+    echo "s$s-o0 --trials 500 --kcr-trials 2000 --n 100 --outliers 0 --sigma $s" >> "$cmds"
+    echo "s$s-mis --trials 200 --n 100 --outliers 0.1,0.3,0.5,0.7 --sigma $s" >> "$cmds"
+    echo "n1000-s$s-mis --trials 20 --n 1000 --outliers 0.1,0.3,0.5,0.7 --sigma $s" >> "$cmds"
+done
+echo "n1000-o0 --trials 40 --kcr-trials 2000 --n 1000 --outliers 0 --sigma 0.5,1,2" >> "$cmds"
+# one line per job: NAME ARGS...; each job saves its scenes in DIR/NAME
+while read -r name args; do
+    echo "$name $args"
+done < "$cmds" | xargs -P "$jobs" -L 1 sh -c 'name=$1; shift; mkdir -p "$0/$name";
+    OPENBLAS_NUM_THREADS=1 "'"$bin"'" "$@" --save "$0/$name" > "$0/$name.txt";
+    python3 "'"$here"'/run_poselib.py" "$0/$name" > "$0/$name.poselib.txt"' "$out"
+: > "$out/all.txt"
+while read -r name args; do
+    { echo "calibrated $args"; cat "$out/$name.txt"; echo; echo "run_poselib.py on its scenes:";
+      cat "$out/$name.poselib.txt"; echo; } >> "$out/all.txt"
+done < "$cmds"
+cat "$out/all.txt"
