@@ -156,7 +156,10 @@ START_TEST(minimises_reprojection)
     make_gs_scene(&g, 2.0, 40 + (uint64_t)_i);
     ck_assert_int_eq(epi_emat_get_param(est, EPI_EMAT_GOLD_STANDARD, &v), EPI_OK);
     ck_assert(v == 1.0); /* the default */
-    ck_assert_int_eq(epi_emat_estimate(est, g.x1, g.x2, g.n, g.K1, g.K2, E), EPI_OK);
+    {
+        const epi_status st = epi_emat_estimate(est, g.x1, g.x2, g.n, g.K1, g.K2, E);
+        ck_assert_msg(st == EPI_OK, "status %d: %s", (int)st, epi_emat_last_message(est));
+    }
     ck_assert_int_eq(epi_emat_pose(est, R, t), EPI_OK);
     ck_assert_int_eq(epi_emat_get_info(est, EPI_EMAT_INFO_REPROJECTION, &rep), EPI_OK);
     e_gs = reprojection(&g, R, t);

@@ -5,13 +5,14 @@
 # Each configuration is one process (they run JOBS at a time, default 2);
 # every time is the thread CPU time of the call, so the processes do not
 # distort one another's ratios. Output: DIR/*.txt, one table per command,
-# and DIR/all.txt, all of them in order.
+# DIR/all.txt, all of them in order, and DIR/summary.txt (summary.py: one
+# line per configuration, ours against each peer), printed at the end.
 #
 # Usage: bench/calibrated/grid.sh BUILD DIR [JOBS]
 #   BUILD: the build tree (BUILD/bench/calibrated/calibrated); DIR: output.
-# Trials: 500 per N = 100 outlier-free cell and 200 per N = 100 cell with
-# mismatches, 40 and 20 at N = 1000 (about 1 s and 3 s per call there
-# with 50% and 70% mismatches), 2000 for the refit against the bound.
+# Trials: 500 per N = 100 outlier-free cell, 200 per N = 100 cell with
+# 10-50% mismatches and 50 with 70%, 40 and 20 at N = 1000 (0.2-3 s per
+# call of ours there), 2000 for the refit against the bound.
 set -eu
 build=$1
 out=$2
@@ -21,9 +22,12 @@ bin=$build/bench/calibrated/calibrated
 mkdir -p "$out"
 cmds="$out/commands"
 : > "$cmds"
+# 70% mismatches at N = 100 (about 1 s per call of ours, the longest
+# cells) is a command of its own with fewer trials
 for s in 0.5 1 2; do
     echo "s$s-o0 --trials 500 --kcr-trials 2000 --n 100 --outliers 0 --sigma $s" >> "$cmds"
-    echo "s$s-mis --trials 200 --n 100 --outliers 0.1,0.3,0.5,0.7 --sigma $s" >> "$cmds"
+    echo "s$s-mis --trials 200 --n 100 --outliers 0.1,0.3,0.5 --sigma $s" >> "$cmds"
+    echo "s$s-o70 --trials 50 --n 100 --outliers 0.7 --sigma $s" >> "$cmds"
     echo "n1000-s$s-mis --trials 20 --n 1000 --outliers 0.1,0.3,0.5,0.7 --sigma $s" >> "$cmds"
 done
 echo "n1000-o0 --trials 40 --kcr-trials 2000 --n 1000 --outliers 0 --sigma 0.5,1,2" >> "$cmds"
@@ -38,4 +42,7 @@ while read -r name args; do
     { echo "calibrated $args"; cat "$out/$name.txt"; echo; echo "run_poselib.py on its scenes:";
       cat "$out/$name.poselib.txt"; echo; } >> "$out/all.txt"
 done < "$cmds"
-cat "$out/all.txt"
+while read -r name args; do
+    echo "$out/$name.txt" "$out/$name.poselib.txt"
+done < "$cmds" | xargs python3 "$here/summary.py" > "$out/summary.txt"
+cat "$out/all.txt" "$out/summary.txt"

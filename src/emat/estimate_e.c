@@ -174,24 +174,31 @@ static double epi__emat_sampson_sum(const epi__emat_search *s, const double R[9]
 }
 
 /* the reprojection-error Gold Standard from the Sampson refit (R, t) on the
- * inliers of mask; R, t and *J (Sampson, px^2) follow it when it succeeds.
- * @return the reprojection error, px^2, or 0 when it failed (R, t kept) */
-static double epi__emat_gold(epi_emat *est, const epi__emat_search *s, const unsigned char *mask, double *tilde,
-                             double R[9], double t[3], double *J)
+ * inliers of mask; R, t, *J (Sampson, px^2) and *reproj (px^2) follow it
+ * when it succeeds. @return its status; on failure (< 0) R, t are kept
+ * and *reproj = 0 */
+static epi_status epi__emat_gold(epi_emat *est, const epi__emat_search *s, const unsigned char *mask,
+                                 double *tilde, double R[9], double t[3], double *J, double *reproj)
 {
     epi__emat_problem pb;
     double Rg[9], tg[3], Eg = 0.0;
+    epi_status st;
     pb.x1 = s->x1; pb.x2 = s->x2; pb.Ki1 = s->Ki1; pb.Ki2 = s->Ki2; pb.idx = s->idx; pb.tilde = NULL;
     pb.m = epi__emat_indices(mask, s->n, s->idx);
     memcpy(Rg, R, sizeof Rg);
     memcpy(tg, t, sizeof tg);
-    if (pb.m <= 5 || epi__emat_gold_standard(&pb, (int)EPI__EMAT_P(est, EPI_EMAT_MAX_ITER),
-                                             EPI__EMAT_P(est, EPI_EMAT_TOL), tilde, Rg, tg, &Eg, NULL) < 0)
-        return 0.0;
+    *reproj = 0.0;
+    if (pb.m <= 5)
+        return EPI_E_TOO_FEW_POINTS;
+    st = epi__emat_gold_standard(&pb, (int)EPI__EMAT_P(est, EPI_EMAT_MAX_ITER), EPI__EMAT_P(est, EPI_EMAT_TOL),
+                                 tilde, Rg, tg, &Eg, NULL);
+    if (st < 0)
+        return st;
     memcpy(R, Rg, sizeof Rg);
     memcpy(t, tg, sizeof tg);
     *J = epi__emat_sampson_sum(s, R, t, mask, s->idx);
-    return Eg;
+    *reproj = Eg;
+    return st;
 }
 
 static double epi__emat_clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
@@ -330,8 +337,11 @@ epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size
             (void)epi__fail(&est->msg, st, "the refit reached %d iterations", iter);
             out = st;
         }
-        if (EPI__EMAT_P(est, EPI_EMAT_GOLD_STANDARD) != 0.0)
-            reproj = epi__emat_gold(est, &s, est->mask, w.tilde, R, t, &J);
+        if (EPI__EMAT_P(est, EPI_EMAT_GOLD_STANDARD) != 0.0 &&
+            epi__emat_gold(est, &s, est->mask, w.tilde, R, t, &J, &reproj) == EPI_W_NOT_CONVERGED && out == EPI_OK) {
+            (void)epi__fail(&est->msg, EPI_W_NOT_CONVERGED, "the Gold Standard did not settle within its rounds");
+            out = EPI_W_NOT_CONVERGED;
+        }
     }
     if (!isfinite(J)) { /* hostile data: never a non-finite residual as a success */
         st = epi__fail(&est->msg, EPI_E_NUMERICAL, "the residual of the result is not finite");

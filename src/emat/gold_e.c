@@ -22,8 +22,13 @@
 #include "../kernels/kernels.h"
 #include "emat.h"
 
-#define EPI__EMAT_GS_ROUNDS 20  /* alternations at most */
-#define EPI__EMAT_GS_STEP 1e-10 /* rad: a pose step below this has settled */
+/* The alternation converges linearly, in 4-7 rounds to 1e-7 on the sphere
+ * scenes of check_emat_gs (sigma 2 px); below that each round's
+ * Levenberg-Marquardt, stopped at a relative decrease of EPI_EMAT_TOL,
+ * moves the pose by a few 1e-8 and the rounds only creep. 1e-6 is 0.2% of
+ * the pose's standard deviation at sigma = 0.5 px and N = 1000 (5e-4 rad). */
+#define EPI__EMAT_GS_ROUNDS 20 /* alternations at most */
+#define EPI__EMAT_GS_STEP 1e-6 /* a pose step below this (epi__emat_gs_step) has settled */
 
 /* step 2 for the pose (R, t); @return sum |x~|^2 (px^2) */
 static double epi__emat_gs_correct(const epi__emat_problem *pb, const double R[9], const double t[3],
@@ -53,13 +58,18 @@ static double epi__emat_gs_correct(const epi__emat_problem *pb, const double R[9
     return sum;
 }
 
-/* angle of the rotation R0^T R plus the angle between t0 and t, rad */
+/* |R - R0| + |t - t0| (Frobenius): about the rotation angle plus the angle
+ * between the translations, resolved down to rounding (an angle from acos
+ * of a cosine bottoms out at 1e-8) */
 static double epi__emat_gs_step(const double R0[9], const double t0[3], const double R[9], const double t[3])
 {
-    double c = 0.5 * (epi__dot9(R0, R) - 1.0), ct = epi__dot3(t0, t);
-    c = c > 1.0 ? 1.0 : (c < -1.0 ? -1.0 : c);
-    ct = ct > 1.0 ? 1.0 : (ct < -1.0 ? -1.0 : ct);
-    return acos(c) + acos(ct);
+    double s = 0.0;
+    int k;
+    for (k = 0; k < 9; k++)
+        s += (R[k] - R0[k]) * (R[k] - R0[k]);
+    for (k = 0; k < 3; k++)
+        s += (t[k] - t0[k]) * (t[k] - t0[k]);
+    return sqrt(s);
 }
 
 epi_status epi__emat_gold_standard(const epi__emat_problem *pb, int max_iter, double tol, double *tilde,
