@@ -357,8 +357,10 @@ START_TEST(arena_limits)
     ck_assert_int_eq(epi_fmat_memory_bound(SIZE_MAX / 64), 0);
     ck_assert_int_eq(epi_recon_memory_bound(SIZE_MAX / 64), 0);
     ck_assert_int_eq(epi_hmat_memory_bound(SIZE_MAX / 64), 0);
-    /* emat: 4n doubles, n indices, 2n bytes and the n-byte mask */
-    ck_assert_uint_ge(epi_emat_memory_bound(SIZE_MAX / 64), (35 + sizeof(size_t)) * (SIZE_MAX / 64));
+    /* emat: 8n doubles (normalised points, the Gold Standard's corrections), n indices, 2n bytes and the
+     * n-byte mask */
+    ck_assert_int_eq(epi_emat_memory_bound(SIZE_MAX / 64), 0);
+    ck_assert_uint_ge(epi_emat_memory_bound(SIZE_MAX / 128), (67 + sizeof(size_t)) * (SIZE_MAX / 128));
     ck_assert_uint_ge(epi_fmat_memory_bound(SIZE_MAX / 256), 124 * (SIZE_MAX / 256));
     /* recon: its own 177 bytes a point, the robust run's 98 and a search handle's */
     ck_assert_int_eq(epi_recon_memory_bound(SIZE_MAX / 256), 0);
