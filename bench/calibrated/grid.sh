@@ -11,7 +11,7 @@
 # Usage: bench/calibrated/grid.sh BUILD DIR [JOBS]
 #   BUILD: the build tree (BUILD/bench/calibrated/calibrated); DIR: output.
 # Trials: 500 per N = 100 outlier-free cell, 200 per N = 100 cell with
-# 10-50% mismatches and 50 with 70%, 40 and 20 at N = 1000 (0.2-3 s per
+# 10-50% mismatches (80 at 50% and sigma = 2 px) and 50 with 70%, 40 and 20 at N = 1000 (0.2-3 s per
 # call of ours there), 2000 for the refit against the bound.
 set -eu
 build=$1
@@ -23,10 +23,16 @@ mkdir -p "$out"
 cmds="$out/commands"
 : > "$cmds"
 # 70% mismatches at N = 100 (about 1 s per call of ours, the longest
-# cells) is a command of its own with fewer trials
+# cells), and 50% at sigma = 2 px, are commands of their own with fewer
+# trials
 for s in 0.5 1 2; do
     echo "s$s-o0 --trials 500 --kcr-trials 2000 --n 100 --outliers 0 --sigma $s" >> "$cmds"
-    echo "s$s-mis --trials 200 --n 100 --outliers 0.1,0.3,0.5 --sigma $s" >> "$cmds"
+    if [ "$s" = 2 ]; then
+        echo "s$s-mis --trials 200 --n 100 --outliers 0.1,0.3 --sigma $s" >> "$cmds"
+        echo "s$s-o50 --trials 80 --n 100 --outliers 0.5 --sigma $s" >> "$cmds"
+    else
+        echo "s$s-mis --trials 200 --n 100 --outliers 0.1,0.3,0.5 --sigma $s" >> "$cmds"
+    fi
     echo "s$s-o70 --trials 50 --n 100 --outliers 0.7 --sigma $s" >> "$cmds"
     echo "n1000-s$s-mis --trials 20 --n 1000 --outliers 0.1,0.3,0.5,0.7 --sigma $s" >> "$cmds"
 done

@@ -10,6 +10,7 @@ Usage: python3 summary.py FILE...   (bench/calibrated/grid.sh calls it)
 """
 from __future__ import annotations
 
+import re
 import sys
 
 OURS = "epi_emat defaults (automatic threshold)"
@@ -36,7 +37,10 @@ def cells(paths):
                 if c[3] == OURS and n_trials is not None:
                     trials[key] = n_trials
             elif "KCR bound" in line and last is not None:
-                bound[(last[0], last[2])] = c[3]
+                m = re.search(r"(\d+) trials: RMS error / KCR bound ([\d.]+ \+- [\d.]+), covariance-predicted / "
+                              r"Monte Carlo error ([\d.]+ \+- [\d.]+)", c[3])
+                if m:
+                    bound[(last[0], last[2])] = m.groups()
     return rows, bound, trials
 
 
@@ -67,10 +71,10 @@ def main(paths):
         print("| " + " | ".join(out) + " |")
     if bound:
         print()
-        print("| N | sigma px | refit on outlier-free data |")
-        print("|---:|---:|---|")
+        print("| N | sigma px | trials | RMS pose error / KCR bound | covariance-predicted / Monte Carlo error |")
+        print("|---:|---:|---:|---:|---:|")
         for (n, s) in sorted(bound):
-            print("| %d | %.1f | %s |" % (n, s, bound[(n, s)]))
+            print("| %d | %.1f | %s | %s | %s |" % ((n, s) + bound[(n, s)]))
 
 
 if __name__ == "__main__":
