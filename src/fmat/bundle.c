@@ -4,7 +4,21 @@
  * minimised by alternating: F for the current corrected points (EFNS on the
  * carriers xi^ of eq. 94), then the corrections x~ (eq. 99 / 001 eq. 4.14).
  * When EFNS does not converge the paper's fallback is used: projective
- * Gauss-Newton, then optimal correction, then 7-parameter LM. */
+ * Gauss-Newton, then optimal correction, then 7-parameter LM.
+ *
+ * The alternation is run first in its joint form: EFNS iterations on the
+ * plain carriers until F moves by less than EPI__GS_JOINT_START, then
+ * EFNS iterations each of which first updates x~ for the current F (one
+ * pass over the points for both, epi__gs_pass). Its fixed points are the
+ * alternation's: F is the EFNS solution for the corrected points and x~
+ * the corrections for F. Each round of the alternation runs EFNS to
+ * convergence for corrections that the next round changes again (after
+ * the first round F moves by some 1e-7, after the second by less than
+ * tol), so the joint form reaches the same point within tol in about as
+ * many passes as EFNS alone (the iteration counts of bench/speed), against
+ * three rounds of EFNS and corrections. When it fails or does not converge
+ * within EPI__GS_JOINT_MAX iterations, the rounds below are run from the
+ * start. Trial fits of robust estimation (one step) run one round. */
 #include "methods.h"
 
 /* An alternation that still moves F by more than EPI__GS_STALL_STEP after
@@ -15,6 +29,61 @@
  * times the cost of EFNS. */
 #define EPI__GS_STALL_ITER 10
 #define EPI__GS_STALL_STEP 1e-3
+
+/* The joint form switches from plain EFNS iterations to corrected ones
+ * once F moves by less than this: where EFNS's steps are this small its
+ * iterations contract by two to three orders of magnitude (efns.c), so
+ * the corrections, which move F by some 1e-7, are updated at about the
+ * rate F settles. Farther out they would be recomputed at F that is still
+ * moving, at the price of the slower pass. */
+#define EPI__GS_JOINT_START 1e-4
+/* EFNS converges in 6-14 iterations, some 30 with the paper's midpoint */
+#define EPI__GS_JOINT_MAX 40
+
+/* Not inlined: its 9 x 9 matrices would join the frame of the rounds
+ * below, which call LM7 (the stack budget of tests/stack counts the
+ * deepest chain). */
+#if defined(__GNUC__)
+#  define EPI__GS_NOINLINE __attribute__((noinline))
+#else
+#  define EPI__GS_NOINLINE
+#endif
+
+/* The joint form. it->converged = 0 when it did not converge (u and
+ * tilde are then scratch). */
+static EPI__GS_NOINLINE epi_status epi__gs_joint(epi__msg *msg, const epi__data *d, double u[9],
+                                                const epi__opts *o, epi__iterinfo *it, double *tilde,
+                                                double *E_out)
+{
+    epi__efns_relax r;
+    double M[81], L[81], step = HUGE_VAL, E = 0.0;
+    int k, corrected = 0, done = 0;
+    epi__efns_relax_init(&r, o);
+    memset(tilde, 0, 4 * d->n * sizeof(double)); /* step 2: x^ = x, x~ = 0 */
+    it->converged = 0;
+    for (k = 1; k <= o->max_iter && k <= EPI__GS_JOINT_MAX; k++) {
+        it->iterations = k;
+        if (corrected > 0 || step < EPI__GS_JOINT_START) {
+            /* steps 5-6 (eqs. 99-100) for u, then step 3 at the new x^ */
+            EPI_FAIL_IF(epi__gs_pass(d, u, tilde, M, L, &E) < 0, msg, EPI_E_NUMERICAL,
+                        "Gold Standard: a weight (u, V0 u) vanished or the corrections are not finite");
+            corrected++;
+        } else {
+            EPI_FAIL_IF(epi__accum_ml(d, u, M, L, NULL) < 0, msg, EPI_E_NUMERICAL,
+                        "EFNS: a weight (u, V0 u) vanished");
+        }
+        /* step 4, one EFNS iteration */
+        EPI_TRY(epi__efns_step(msg, &r, M, L, u, o->tol, &step, &done));
+        /* the corrections updated twice at the last F, as the alternation's
+         * second round at the earliest: F moved by less than tol since */
+        if (done && corrected >= 2) {
+            it->converged = 1;
+            break;
+        }
+    }
+    *E_out = E;
+    return EPI_OK;
+}
 
 /* Update x~ for u (eq. 99) and return E = sum |x~|^2 (001 eq. 4.16). */
 static double epi__gs_update_tilde(const epi__data *d, const double u[9], double *tilde)
@@ -38,6 +107,13 @@ epi_status epi__fmat_gold_standard(epi__msg *msg, const epi__data *d, double u[9
     double u0[9], E = 0.0, step;
     int k, all_converged = 1;
     *method_out = EPI_FMAT_METHOD_GOLD_STANDARD;
+    if (!o->trial) {
+        /* without a message: when it fails, the rounds decide */
+        memcpy(u0, u, sizeof u0);
+        if (epi__gs_joint(NULL, d, u, o, it, tilde, E_out) >= 0 && it->converged)
+            return EPI_OK;
+        memcpy(u, u0, sizeof u0);
+    }
     memset(tilde, 0, 4 * d->n * sizeof(double)); /* step 2: x^ = x, x~ = 0 */
     dh.tilde = tilde;
     it->converged = 0;

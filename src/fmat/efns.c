@@ -43,66 +43,85 @@ static void epi__efns_project(const double X[81], const double c[9], double Y[81
             Y[9 * i + j] = Y[9 * j + i] = X[9 * i + j] - c[i] * w[j] - w[i] * c[j] + cw * c[i] * c[j];
 }
 
+void epi__efns_relax_init(epi__efns_relax *r, const epi__opts *o)
+{
+    r->local = o->trial ? EPI__EFNS_LOCAL_TRIAL : EPI__EFNS_LOCAL;
+    r->prev_step = HUGE_VAL;
+    r->growing = 0;
+    r->midpoint = 0;
+}
+
+epi_status epi__efns_step(epi__msg *msg, epi__efns_relax *r, const double M[81], const double L[81], double u[9],
+                          double tol, double *step_out, int *done)
+{
+    double X[81], Y[81], eval[9], evec[81], c[9], uh[9], un[9], dlt[9], start[18];
+    const double *v1 = evec, *v2 = evec + 9;
+    double p1, p2, step, dc;
+    int i;
+    *done = 0;
+    /* step 2: X (eq. 20), P_u+ (eq. 58), Y = P X P (eq. 61) */
+    for (i = 0; i < 81; i++)
+        X[i] = M[i] - L[i];
+    epi__cofactor(u, c);
+    EPI_FAIL_IF(!(epi__normalize9(c) > 0.0), msg, EPI_E_DEGENERATE, "EFNS: F has rank below 2");
+    epi__efns_project(X, c, Y);
+    /* step 3: eq. (64), the two smallest eigenvalues. Y c = 0 and Y u is
+     * small near the solution, so {u, c} spans a close guess of their
+     * subspace: inverse iteration from it, the full decomposition when
+     * that cannot certify its result */
+    memcpy(start, u, 9 * sizeof(double));
+    memcpy(start + 9, c, 9 * sizeof(double));
+    if (epi__la_sym_eig_lowest(9, 2, Y, start, eval, evec) != EPI_OK)
+        EPI_FAIL_IF(epi__la_sym_eig(9, Y, eval, evec) < 0, msg, EPI_E_NUMERICAL, "EFNS: eigen-decomposition failed");
+    /* step 4: eq. (65) */
+    p1 = epi__dot9(u, v1);
+    p2 = epi__dot9(u, v2);
+    for (i = 0; i < 9; i++)
+        uh[i] = p1 * v1[i] + p2 * v2[i];
+    /* step 5: eq. (66), u' = N[P u^] */
+    dc = epi__dot9(c, uh);
+    for (i = 0; i < 9; i++)
+        un[i] = uh[i] - dc * c[i];
+    EPI_FAIL_IF(!(epi__normalize9(un) > 0.0), msg, EPI_E_NUMERICAL, "EFNS: the projected vector vanished");
+    epi__u_align(un, u);
+    /* step 6: stop, or relax towards u' */
+    step = epi__u_distance(un, u);
+    *step_out = step;
+    if (step < tol) {
+        memcpy(u, un, sizeof un);
+        *done = 1;
+        return EPI_OK;
+    }
+    r->growing = (step >= r->prev_step) ? r->growing + 1 : 0;
+    if (r->growing >= 2)
+        r->midpoint = 1;
+    r->prev_step = step;
+    if (r->midpoint || step > r->local) {
+        for (i = 0; i < 9; i++)
+            u[i] += un[i];
+    } else {
+        for (i = 0; i < 9; i++)
+            dlt[i] = un[i] - u[i];
+        dc = epi__dot9(dlt, c);
+        for (i = 0; i < 9; i++)
+            u[i] += dlt[i] - (2.0 / 3.0) * dc * c[i];
+    }
+    epi__normalize9(u);
+    return EPI_OK;
+}
+
 epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o, epi__iterinfo *it)
 {
-    double M[81], L[81], X[81], Y[81], eval[9], evec[81], c[9], uh[9], un[9], dlt[9], start[18];
-    const double local = o->trial ? EPI__EFNS_LOCAL_TRIAL : EPI__EFNS_LOCAL;
-    double prev_step = HUGE_VAL;
-    int k, i, growing = 0, midpoint = 0;
+    double M[81], L[81], step;
+    epi__efns_relax r;
+    int k, done = 0;
+    epi__efns_relax_init(&r, o);
     it->converged = 0;
-    for (k = 1; k <= o->max_iter; k++) {
-        double p1, p2, step, dc;
-        const double *v1 = evec, *v2 = evec + 9;
+    for (k = 1; k <= o->max_iter && !done; k++) {
         it->iterations = k;
-        /* step 2: X (eq. 20), P_u+ (eq. 58), Y = P X P (eq. 61) */
         EPI_FAIL_IF(epi__accum_ml(d, u, M, L, NULL) < 0, msg, EPI_E_NUMERICAL, "EFNS: a weight (u, V0 u) vanished");
-        for (i = 0; i < 81; i++)
-            X[i] = M[i] - L[i];
-        epi__cofactor(u, c);
-        EPI_FAIL_IF(!(epi__normalize9(c) > 0.0), msg, EPI_E_DEGENERATE, "EFNS: F has rank below 2");
-        epi__efns_project(X, c, Y);
-        /* step 3: eq. (64), the two smallest eigenvalues. Y c = 0 and Y u is
-         * small near the solution, so {u, c} spans a close guess of their
-         * subspace: inverse iteration from it, the full decomposition when
-         * that cannot certify its result */
-        memcpy(start, u, 9 * sizeof(double));
-        memcpy(start + 9, c, 9 * sizeof(double));
-        if (epi__la_sym_eig_lowest(9, 2, Y, start, eval, evec) != EPI_OK)
-            EPI_FAIL_IF(epi__la_sym_eig(9, Y, eval, evec) < 0, msg, EPI_E_NUMERICAL,
-                        "EFNS: eigen-decomposition failed");
-        /* step 4: eq. (65) */
-        p1 = epi__dot9(u, v1);
-        p2 = epi__dot9(u, v2);
-        for (i = 0; i < 9; i++)
-            uh[i] = p1 * v1[i] + p2 * v2[i];
-        /* step 5: eq. (66), u' = N[P u^] */
-        dc = epi__dot9(c, uh);
-        for (i = 0; i < 9; i++)
-            un[i] = uh[i] - dc * c[i];
-        EPI_FAIL_IF(!(epi__normalize9(un) > 0.0), msg, EPI_E_NUMERICAL, "EFNS: the projected vector vanished");
-        epi__u_align(un, u);
-        /* step 6: stop, or relax towards u' */
-        step = epi__u_distance(un, u);
-        if (step < o->tol) {
-            memcpy(u, un, sizeof un);
-            it->converged = 1;
-            break;
-        }
-        growing = (step >= prev_step) ? growing + 1 : 0;
-        if (growing >= 2)
-            midpoint = 1;
-        prev_step = step;
-        if (midpoint || step > local) {
-            for (i = 0; i < 9; i++)
-                u[i] += un[i];
-        } else {
-            for (i = 0; i < 9; i++)
-                dlt[i] = un[i] - u[i];
-            dc = epi__dot9(dlt, c);
-            for (i = 0; i < 9; i++)
-                u[i] += dlt[i] - (2.0 / 3.0) * dc * c[i];
-        }
-        epi__normalize9(u);
+        EPI_TRY(epi__efns_step(msg, &r, M, L, u, o->tol, &step, &done));
     }
+    it->converged = done;
     return EPI_OK;
 }

@@ -55,6 +55,19 @@ epi_status epi__fmat_optimal_correct(epi__msg *msg, const epi__data *d, double u
 epi_status epi__fmat_lm7(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o, epi__iterinfo *it);
 epi_status epi__fmat_cfns(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o, epi__iterinfo *it);
 epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o, epi__iterinfo *it);
+/** The state of EFNS's step-6 relaxation (efns.c) between iterations. */
+typedef struct epi__efns_relax {
+    double local;     /* steps below this take the split relaxation */
+    double prev_step; /* the last step */
+    int growing;      /* steps in a row that did not shrink */
+    int midpoint;     /* 1: the paper's midpoint from now on */
+} epi__efns_relax;
+void epi__efns_relax_init(epi__efns_relax *r, const epi__opts *o);
+/** One EFNS iteration, steps 2-6, from M and L of eq. (21) accumulated at
+ *  u: u moves to the relaxed update (to u' itself, with *done = 1, when
+ *  *step_out = |u' - u| < tol). */
+epi_status epi__efns_step(epi__msg *msg, epi__efns_relax *r, const double M[81], const double L[81], double u[9],
+                          double tol, double *step_out, int *done);
 
 /** Gold Standard (section 7): EFNS-based bundle adjustment. @p d->tilde must
  *  be NULL; @p tilde is 4n doubles of scratch that receives the final

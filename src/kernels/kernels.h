@@ -232,6 +232,13 @@ epi_status epi__accum_hessian(const epi__data *d, const double u[9], double M[81
  *  symmetric 9 x 9): the leverage of point i for a fit at u whose
  *  covariance is V (src/fmat/robust/refit.c). HUGE_VAL where (u, V0 u) vanishes. */
 void epi__leverage_forms(const epi__data *d, const double u[9], const double V[81], double *out);
+/** One pass of the Gold Standard (corrected_pass.c): tilde (4n, px) is
+ *  updated for u by eq. (99) about x^ = x - tilde, then M and L of eq. (21)
+ *  are accumulated at u for xi^ (eq. 94) at the new x^; *E_out = sum of
+ *  |x~|^2 of the new corrections (eq. 71, px^2). d->tilde is ignored.
+ *  @return EPI_E_NUMERICAL if some (u, V0 u) vanishes or a sum is not finite. */
+epi_status epi__gs_pass(const epi__data *d, const double u[9], double *tilde, double M[81], double L[81],
+                        double *E_out);
 /** J of eq. (14) at u (in px^2); a huge value if some (u, V0 u) vanishes. */
 double epi__residual(const epi__data *d, const double u[9]);
 
