@@ -61,6 +61,7 @@ static EPI__GS_NOINLINE epi_status epi__gs_joint(epi__msg *msg, const epi__data 
     epi__efns_relax_init(&r, o);
     memset(tilde, 0, 4 * d->n * sizeof(double)); /* step 2: x^ = x, x~ = 0 */
     it->converged = 0;
+    EPI_TRY(epi__efns_start(msg, o, u));
     for (k = 1; k <= o->max_iter && k <= EPI__GS_JOINT_MAX; k++) {
         it->iterations = k;
         if (corrected > 0 || step < EPI__GS_JOINT_START) {

@@ -110,6 +110,17 @@ epi_status epi__efns_step(epi__msg *msg, epi__efns_relax *r, const double M[81],
     return EPI_OK;
 }
 
+epi_status epi__efns_start(epi__msg *msg, const epi__opts *o, double u[9])
+{
+    /* A start of rank 3 (LS, Taubin) costs EFNS about one iteration more
+     * than its rank-2 projection: its first steps, largely along u+, then
+     * contract by a factor of about 0.5 instead of 1e-3 (bench/speed
+     * prints the iteration counts). A trial fit starts from a rank-2 F. */
+    if (o->trial)
+        return EPI_OK;
+    return epi__fmat_svd_correct(msg, u);
+}
+
 epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const epi__opts *o, epi__iterinfo *it)
 {
     double M[81], L[81], step;
@@ -117,6 +128,7 @@ epi_status epi__fmat_efns(epi__msg *msg, const epi__data *d, double u[9], const 
     int k, done = 0;
     epi__efns_relax_init(&r, o);
     it->converged = 0;
+    EPI_TRY(epi__efns_start(msg, o, u));
     for (k = 1; k <= o->max_iter && !done; k++) {
         it->iterations = k;
         EPI_FAIL_IF(epi__accum_ml(d, u, M, L, NULL) < 0, msg, EPI_E_NUMERICAL, "EFNS: a weight (u, V0 u) vanished");

@@ -63,6 +63,8 @@ typedef struct epi__efns_relax {
     int midpoint;     /* 1: the paper's midpoint from now on */
 } epi__efns_relax;
 void epi__efns_relax_init(epi__efns_relax *r, const epi__opts *o);
+/** EFNS's start: u projected to rank 2 (SVD correction), except in a trial fit. */
+epi_status epi__efns_start(epi__msg *msg, const epi__opts *o, double u[9]);
 /** One EFNS iteration, steps 2-6, from M and L of eq. (21) accumulated at
  *  u: u moves to the relaxed update (to u' itself, with *done = 1, when
  *  *step_out = |u' - u| < tol). */

@@ -172,25 +172,31 @@ static epi_status epi__accum_ml_kron(const epi__data *d, const double u[9], doub
     memcpy(v, u, sizeof v); /* a local copy: stores into B could alias u for all the compiler knows */
     for (i0 = 0; i0 < d->n; i0 += EPI__MBLOCK) {
         const size_t nb = epi__mblock_len(d->n, i0);
-        double w[EPI__MBLOCK], ej[EPI__MBLOCK], c[EPI__MBLOCK];
+        double w[EPI__MBLOCK], ej[EPI__MBLOCK], c[EPI__MBLOCK], qk[EPI__MBLOCK];
         int k;
         epi__mblock_load(d, i0, nb, &B);
         for (k = 0; k < EPI__MBLOCK; k++) {
             /* e = (u, xi) = a^T U b, q = (u, V0 u) as epi__v0_quad, weight
-             * 1 / q: eq. (21); written out so that the loop vectorises */
+             * 1 / q: eq. (21); written out, and without a test of q (which
+             * keeps gcc from vectorising the loop under its default
+             * -ftrapping-math), so that the loop vectorises */
             const double x = B.ax[k], y = B.ay[k], xp = B.bx[k], yp = B.by[k];
             const double r0 = v[0] * xp + v[1] * yp + v[2] * f0, r1 = v[3] * xp + v[4] * yp + v[5] * f0;
             const double r2 = v[6] * xp + v[7] * yp + v[8] * f0;
             const double c0 = v[0] * x + v[3] * y + v[6] * f0, c1 = v[1] * x + v[4] * y + v[7] * f0;
             const double q = r0 * r0 + r1 * r1 + c0 * c0 + c1 * c1;
             const double e = x * r0 + y * r1 + f0 * r2;
-            const int ok = q > 0.0;
-            const double wk = ok ? B.w[k] / q : 0.0;
-            bad |= (size_t)k < nb && !ok;
+            const double wk = B.w[k] / q;
+            qk[k] = q;
             w[k] = wk;
             ej[k] = e * e * wk;
             c[k] = ej[k] * wk; /* eq. (21), L = sum c V0[xi] */
         }
+        for (k = 0; k < EPI__MBLOCK; k++)
+            if (!(qk[k] > 0.0)) { /* a vanishing weight: no result (an unused slot copies slot 0) */
+                bad |= (size_t)k < nb;
+                w[k] = ej[k] = c[k] = 0.0;
+            }
         sumJ += epi__lanes_sum(ej);
         if (L != NULL) {
             double ra[6] = { 0 }, rb[6] = { 0 };
