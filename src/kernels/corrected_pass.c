@@ -28,8 +28,7 @@ typedef struct epi__cblock {
     double ax[EPI__CB], ay[EPI__CB], bx[EPI__CB], by[EPI__CB];     /* observed, centred px */
     double hx[EPI__CB], hy[EPI__CB], hxp[EPI__CB], hyp[EPI__CB];   /* x^ = x - x~ */
     double t[4][EPI__CB];                                          /* x~ */
-    double q[EPI__CB], e[EPI__CB];                                 /* (u, V0[xi^] u), (u, xi^) */
-    double r0[EPI__CB], r1[EPI__CB], c0[EPI__CB], c1[EPI__CB];     /* rows 1-2 of F b^ and F^T a^ */
+    double q[EPI__CB];                                             /* (u, V0[xi^] u) */
     double w[EPI__CB]; /* 1, 0 in unused slots; then the weights 1 / (u, V0 u) */
     double xi[9][EPI__CB];
     double wxi[9][EPI__CB];
@@ -76,6 +75,60 @@ static void epi__tile3(const double *r0, const double *r1, const double *r2, con
     out[7] += s21[0] + s21[1];
     out[8] += s22[0] + s22[1];
 }
+
+/* the upper triangle of a diagonal tile (r = c): out[0, 1, 2, 4, 5, 8] */
+static void epi__tile3_upper(const double *r0, const double *r1, const double *r2, const double *c0,
+                             const double *c1, const double *c2, double out[9])
+{
+    epi__cv2d s00 = { 0.0, 0.0 }, s01 = s00, s02 = s00, s11 = s00, s12 = s00, s22 = s00, a0, a1, a2, b0, b1, b2;
+    int k;
+#pragma GCC unroll 1
+    for (k = 0; k < EPI__CB; k += 2) {
+        memcpy(&b0, c0 + k, sizeof b0);
+        memcpy(&b1, c1 + k, sizeof b1);
+        memcpy(&b2, c2 + k, sizeof b2);
+        memcpy(&a0, r0 + k, sizeof a0);
+        s00 += a0 * b0;
+        s01 += a0 * b1;
+        s02 += a0 * b2;
+        memcpy(&a1, r1 + k, sizeof a1);
+        s11 += a1 * b1;
+        s12 += a1 * b2;
+        memcpy(&a2, r2 + k, sizeof a2);
+        s22 += a2 * b2;
+    }
+    out[0] += s00[0] + s00[1];
+    out[1] += s01[0] + s01[1];
+    out[2] += s02[0] + s02[1];
+    out[4] += s11[0] + s11[1];
+    out[5] += s12[0] + s12[1];
+    out[8] += s22[0] + s22[1];
+}
+
+/* out += sum c (x^2, x y, x, y^2, y) over the block, x = h1, y = h2 */
+static void epi__v0_sums5(const double *c, const double *h1, const double *h2, double out[5])
+{
+    epi__cv2d s0 = { 0.0, 0.0 }, s1 = s0, s2 = s0, s3 = s0, s4 = s0, cv, x, y, cx, cy;
+    int k;
+#pragma GCC unroll 1
+    for (k = 0; k < EPI__CB; k += 2) {
+        memcpy(&cv, c + k, sizeof cv);
+        memcpy(&x, h1 + k, sizeof x);
+        memcpy(&y, h2 + k, sizeof y);
+        cx = cv * x;
+        cy = cv * y;
+        s0 += cx * x;
+        s1 += cx * y;
+        s2 += cx;
+        s3 += cy * y;
+        s4 += cy;
+    }
+    out[0] += s0[0] + s0[1];
+    out[1] += s1[0] + s1[1];
+    out[2] += s2[0] + s2[1];
+    out[3] += s3[0] + s3[1];
+    out[4] += s4[0] + s4[1];
+}
 #else
 static void epi__tile3(const double *r0, const double *r1, const double *r2, const double *c0, const double *c1,
                        const double *c2, double out[9])
@@ -92,19 +145,35 @@ static void epi__tile3(const double *r0, const double *r1, const double *r2, con
     for (i = 0; i < 9; i++)
         out[i] += s[i][0] + s[i][1];
 }
-#endif
-
-/* sum_k a_k b_k over a block, in two interleaved partial sums */
-static inline double epi__cdot(const double *a, const double *b)
+static void epi__tile3_upper(const double *r0, const double *r1, const double *r2, const double *c0,
+                             const double *c1, const double *c2, double out[9])
 {
-    double s0 = 0.0, s1 = 0.0;
-    int k;
-    for (k = 0; k < EPI__CB; k += 2) {
-        s0 += a[k] * b[k];
-        s1 += a[k + 1] * b[k + 1];
-    }
-    return s0 + s1;
+    double t[9] = { 0.0 };
+    epi__tile3(r0, r1, r2, c0, c1, c2, t);
+    out[0] += t[0];
+    out[1] += t[1];
+    out[2] += t[2];
+    out[4] += t[4];
+    out[5] += t[5];
+    out[8] += t[8];
 }
+static void epi__v0_sums5(const double *c, const double *h1, const double *h2, double out[5])
+{
+    double s[5][2] = { { 0.0 } };
+    int k, l;
+    for (k = 0; k < EPI__CB; k += 2)
+        for (l = 0; l < 2; l++) {
+            const double cx = c[k + l] * h1[k + l], cy = c[k + l] * h2[k + l];
+            s[0][l] += cx * h1[k + l];
+            s[1][l] += cx * h2[k + l];
+            s[2][l] += cx;
+            s[3][l] += cy * h2[k + l];
+            s[4][l] += cy;
+        }
+    for (k = 0; k < 5; k++)
+        out[k] += s[k][0] + s[k][1];
+}
+#endif
 
 /* The tiles (row block, column block) of the upper triangle of 3 x 3 blocks. */
 static const unsigned char epi__tile_rb[6] = { 0, 0, 0, 1, 1, 2 };
@@ -125,96 +194,104 @@ static void epi__cblock_load(const epi__data *d, const double *tilde, size_t i0,
     }
 }
 
-/* For the corrections in B->t: x^, (u, V0[xi^] u), the rows r0, r1 of
- * F b^ and c0, c1 of F^T a^ (eq. 99's direction), and e = (u, xi^). All
- * in the block (one object: the compiler sees that the rows do not
- * overlap, and vectorises the loop). */
-static void epi__cblock_eval(const double v[9], double f0, epi__cblock *B)
+/* At slot k with the corrections t: x^ = x - t into B->hx.., and the
+ * rows s0, s1, s2 of U b^ and g0, g1 of U^T a^; returns
+ * q = (u, V0[xi^] u) (rows 1-2 only, eq. 99's direction) and *e = (u, xi^)
+ * = a^T U b^ + ta^T U b^ + a^^T U tb (the three terms of eq. 94). */
+static inline double epi__cslot_eval(const double v[9], double f0, epi__cblock *B, int k, const double t[4],
+                                     double *e, double sg[4])
 {
-    int k;
-    for (k = 0; k < EPI__CB; k++) {
-        const double t0 = B->t[0][k], t1 = B->t[1][k], t2 = B->t[2][k], t3 = B->t[3][k];
-        const double x = B->ax[k] - t0, y = B->ay[k] - t1, xp = B->bx[k] - t2, yp = B->by[k] - t3;
-        const double s0 = v[0] * xp + v[1] * yp + v[2] * f0, s1 = v[3] * xp + v[4] * yp + v[5] * f0;
-        const double s2 = v[6] * xp + v[7] * yp + v[8] * f0;
-        const double g0 = v[0] * x + v[3] * y + v[6] * f0, g1 = v[1] * x + v[4] * y + v[7] * f0;
-        B->hx[k] = x;
-        B->hy[k] = y;
-        B->hxp[k] = xp;
-        B->hyp[k] = yp;
-        B->q[k] = s0 * s0 + s1 * s1 + g0 * g0 + g1 * g1;
-        /* a^T U b^ + ta^T U b^ + a^^T U tb, the three terms of (u, xi^) */
-        B->e[k] = B->ax[k] * s0 + B->ay[k] * s1 + f0 * s2 + g0 * t2 + g1 * t3;
-        B->r0[k] = s0;
-        B->r1[k] = s1;
-        B->c0[k] = g0;
-        B->c1[k] = g1;
-    }
+    const double x = B->ax[k] - t[0], y = B->ay[k] - t[1], xp = B->bx[k] - t[2], yp = B->by[k] - t[3];
+    const double s0 = v[0] * xp + v[1] * yp + v[2] * f0, s1 = v[3] * xp + v[4] * yp + v[5] * f0;
+    const double s2 = v[6] * xp + v[7] * yp + v[8] * f0;
+    const double g0 = v[0] * x + v[3] * y + v[6] * f0, g1 = v[1] * x + v[4] * y + v[7] * f0;
+    B->hx[k] = x;
+    B->hy[k] = y;
+    B->hxp[k] = xp;
+    B->hyp[k] = yp;
+    *e = B->ax[k] * s0 + B->ay[k] * s1 + f0 * s2 + g0 * t[2] + g1 * t[3];
+    sg[0] = s0;
+    sg[1] = s1;
+    sg[2] = g0;
+    sg[3] = g1;
+    return s0 * s0 + s1 * s1 + g0 * g0 + g1 * g1;
 }
 
 /* The loops below divide by q without a test, so that they vectorise (a
  * comparison in the loop keeps gcc from vectorising it under its default
- * -ftrapping-math); the rare slots where q vanishes are set afterwards,
- * here: x~ = 0 and no weight. */
-static void epi__cblock_fix(epi__cblock *B, double *out)
-{
-    int k;
-    for (k = 0; k < EPI__CB; k++)
-        if (!(B->q[k] > 0.0)) {
-            B->t[0][k] = B->t[1][k] = B->t[2][k] = B->t[3][k] = 0.0;
-            out[k] = 0.0;
-        }
-}
+ * -ftrapping-math); the rare slots where q vanishes are set afterwards. */
 
-/* eq. (99): x~ <- (u, xi^) / (u, V0 u) (F b^, F^T a^) rows 1-2, 0 where
- * (u, V0 u) vanishes (x^ at the epipoles: no direction of correction);
- * Ek = |x~|^2 (0 in unused slots) */
-static void epi__cblock_correct(epi__cblock *B, double *Ek)
+/* eq. (99) for the corrections in B->t: x~ <- (u, xi^) / (u, V0 u)
+ * (F b^, F^T a^) rows 1-2, and Ek = |x~|^2 (0 in unused slots); x~ = 0
+ * where (u, V0 u) vanishes (x^ at the epipoles: no direction of
+ * correction) */
+static void epi__cblock_correct(const double v[9], double f0, epi__cblock *B, double *Ek)
 {
     int k;
     for (k = 0; k < EPI__CB; k++) {
-        const double s = B->e[k] / B->q[k];
-        const double t0 = s * B->r0[k], t1 = s * B->r1[k], t2 = s * B->c0[k], t3 = s * B->c1[k];
+        const double t[4] = { B->t[0][k], B->t[1][k], B->t[2][k], B->t[3][k] };
+        double e, sg[4];
+        const double q = epi__cslot_eval(v, f0, B, k, t, &e, sg);
+        const double s = e / q;
+        const double t0 = s * sg[0], t1 = s * sg[1], t2 = s * sg[2], t3 = s * sg[3];
+        B->q[k] = q;
         B->t[0][k] = t0;
         B->t[1][k] = t1;
         B->t[2][k] = t2;
         B->t[3][k] = t3;
         Ek[k] = B->w[k] * (t0 * t0 + t1 * t1 + t2 * t2 + t3 * t3);
     }
-    epi__cblock_fix(B, Ek);
+    for (k = 0; k < EPI__CB; k++)
+        if (!(B->q[k] > 0.0)) {
+            B->t[0][k] = B->t[1][k] = B->t[2][k] = B->t[3][k] = 0.0;
+            Ek[k] = 0.0;
+        }
 }
 
-/* the weights of eq. (21), c of L = sum c V0[xi^] and the carriers xi^ at
- * the corrections in B->t (after epi__cblock_eval); returns nonzero when
- * some (u, V0 u) of the nb used slots vanishes */
-static int epi__cblock_carriers(epi__cblock *B, double f0, size_t nb, double *c)
+/* At the corrections in B->t: x^, the weights of eq. (21) (B->w, and the
+ * weighted carriers B->wxi), c of L = sum c V0[xi^] and the carriers xi^
+ * (B->xi; row 8, f0^2, is set by the caller); returns nonzero when some
+ * (u, V0 u) of the nb used slots vanishes */
+static int epi__cblock_carriers(const double v[9], double f0, epi__cblock *B, size_t nb, double *c)
 {
-    const double f02 = f0 * f0;
     int k, r, bad = 0;
     for (k = 0; k < EPI__CB; k++) {
-        const double wk = B->w[k] / B->q[k];
-        const double t0 = B->t[0][k], t1 = B->t[1][k], t2 = B->t[2][k], t3 = B->t[3][k];
+        const double t[4] = { B->t[0][k], B->t[1][k], B->t[2][k], B->t[3][k] };
         const double x = B->ax[k], y = B->ay[k], xp = B->bx[k], yp = B->by[k];
+        double e, sg[4];
+        const double q = epi__cslot_eval(v, f0, B, k, t, &e, sg);
+        const double wk = B->w[k] / q;
+        const double xi0 = x * xp - t[0] * t[2], xi1 = x * yp - t[0] * t[3], xi2 = f0 * x;
+        const double xi3 = y * xp - t[1] * t[2], xi4 = y * yp - t[1] * t[3], xi5 = f0 * y;
+        const double xi6 = f0 * xp, xi7 = f0 * yp;
+        B->q[k] = q;
         B->w[k] = wk;
-        c[k] = B->e[k] * B->e[k] * wk * wk;
-        B->xi[0][k] = x * xp - t0 * t2;
-        B->xi[1][k] = x * yp - t0 * t3;
-        B->xi[2][k] = f0 * x;
-        B->xi[3][k] = y * xp - t1 * t2;
-        B->xi[4][k] = y * yp - t1 * t3;
-        B->xi[5][k] = f0 * y;
-        B->xi[6][k] = f0 * xp;
-        B->xi[7][k] = f0 * yp;
-        B->xi[8][k] = f02;
+        c[k] = e * e * wk * wk;
+        B->xi[0][k] = xi0;
+        B->xi[1][k] = xi1;
+        B->xi[2][k] = xi2;
+        B->xi[3][k] = xi3;
+        B->xi[4][k] = xi4;
+        B->xi[5][k] = xi5;
+        B->xi[6][k] = xi6;
+        B->xi[7][k] = xi7;
+        B->wxi[0][k] = wk * xi0;
+        B->wxi[1][k] = wk * xi1;
+        B->wxi[2][k] = wk * xi2;
+        B->wxi[3][k] = wk * xi3;
+        B->wxi[4][k] = wk * xi4;
+        B->wxi[5][k] = wk * xi5;
+        B->wxi[6][k] = wk * xi6;
+        B->wxi[7][k] = wk * xi7;
+        B->wxi[8][k] = wk * B->xi[8][k];
     }
     for (k = 0; k < EPI__CB; k++)
         if (!(B->q[k] > 0.0)) {
             bad |= (size_t)k < nb;
             B->w[k] = c[k] = 0.0;
+            for (r = 0; r < 9; r++)
+                B->wxi[r][k] = 0.0;
         }
-    for (r = 0; r < 9; r++)
-        for (k = 0; k < EPI__CB; k++)
-            B->wxi[r][k] = B->w[k] * B->xi[r][k];
     return bad;
 }
 
@@ -227,13 +304,14 @@ epi_status epi__gs_pass(const epi__data *d, const double u[9], double *tilde, do
     size_t i0;
     int bad = 0, tl, i, j;
     memcpy(v, u, sizeof v); /* a local copy: stores into B could alias u for all the compiler knows */
+    for (tl = 0; tl < EPI__CB; tl++)
+        B.xi[8][tl] = f0 * f0;
     for (i0 = 0; i0 < d->n; i0 += EPI__CB) {
         const size_t nb = d->n - i0 < EPI__CB ? d->n - i0 : EPI__CB;
         double Ek[EPI__CB], c[EPI__CB];
         int k;
         epi__cblock_load(d, tilde, i0, nb, &B);
-        epi__cblock_eval(v, f0, &B);
-        epi__cblock_correct(&B, Ek);
+        epi__cblock_correct(v, f0, &B, Ek);
         for (k = 0; k < (int)nb; k++) {
             double *t = tilde + 4 * (i0 + (size_t)k);
             t[0] = B.t[0][k];
@@ -243,32 +321,18 @@ epi_status epi__gs_pass(const epi__data *d, const double u[9], double *tilde, do
         }
         sumE += epi__lanes_sum(Ek);
         /* eq. (21) at u for xi^ at the new x^ */
-        epi__cblock_eval(v, f0, &B);
-        bad |= epi__cblock_carriers(&B, f0, nb, c);
+        bad |= epi__cblock_carriers(v, f0, &B, nb, c);
         for (tl = 0; tl < 6; tl++) {
             const int a = 3 * epi__tile_rb[tl], b = 3 * epi__tile_cb[tl];
-            epi__tile3(B.wxi[a], B.wxi[a + 1], B.wxi[a + 2], B.xi[b], B.xi[b + 1], B.xi[b + 2], Mt[tl]);
+            if (a == b)
+                epi__tile3_upper(B.wxi[a], B.wxi[a + 1], B.wxi[a + 2], B.xi[b], B.xi[b + 1], B.xi[b + 2], Mt[tl]);
+            else
+                epi__tile3(B.wxi[a], B.wxi[a + 1], B.wxi[a + 2], B.xi[b], B.xi[b + 1], B.xi[b + 2], Mt[tl]);
         }
-        { /* sum c (x^2, x y, x, y^2, y) of x^, and the same of x^' */
-            double cx[EPI__CB], cy[EPI__CB], cxp[EPI__CB], cyp[EPI__CB];
-            for (k = 0; k < EPI__CB; k++) {
-                cx[k] = c[k] * B.hx[k];
-                cy[k] = c[k] * B.hy[k];
-                cxp[k] = c[k] * B.hxp[k];
-                cyp[k] = c[k] * B.hyp[k];
-            }
-            Sa[0] += epi__cdot(cx, B.hx);
-            Sa[1] += epi__cdot(cx, B.hy);
-            Sa[2] += epi__lanes_sum(cx);
-            Sa[3] += epi__cdot(cy, B.hy);
-            Sa[4] += epi__lanes_sum(cy);
-            Sb[0] += epi__cdot(cxp, B.hxp);
-            Sb[1] += epi__cdot(cxp, B.hyp);
-            Sb[2] += epi__lanes_sum(cxp);
-            Sb[3] += epi__cdot(cyp, B.hyp);
-            Sb[4] += epi__lanes_sum(cyp);
-            sum_c += epi__lanes_sum(c);
-        }
+        /* sum c (x^2, x y, x, y^2, y) of x^, and the same of x^' */
+        epi__v0_sums5(c, B.hx, B.hy, Sa);
+        epi__v0_sums5(c, B.hxp, B.hyp, Sb);
+        sum_c += epi__lanes_sum(c);
     }
     if (bad || !isfinite(sumE))
         return EPI_E_NUMERICAL;
