@@ -157,14 +157,12 @@ static epi_status epi__rp_solve(const epi__rp *p, epi__cand *c)
     d.x2 = p->x2;
     d.fr = fr;
     d.tilde = NULL;
-    if (c->method != EPI_FOCAL_FREE && cfg->refine_pose) {
-        double E;
-        if (epi__refine_pose(&d, c->K1, c->K2, cfg->max_iter, c->R, c->t, &E) < 0)
-            return epi__fail(&c->msg, EPI_E_NUMERICAL, "pose refinement: the reprojection error is not finite");
-    }
     if (cfg->focal_ml && c->method != EPI_FOCAL_KNOWN && !cfg->has_cam) {
-        /* the ML focal lengths of the constrained model; the closed form
-         * stays when the refinement fails */
+        /* the ML focal lengths of the constrained model, refined jointly
+         * with the pose from the closed form: a refinement of the pose
+         * alone first would be superseded (its start changes the number
+         * of iterations, not the minimum); the closed form stays, with its
+         * pose refined below, when the joint refinement fails */
         int model = epi__focal_ml_model(c->method != EPI_FOCAL_FREE, &cfg->prior);
         double f[2] = { c->f[0], c->f[1] }, R[9], t[3], sd[2], cov;
         memcpy(R, c->R, sizeof R);
@@ -181,6 +179,11 @@ static epi_status epi__rp_solve(const epi__rp *p, epi__cand *c)
             epi__camera_ideal(c->f[0], cfg->pp1, c->K1);
             epi__camera_ideal(c->f[1], cfg->pp2, c->K2);
         }
+    }
+    if (c->method != EPI_FOCAL_FREE && cfg->refine_pose && !c->ml) {
+        double E;
+        if (epi__refine_pose(&d, c->K1, c->K2, cfg->max_iter, c->R, c->t, &E) < 0)
+            return epi__fail(&c->msg, EPI_E_NUMERICAL, "pose refinement: the reprojection error is not finite");
     }
     /* step (1) of 4.5.2: recompute E = t x R, i.e. F for these focal lengths */
     epi__fmat_from_pose(c->R, c->t, c->K1, c->K2, FE);
