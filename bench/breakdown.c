@@ -112,10 +112,9 @@ static void rate_read(void *ctx)
 
 typedef struct ctx {
     epi__data d;      /* frame of the data, tilde NULL */
-    epi__data dt;     /* the same with the Gold Standard's corrections */
     double u[9];      /* the EFNS result (rank 2) */
     double u_taubin[9];
-    double *tilde;
+    double *tilde;    /* the Gold Standard's corrections */
     epi_fmat *h;
     int method;
     double F[9];
@@ -176,12 +175,12 @@ static void st_accum_ml(void *p) /* one EFNS iteration's pass over the points: M
     sink += M[0] + L[0];
 }
 
-static void st_accum_ml_tilde(void *p)
+static void st_gs_pass(void *p) /* one iteration's pass of the Gold Standard: x~ of eq. (99), then M, L at x^ */
 {
     ctx *c = (ctx *)p;
-    double M[81], L[81];
-    epi__accum_ml(&c->dt, c->u, M, L, NULL);
-    sink += M[0] + L[0];
+    double M[81], L[81], E;
+    epi__gs_pass(&c->d, c->u, c->tilde, M, L, &E);
+    sink += M[0] + L[0] + E;
 }
 
 static void st_accum_results(void *p) /* the final pass: M of the covariance and J */
@@ -201,7 +200,7 @@ static void st_efns_iteration(void *p) /* one EFNS iteration: the pass, eqs. (58
     o.max_iter = 1;
     o.tol = 0.0;
     o.solver = 0;
-    o.trial = 0;
+    o.trial = 1; /* the iteration alone: without the rank-2 projection of the start */
     memcpy(u, c->u, sizeof u);
     epi__fmat_efns(NULL, &c->d, u, &o, &it);
     sink += u[0];
@@ -230,14 +229,6 @@ static void st_svd_correct(void *p)
     memcpy(u, c->u_taubin, sizeof u);
     epi__fmat_svd_correct(NULL, u);
     sink += u[0];
-}
-
-static void st_triangulate(void *p) /* one Gold Standard update of the corrections, eq. (99) */
-{
-    ctx *c = (ctx *)p;
-    double E;
-    epi__triangulate(&c->d, c->u, 1, c->tilde, NULL, &E);
-    sink += E;
 }
 
 static void st_public(void *p)
@@ -283,7 +274,7 @@ static void measure_rates(rates *r, double budget_s)
 }
 
 typedef struct stage_times {
-    double check, frame, acc_ls, ls, acc_tb, tb, gen, acc_ml, acc_mlt, res, it, eig, svd, tri;
+    double check, frame, acc_ls, ls, acc_tb, tb, gen, acc_ml, gs, res, it, eig, svd;
     double tot[4], iters[4]; /* the public calls of LS, TAUBIN, EFNS, GOLD_STANDARD and their iterations */
 } stage_times;
 
@@ -291,7 +282,7 @@ static void report(size_t n, const rates *rt, const stage_times *t)
 {
     const double nn = (double)n;
     printf("\n## N = %zu\n\n", n);
-    printf("Public calls (us): LS %.1f, TAUBIN %.1f, EFNS %.1f (%.0f iterations), GOLD_STANDARD %.1f (%.0f outer "
+    printf("Public calls (us): LS %.1f, TAUBIN %.1f, EFNS %.1f (%.0f iterations), GOLD_STANDARD %.1f (%.0f "
            "iterations)\n\n",
            t->tot[0], t->tot[1], t->tot[2], t->iters[2], t->tot[3], t->iters[3]);
     printf("| stage | us per call | calls in EFNS | us in EFNS | floor in EFNS | stage / floor |\n"
@@ -311,7 +302,11 @@ static void report(size_t n, const rates *rt, const stage_times *t)
         const double fl_eig = floor_us(rt, 4.0 / 3.0 * 729.0 + 6.0 * 729.0, 0.0, n); /* tridiagonal + QR with vectors */
         const double fl_it = floor_us(rt, 729.0 / 3.0 + 4.0 * 2.0 * 2.0 * 81.0 + 4.0 * 81.0, 0.0, n);
         const double fl_svd = floor_us(rt, 300.0, 0.0, n);
-        const double fl_tri = floor_us(rt, 60.0 * nn, 64.0 * nn, n);
+        /* the Gold Standard's pass: (u, V0 u), (u, xi^) and x~ (60), the
+         * same at the new x^ with xi^ and the weight (40), the 45
+         * multiply-adds of sum w xi^ xi^T, the 20 of L; the points and the
+         * corrections read (64 bytes) and the corrections written (32) */
+        const double fl_gs = floor_us(rt, (60.0 + 40.0 + 90.0 + 40.0) * nn, 96.0 * nn, n);
         double sum;
         row("argument validation (finite, n)", t->check, 1, fl_check);
         row("frame: centroids and f0", t->frame, 1, fl_frame);
@@ -321,17 +316,17 @@ static void report(size_t n, const rates *rt, const stage_times *t)
         row("Taubin generalised eigenproblem (8x8: dpotrf, reduction, dsbev)", t->gen, 1, fl_eig);
         row("EFNS: weighted M and L (one pass)", t->acc_ml, t->iters[2], fl_ml);
         row("EFNS: projection and the two smallest eigenpairs", t->it, t->iters[2], fl_it);
-        row("SVD rank-2 correction (3x3 dgesvd)", t->svd, 1, fl_svd);
+        row("SVD rank-2 correction (3x3 dgesvd): of the start and of the result", t->svd, 2, fl_svd);
         row("results: M of the covariance and J (one pass)", t->res, 1, fl_ml);
         /* in the public call LS and Taubin share one pass (fit.c) */
-        sum = t->check + t->frame + t->acc_ls + t->eig + t->gen + t->iters[2] * (t->acc_ml + t->it) + t->svd + t->res;
+        sum = t->check + t->frame + t->acc_ls + t->eig + t->gen + t->iters[2] * (t->acc_ml + t->it) + 2.0 * t->svd + t->res;
         printf("| rest (copies, F in pixels, its SVD, control): public EFNS - stages | | | %.2f | | |\n",
                t->tot[2] - sum);
         printf("| public EFNS call | %.2f | 1 | %.2f | | |\n", t->tot[2], t->tot[2]);
         printf("\nLS as a whole (pass, eigen-decomposition, rank test) %.2f us, Taubin as a whole %.2f us. Gold "
-               "Standard: the weighted pass with the corrections %.2f us (floor %.2f), one update of the "
-               "corrections (eq. 99) %.2f us (floor %.2f).\n",
-               t->ls, t->tb, t->acc_mlt, fl_ml, t->tri, fl_tri);
+               "Standard: its pass over the corrected points (the update of x~, eq. 99, and M, L at the new x^) "
+               "%.2f us (floor %.2f), %.2f times EFNS's weighted pass.\n",
+               t->ls, t->tb, t->gs, fl_gs, t->acc_ml > 0.0 ? t->gs / t->acc_ml : 0.0);
     }
 }
 
@@ -382,8 +377,6 @@ static int run_n(size_t n, const rates *rt, double budget_s)
     epi_fmat_free(c.h);
     epi__fmat_taubin(NULL, &c.d, c.u_taubin);
     epi__triangulate(&c.d, c.u, 10, c.tilde, NULL, NULL);
-    c.dt = c.d;
-    c.dt.tilde = c.tilde;
     { /* the matrices of the two eigenproblems, scaled as ls.c and taubin.c scale them */
         const double f02 = c.d.fr.f0 * c.d.fr.f0, scl = 1.0 / ((double)n * f02 * f02);
         double z[8];
@@ -407,11 +400,10 @@ static int run_n(size_t n, const rates *rt, double budget_s)
     t.tb = time_us(st_taubin, &c, budget_s);
     t.gen = time_us(st_geneig8, &c, budget_s);
     t.acc_ml = time_us(st_accum_ml, &c, budget_s);
-    t.acc_mlt = time_us(st_accum_ml_tilde, &c, budget_s);
+    t.gs = time_us(st_gs_pass, &c, budget_s);
     t.res = time_us(st_accum_results, &c, budget_s);
     t.it = time_us(st_efns_iteration, &c, budget_s) - t.acc_ml;
     t.svd = time_us(st_svd_correct, &c, budget_s);
-    t.tri = time_us(st_triangulate, &c, budget_s);
 
     report(n, rt, &t);
     epi_bench_scene_free(&sc);
