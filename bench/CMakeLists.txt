@@ -23,7 +23,7 @@ set_target_properties(epi_bench_accuracy PROPERTIES OUTPUT_NAME accuracy)
 # decompositions) and, unless a sanitizer owns malloc, the allocator (to
 # measure the library's heap use). Both need the SHARED library: its calls
 # then bind to the executable's definitions first (ELF interposition).
-add_executable(epi_bench_speed speed.c speed_minimal.c scene.c lapack_count.c recon_dyn.c)
+add_executable(epi_bench_speed speed.c speed_time.c speed_report.c speed_minimal.c scene.c lapack_count.c recon_dyn.c)
 target_include_directories(epi_bench_speed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(epi_bench_speed PRIVATE "$<$<COMPILE_LANGUAGE:C>:${EPI_WARNINGS}>")
 target_link_libraries(epi_bench_speed PRIVATE epipolar PkgConfig::LAPACKE ${CMAKE_DL_LIBS} m)
