@@ -885,7 +885,12 @@ typedef enum epi_recon_param {
     EPI_RECON_FOCAL_PRIOR_F1 = 343,   /* Gaussian prior on f1: mean, px (0 = no prior, default) */
     EPI_RECON_FOCAL_PRIOR_SD1 = 344,  /* its sd, px; 0 with PRIOR_F1 > 0: f1 known exactly (one-known model) */
     EPI_RECON_FOCAL_PRIOR_F2 = 345,   /* the same for f2 */
-    EPI_RECON_FOCAL_PRIOR_SD2 = 346
+    EPI_RECON_FOCAL_PRIOR_SD2 = 346,
+    EPI_RECON_ROBUST_FOCAL = 347      /* with ROBUST on and the focal lengths unknown, the model of the search
+                                         (@since 1.1): 0 = the 6-DOF shared-focal search (f1 = f2 = f and
+                                         the pose) when focal_method is EQUALISED or FIXED, else the
+                                         7-point F search (default); 1 = always the F search; 2 = always
+                                         the shared-focal search */
     /* 360..399 reserved; 1000..1999 for experiments */
 } epi_recon_param;
 

@@ -13,13 +13,21 @@ focal lengths are not. Methods:
   ours free       the same with focal_method="free" (modified Bougnoux)
   ours f1=f2 ML   the same with focal_method="equalised" (joint ML of the
                   f1 = f2 model from the equalised start)
+  ours shared     epipolar.reconstruct(x1, x2, robust="lo_ransac",
+                  focal_method="equalised") on all matches: the robust
+                  shared-focal search (6-DOF hypotheses f, R, t), then the
+                  f1 = f2 joint ML on its inliers
+  ours shared auto  the same search (robust_focal="shared") with
+                  focal_method="auto" on its inliers
   PoseLib shared  poselib.estimate_shared_focal_relative_pose (6-point shared
                   focal in RANSAC, refinement), each image shifted so that
                   its principal point is the origin
   PoseLib Bougnoux  poselib.estimate_fundamental, then
                   poselib.focals_from_fundamental
 Focal error |f / f_true - 1| over both cameras (f_true = sqrt(fx fy)), its
-median and the share within 2%; pose error as in realpairs.py, AUC@5.
+median and the share within 2%; pose error as in realpairs.py, AUC@5; pairs
+failed; median wall time per pair (the "ours auto/free/f1=f2 ML" rows
+include their robust F search).
 """
 from __future__ import annotations
 
@@ -27,6 +35,7 @@ import argparse
 import os
 import subprocess
 import sys
+import time
 import warnings
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -50,6 +59,13 @@ def inner(args: argparse.Namespace) -> int:
             return (r.f1, r.f2), r.R, r.t
         return run
 
+    def ours_robust(method, **kw):
+        def run(x1, x2, p):
+            r = epipolar.reconstruct(x1, x2, principal_point=[p.a.K[:2, 2], p.b.K[:2, 2]], focal_method=method,
+                                     robust="lo_ransac", **kw)
+            return (r.f1, r.f2), r.R, r.t
+        return run
+
     def shared(x1, x2, p):
         pair, _ = poselib.estimate_shared_focal_relative_pose(x1 - p.a.K[:2, 2], x2 - p.b.K[:2, 2], np.zeros(2))
         return (pair.camera1.focal(), pair.camera2.focal()), pair.pose.R, pair.pose.t
@@ -60,11 +76,13 @@ def inner(args: argparse.Namespace) -> int:
         return (c1.focal(), c2.focal()), None, None
 
     methods = {"ours auto": ours("auto"), "ours free": ours("free"), "ours f1=f2 ML": ours("equalised"),
+               "ours shared": ours_robust("equalised"), "ours shared auto": ours_robust("auto", robust_focal="shared"),
                "PoseLib shared": shared, "PoseLib Bougnoux": bougnoux}
     plist = data.pairs(args.data, args.sets.split(","), args.gap)
     matcher = data.Matcher(os.path.join(args.build, "bench-realpairs", "cache"))
     ferr = {m: [] for m in methods}
     perr = {m: [] for m in methods}
+    secs = {m: [] for m in methods}
     for k, p in enumerate(plist):
         x1, x2 = matcher.match(p)
         Rg, tg = p.relative()
@@ -73,10 +91,12 @@ def inner(args: argparse.Namespace) -> int:
         for name, fn in methods.items():
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
+                t0 = time.perf_counter()
                 try:
                     f, R, t = fn(x1, x2, p)
                 except (epipolar.EpipolarError, ValueError, RuntimeError):
                     f, R, t = None, None, None
+                secs[name].append(time.perf_counter() - t0)
             e = np.abs(np.array(f) / ft - 1.0) if f is not None and np.all(np.isfinite(f)) else np.array([9.0, 9.0])
             ferr[name].extend(e)
             if name != "PoseLib Bougnoux":
@@ -87,11 +107,13 @@ def inner(args: argparse.Namespace) -> int:
                   flush=True)
     print("\nFocal lengths unknown, principal points known: %d real pairs (%s), identical SIFT matches" % (
         len(plist), args.sets))
-    print("%-17s %12s %12s %9s" % ("method", "median f err", "within 2%", "AUC@5"))
+    print("%-17s %12s %12s %9s %8s %10s" % ("method", "median f err", "within 2%", "AUC@5", "failed", "ms/pair"))
     for name in methods:
         e = np.array(ferr[name])
         auc = "%.1f" % (100 * pose_auc(perr[name])[2]) if perr[name] else "-"
-        print("%-17s %11.2f%% %11.0f%% %9s" % (name, 100 * np.median(e), 100 * np.mean(e <= 0.02), auc))
+        print("%-17s %11.2f%% %11.0f%% %9s %8d %10.1f" % (name, 100 * np.median(e), 100 * np.mean(e <= 0.02), auc,
+                                                         int(np.sum(e == 9.0)) // 2, 1e3 * np.median(secs[name])))
+    print("(ms/pair: median wall time of the call, this machine; only ratios within one run count)")
     return 0
 
 

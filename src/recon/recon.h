@@ -272,7 +272,15 @@ typedef struct epi__recon_robust_config {
     double threshold;       /* px; 0 = the search's default */
     double confidence, max_trials, seed;
     int model_selection;    /* enum epi__recon_model_selection */
+    int focal_model;        /* EPI_RECON_ROBUST_FOCAL: enum epi__recon_robust_focal */
 } epi__recon_robust_config;
+
+/** Values of EPI_RECON_ROBUST_FOCAL. */
+enum epi__recon_robust_focal {
+    EPI__RECON_RF_AUTO = 0,        /* shared focal when f1 = f2 is assumed (EQUALISED, FIXED) */
+    EPI__RECON_RF_FUNDAMENTAL = 1, /* the 7-point F search */
+    EPI__RECON_RF_SHARED = 2       /* the shared-focal search (shared_focal_search.c) */
+};
 
 /** Values of EPI_RECON_MODEL_SELECTION. */
 enum epi__recon_model_selection {

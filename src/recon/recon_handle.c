@@ -8,6 +8,7 @@
 #include <stdint.h>
 
 #include "recon.h"
+#include "shared_focal.h"
 
 #define EPI__PARAM_DEF "recon/recon_params.def" /* relative to src/ */
 #define EPI__PARAM_TABLE epi__recon_param_table
@@ -282,6 +283,7 @@ static void epi__recon_robust_config_of(const epi_recon *rec, epi__recon_robust_
     c->max_trials = EPI__RP(rec, EPI_RECON_ROBUST_MAX_TRIALS);
     c->seed = EPI__RP(rec, EPI_RECON_SEED);
     c->model_selection = (int)EPI__RP(rec, EPI_RECON_MODEL_SELECTION);
+    c->focal_model = (int)EPI__RP(rec, EPI_RECON_ROBUST_FOCAL);
 }
 
 /* The results (8n doubles, 2n bytes; kept) and the workspace of one run: two
@@ -337,6 +339,8 @@ size_t epi_recon_memory_bound(size_t n)
      * at a time, the E search's or the H search's */
     b = epi__size_add(epi__size_add(sizeof(epi_recon) + fm, n * (8 * sizeof(double) + 2)),
                       epi__ws_bytes(n, 10 * sizeof(double)));
+    if (em < epi__sf_memory(n)) /* the shared-focal search instead of the E search */
+        em = epi__sf_memory(n);
     b = epi__size_add(b, epi__size_add(n * (12 * sizeof(double) + 2), em > hm ? em : hm));
     return b == SIZE_MAX ? 0 : b;
 }

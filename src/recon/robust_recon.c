@@ -13,6 +13,7 @@
  */
 #include "../emat/emat.h"
 #include "recon.h"
+#include "shared_focal.h"
 
 /* the rows of the info keys EPI_RECON_INFO_INLIERS .. */
 #define EPI__RR(key) ((key) - EPI_RECON_INFO_INLIERS)
@@ -101,6 +102,56 @@ static epi_status epi__rr_fmat(epi__msg *msg, epi_fmat *fm, const epi__recon_con
     epi_fmat_set_param(fm, EPI_FMAT_ROBUST, EPI_FMAT_ROBUST_NONE);
     epi_fmat_set_param(fm, EPI_FMAT_ROBUST_THRESHOLD, t0); /* the next run's default is the handle's again */
     return st < 0 ? st : EPI_OK;
+}
+
+/* The shared-focal search (shared_focal_search.c): one camera, f1 = f2
+ * unknown, principal points known. Its model has 6 degrees of freedom;
+ * GRIC is asked with F's 7 (epi_model_select knows E's 5 and F's 7), the
+ * answer being the fundamental-matrix pipeline's. */
+static epi_status epi__rr_shared(epi__msg *msg, const epi__allocator *a, const epi__recon_config *cfg,
+                                 const epi__recon_robust_config *rc, const double *x1, const double *x2, size_t n,
+                                 unsigned char *mask, epi__recon_searches *s, double *trials, double *f_out)
+{
+    epi__sf_result r;
+    epi_status st = epi__sf_search(msg, a, rc, x1, x2, n, cfg->pp1, cfg->pp2, cfg->max_iter, mask, &r);
+    if (st < 0)
+        return st;
+    memcpy(s->F, r.F, sizeof s->F);
+    s->sigma = r.sigma;
+    s->t_used = r.t_used;
+    s->m_epi = r.inliers;
+    s->dof = 7;
+    *trials = r.trials;
+    *f_out = r.f;
+    return EPI_OK;
+}
+
+/* Where the closed form of the pipeline has no f1 = f2 answer on the
+ * shared search's inliers (fixating, imaginary, advancing camera), the
+ * joint ML refit starts at the search's f instead: the pipeline's start
+ * at the prior means, the prior made negligible (sd EPI__RR_START_SD x f,
+ * so that its residual is below 1e-6 sigma for any f within a factor of
+ * 10^3). @return 1 if the pipeline is to be run again with ccfg. */
+#define EPI__RR_START_SD 1e9
+static int epi__rr_start_at(epi_status st, double f, epi__recon_config *ccfg)
+{
+    if ((st != EPI_E_FIXATING && st != EPI_E_FOCAL_IMAGINARY && st != EPI_E_ADVANCING_CAMERA) || !(f > 0.0) ||
+        !ccfg->focal_ml || ccfg->prior.mu[0] > 0.0 || ccfg->prior.mu[1] > 0.0)
+        return 0;
+    ccfg->prior.mu[0] = ccfg->prior.mu[1] = f;
+    ccfg->prior.sd[0] = ccfg->prior.sd[1] = EPI__RR_START_SD * f;
+    return 1;
+}
+
+/* 1 if the search is the shared-focal one: the focal lengths unknown and,
+ * unless asked for, assumed equal by the focal method. */
+static int epi__rr_use_shared(const epi__recon_config *cfg, const epi__recon_robust_config *rc)
+{
+    if (rc->focal_model == EPI__RECON_RF_FUNDAMENTAL)
+        return 0;
+    if (rc->focal_model == EPI__RECON_RF_SHARED)
+        return 1;
+    return cfg->focal_method == EPI_FOCAL_EQUALISED || cfg->focal_method == EPI_FOCAL_FIXED;
 }
 
 /* The robust H search with the epipolar threshold; a failure other than
@@ -235,7 +286,7 @@ epi_status epi__recon_robust(epi__msg *msg, epi_fmat *fm, const epi__allocator *
     epi__recon_searches s;
     epi__recon_config ccfg = *cfg;
     epi__recon_out oc;
-    double K1[9], K2[9], trials = 0.0, gric[2] = { 0.0, 0.0 }, *buf;
+    double K1[9], K2[9], trials = 0.0, gric[2] = { 0.0, 0.0 }, *buf, f_shared = 0.0;
     unsigned char *hmask, *use;
     int known = cfg->focal_method == EPI_FOCAL_KNOWN, model, selected = -1;
     size_t m = 0;
@@ -264,6 +315,8 @@ epi_status epi__recon_robust(epi__msg *msg, epi_fmat *fm, const epi__allocator *
             epi__camera_ideal(cfg->f_known[1], cfg->pp2, K2);
         }
         st = epi__rr_emat(msg, a, cfg, rc, x1, x2, n, K1, K2, mask, &s, &trials);
+    } else if (epi__rr_use_shared(cfg, rc)) {
+        st = epi__rr_shared(msg, a, cfg, rc, x1, x2, n, mask, &s, &trials, &f_shared);
     } else {
         st = epi__rr_fmat(msg, fm, cfg, rc, x1, x2, n, mask, &s, &trials);
     }
@@ -293,6 +346,10 @@ epi_status epi__recon_robust(epi__msg *msg, epi_fmat *fm, const epi__allocator *
         st = epi__rr_compact(msg, x1, x2, n, use, buf, buf + 2 * n, &ccfg, &m);
         if (st >= 0)
             st = epi__recon_pipeline(msg, fm, &ccfg, buf, buf + 2 * n, m, scratch, &oc);
+        if (st < 0 && epi__rr_start_at(st, f_shared, &ccfg)) {
+            epi__msg_clear(msg);
+            st = epi__recon_pipeline(msg, fm, &ccfg, buf, buf + 2 * n, m, scratch, &oc);
+        }
     } else {
         memcpy(mask, hmask, n);
     }

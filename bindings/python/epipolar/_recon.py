@@ -253,7 +253,10 @@ class Reconstructor:
             ``focal_ambiguity_z``; the focal prior ``focal_prior_f1``,
             ``focal_prior_sd1``, ``focal_prior_f2``, ``focal_prior_sd2`` (px;
             a Gaussian prior per camera, e.g. from EXIF, for a MAP estimate;
-            sd 0 with f > 0: that focal length is known, the other estimated).
+            sd 0 with f > 0: that focal length is known, the other estimated);
+            ``robust_focal`` ("auto": the shared-focal search of (f, R, t)
+            when focal_method assumes f1 = f2, else the 7-point F search;
+            "fundamental", "shared": that search whatever the method).
 
     Threads: as for FundamentalEstimator, the GIL is released during C
     calls; one Reconstructor per thread runs in parallel.
@@ -473,7 +476,10 @@ def reconstruct(x1: Any, x2: Any, principal_point: Any = None, focal_lengths: An
     the calibrated case; principal_point is then not needed.
     ``robust="lo_ransac"`` (or "ransac", "msac") runs a robust search first
     (5-point E with known cameras, else 7-point F; ``threshold=`` px, default
-    the search's) and the pipeline on its inliers (``.inlier_mask``);
+    the search's) and the pipeline on its inliers (``.inlier_mask``); with
+    ``focal_method="equalised"`` or ``"fixed"`` (one camera, f1 = f2 unknown)
+    the search has the 6-DOF shared-focal model instead of F's 7 DOF
+    (``robust_focal``: "auto" by default, "fundamental", "shared");
     ``model_selection`` ("gric" by default, "guarded", "off") may answer
     through a homography instead (``.model``, ``.plane_normal``).
     """
