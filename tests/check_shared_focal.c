@@ -62,6 +62,10 @@ static epi_recon *recon(int method, int robust_focal)
     ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_METHOD, method), EPI_OK);
     ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_ROBUST, EPI_RECON_ROBUST_LO_RANSAC), EPI_OK);
     ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_ROBUST_FOCAL, robust_focal), EPI_OK);
+    /* the search draws min(10000, max_trials) samples at least; 2000 are
+     * plenty for these scenes (0.999 confidence at 50% needs about 900)
+     * and keep the test quick under emulation and sanitizers */
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_ROBUST_MAX_TRIALS, 2000), EPI_OK);
     return r;
 }
 
@@ -102,7 +106,7 @@ START_TEST(mismatches_rejected_focal_within_its_sd)
     ck_assert(f == info(r, EPI_RECON_INFO_F2));
     ck_assert_msg(sd > 0.0 && sd < 0.05 * f, "sd %g", sd);
     ck_assert_msg(fabs(f - 800.0) < 4.0 * sd, "f = %.2f +- %.2f, truth 800", f, sd);
-    ck_assert(info(r, EPI_RECON_INFO_TRIALS) >= 1000);
+    ck_assert(info(r, EPI_RECON_INFO_TRIALS) >= 2000); /* at least max_trials: fewer than the minimum */
     ck_assert(info(r, EPI_RECON_INFO_ROBUST_THRESHOLD) > 0.0);
     ck_assert_int_eq((int)info(r, EPI_RECON_INFO_MODEL), EPI_RECON_MODEL_FUNDAMENTAL);
     ck_assert_int_eq(epi_recon_pose(r, R, t), EPI_OK);
