@@ -60,7 +60,7 @@ def test_unknown_focal_lengths_use_the_seven_point_search():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", epipolar.EpipolarWarning)
         r = epipolar.reconstruct(x1, x2, principal_point=(K1[:2, 2], K2[:2, 2]), focal_method="fixed",
-                                 robust="lo_ransac", threshold=2.0)
+                                 robust="lo_ransac", threshold=2.0, robust_focal="fundamental")
     assert r.model == "fundamental" and r.trials > 0
     assert (r.inlier_mask & bad).sum() <= 5 and (r.inlier_mask & ~bad).sum() >= 0.9 * (~bad).sum()
 
