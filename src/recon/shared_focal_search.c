@@ -152,11 +152,50 @@ static void epi__sf_local(epi__sf_state *st, double *f, double E[9], double *cos
     }
 }
 
+/* Wald's sequential test of a hypothesis (Chum & Matas 2008, as in
+ * src/fmat/robust/score.c): points in a fixed scrambled order, the
+ * likelihood ratio of "bad" (a point is within the threshold with
+ * probability EPI__SF_SPRT_DELTA) over "good" (probability eps, the best's
+ * inlier share) updated per point; the hypothesis is dropped once it
+ * exceeds EPI__SF_SPRT_A, a good one with probability about 1 / A.
+ * @return 1 to score the hypothesis, 0 to drop it. */
+#define EPI__SF_SPRT_A 1000.0
+#define EPI__SF_SPRT_DELTA 0.05
+#define EPI__SF_SPRT_STRIDE 7919 /* a prime: i -> (j * STRIDE) mod n visits every point when n is not its multiple */
+static int epi__sf_sprt(const epi__sf_state *st, double f, const double E[9], double eps)
+{
+    double F[9], lam = 1.0, up, down;
+    size_t j, i = 0, step = st->n % EPI__SF_SPRT_STRIDE != 0 ? EPI__SF_SPRT_STRIDE % st->n : 1;
+    if (!(eps > EPI__SF_SPRT_DELTA) || eps >= 1.0)
+        return 1;
+    if (step == 0)
+        step = 1;
+    up = (1.0 - EPI__SF_SPRT_DELTA) / (1.0 - eps);
+    down = EPI__SF_SPRT_DELTA / eps;
+    {
+        double K[9], Ki1[9], Ki2[9];
+        epi__camera_ideal(f, st->pp1, K);
+        (void)epi__emat_kinv(K, Ki1);
+        epi__camera_ideal(f, st->pp2, K);
+        (void)epi__emat_kinv(K, Ki2);
+        epi__emat_f_from_e(E, Ki1, Ki2, F);
+    }
+    for (j = 0; j < st->n; j++) {
+        lam *= epi__emat_sampson2(F, st->x1 + 2 * i, st->x2 + 2 * i) <= st->es.t2 ? down : up;
+        if (lam > EPI__SF_SPRT_A)
+            return 0;
+        i += step;
+        if (i >= st->n)
+            i -= st->n;
+    }
+    return 1;
+}
+
 /* one search at the squared threshold st->es.t2 */
 static epi_status epi__sf_run(epi__sf_state *st, double least, double *f_out, double E_out[9], long *trials_out)
 {
     const int lo = st->es.kind == EPI_EMAT_ROBUST_LO_RANSAC;
-    double best = HUGE_VAL, raw = HUGE_VAL, needed = st->es.max_trials, fbest = 0.0, Ebest[9];
+    double best = HUGE_VAL, raw = HUGE_VAL, needed = st->es.max_trials, fbest = 0.0, Ebest[9], eps = 0.0;
     long trials = 0;
     while (((double)trials < needed || (double)trials < least) && (double)trials < st->es.max_trials) {
         size_t smp[EPI__SF_SAMPLE];
@@ -172,7 +211,7 @@ static epi_status epi__sf_run(epi__sf_state *st, double least, double *f_out, do
         count = epi__seven_point_solve(q1, q2, G);
         for (k = 0; k < count; k++) {
             double f, E[9], c;
-            if (epi__sf_hypothesis(st, G + 9 * k, &f, E) != 0)
+            if (epi__sf_hypothesis(st, G + 9 * k, &f, E) != 0 || !epi__sf_sprt(st, f, E, eps))
                 continue;
             c = epi__sf_score(st, f, E, bound);
             if (c < bound) {
@@ -199,7 +238,8 @@ static epi_status epi__sf_run(epi__sf_state *st, double least, double *f_out, do
                 epi__sf_use(st, fbest, 0);
                 m = epi__emat_inliers_of(st->x1, st->x2, st->n, st->Ki1, st->Ki2, Ebest, st->es.t2, st->es.mask,
                                          NULL);
-                needed = epi__trials_needed(st->es.confidence, (double)m / (double)st->n, EPI__SF_SAMPLE);
+                eps = (double)m / (double)st->n;
+                needed = epi__trials_needed(st->es.confidence, eps, EPI__SF_SAMPLE);
             }
         }
     }
