@@ -890,7 +890,8 @@ typedef enum epi_recon_param {
                                          (@since 1.1): 0 = the 6-DOF shared-focal search (f1 = f2 = f and
                                          the pose) when focal_method is EQUALISED or FIXED, else the
                                          7-point F search (default); 1 = always the F search; 2 = always
-                                         the shared-focal search */
+                                         the shared-focal search (its threshold with ROBUST_THRESHOLD 0:
+                                         3 x the noise level, automatic) */
     /* 360..399 reserved; 1000..1999 for experiments */
 } epi_recon_param;
 
