@@ -62,7 +62,7 @@ def inner(args: argparse.Namespace) -> int:
     def ours_robust(method, **kw):
         def run(x1, x2, p):
             r = epipolar.reconstruct(x1, x2, principal_point=[p.a.K[:2, 2], p.b.K[:2, 2]], focal_method=method,
-                                     robust="lo_ransac", **kw)
+                                     robust="lo_ransac", seed=args.seed, **kw)
             return (r.f1, r.f2), r.R, r.t
         return run
 
@@ -124,6 +124,7 @@ def main() -> int:
     ap.add_argument("--sets", default="herz_jesu,castle,merton")
     ap.add_argument("--gap", type=int, default=2, help="pairs i < j with j - i <= GAP (default 2)")
     ap.add_argument("--quiet", action="store_true", help="no line per pair")
+    ap.add_argument("--seed", type=int, default=0, help="seed of the 'ours shared' rows' searches (default 0)")
     ap.add_argument("--inner", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
     args.build = os.path.abspath(args.build)
@@ -137,7 +138,7 @@ def main() -> int:
     env.pop("PYTHONPATH", None)
     env["PYTHONDONTWRITEBYTECODE"] = "1"
     cmd = [py, os.path.abspath(__file__), "--inner", "--build", args.build, "--data", args.data, "--sets", args.sets,
-           "--gap", str(args.gap)] + (["--quiet"] if args.quiet else [])
+           "--gap", str(args.gap), "--seed", str(args.seed)] + (["--quiet"] if args.quiet else [])
     return subprocess.run(cmd, env=env, cwd=args.build).returncode
 
 
