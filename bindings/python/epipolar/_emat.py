@@ -54,6 +54,7 @@ _INFO = {
     "threshold": lib.EPI_EMAT_INFO_ROBUST_THRESHOLD,
     "refined": lib.EPI_EMAT_INFO_REFINED,
     "in_front": lib.EPI_EMAT_INFO_IN_FRONT,
+    "reprojection_error": lib.EPI_EMAT_INFO_REPROJECTION,
 }
 _INT_INFO = ("iterations", "n", "inliers", "trials", "in_front")
 
@@ -72,7 +73,9 @@ class EssentialResult:
             result is not a refit (:class:`~epipolar.UnrefinedWarning`).
         residual, sigma (px), iterations, n, inliers, trials,
         threshold (the inlier threshold used, px), refined (bool),
-        in_front (inliers in front of both cameras).
+        in_front (inliers in front of both cameras), reprojection_error
+        (sum over the inliers of |x - x^|^2, px^2, the points optimally
+        corrected to the pose: what the Gold Standard minimises).
         status, message: the C status (0, or a warning) and its message.
     """
 
@@ -90,6 +93,7 @@ class EssentialResult:
     threshold: float
     refined: bool
     in_front: int
+    reprojection_error: float
     status: int
     message: str
 

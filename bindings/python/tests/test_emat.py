@@ -91,6 +91,11 @@ def test_covariance_matches_kcr_bound():
     ratio = np.trace(r.covariance) / np.trace(bound)
     assert 0.7 < ratio < 1.4
     assert 0.8 < r.sigma < 1.2
+    # the Gold Standard's reprojection error is that of the optimal correction to the returned pose
+    F = np.linalg.inv(K2).T @ r.E @ np.linalg.inv(K1)
+    E_opt = epipolar.triangulate_optimal(F / np.linalg.norm(F), x1, x2)[3]
+    assert abs(r.reprojection_error - E_opt) <= 1e-6 * E_opt
+    assert 0.6 * 195 < r.reprojection_error < 1.4 * 195
 
 
 def test_same_seed_same_result_and_options():
