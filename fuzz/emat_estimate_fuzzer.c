@@ -71,7 +71,7 @@ static void check_success(epi_emat *h, const double E[9], size_t n)
         m += mask[i] != 0;
     EPI_FZ_ASSERT(epi_emat_get_info(h, EPI_EMAT_INFO_INLIERS, &v) == EPI_OK && v == (double)m,
                   "INFO_INLIERS %g, mask %zu", v, m);
-    for (k = EPI_EMAT_INFO_RESIDUAL; k <= EPI_EMAT_INFO_IN_FRONT; k++)
+    for (k = EPI_EMAT_INFO_RESIDUAL; k <= EPI_EMAT_INFO_REPROJECTION; k++)
         EPI_FZ_ASSERT(epi_emat_get_info(h, (epi_emat_info)k, &v) == EPI_OK && isfinite(v), "info %d", k);
     if (epi_emat_covariance(h, cov) == EPI_OK) {
         EPI_FZ_ASSERT(epi_fz_all_finite(cov, 36), "covariance not finite");
