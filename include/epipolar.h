@@ -872,7 +872,8 @@ typedef enum epi_recon_param {
        runs first on all n correspondences, the pipeline then on its inliers (epi_recon_inliers) */
     EPI_RECON_ROBUST = 320,            /* enum epi_recon_robust, default NONE (every correspondence is used) */
     EPI_RECON_ROBUST_THRESHOLD = 321,  /* inlier threshold on the Sampson distance, px, default 0: that of
-                                          the search (epi_emat's with known cameras, else epi_fmat's) */
+                                          the search (automatic for epi_emat's with known cameras and for
+                                          the shared-focal search, else epi_fmat's) */
     EPI_RECON_ROBUST_CONFIDENCE = 322, /* probability of drawing one outlier-free sample, default 0.999 */
     EPI_RECON_ROBUST_MAX_TRIALS = 323, /* samples at most, default 10000 */
     EPI_RECON_SEED = 324,              /* seed of the searches, default 0 (same seed, same result) */
