@@ -74,7 +74,7 @@ class EssentialResult:
         residual, sigma (px), iterations, n, inliers, trials,
         threshold (the inlier threshold used, px), refined (bool),
         in_front (inliers in front of both cameras), reprojection_error
-        (sum over the inliers of |x - x^|^2, px^2, the points optimally
+        (sum over the inliers of ``|x - x^|^2``, px^2, the points optimally
         corrected to the pose: what the Gold Standard minimises).
         status, message: the C status (0, or a warning) and its message.
     """
