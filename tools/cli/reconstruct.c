@@ -205,6 +205,37 @@ static void epi_cli_vgg_truth(const epi_cli_input *in, epi_cli_truth *g)
     g->ok = 1;
 }
 
+/* "ground_truth": the VGG cameras, and with a result its pose errors. */
+static void epi_cli_truth_json(epi_json *j, const epi_cli_truth *g, const epi_cli_recon_result *r)
+{
+    double d[2];
+    epi_json_obj(j, "ground_truth");
+    epi_json_str(j, "source", "camera matrices of the VGG data (RQ decomposition)");
+    d[0] = g->K1[0];
+    d[1] = g->K1[4];
+    epi_json_vec(j, "focal1_fx_fy", d, 2);
+    d[0] = g->K2[0];
+    d[1] = g->K2[4];
+    epi_json_vec(j, "focal2_fx_fy", d, 2);
+    d[0] = g->K1[2];
+    d[1] = g->K1[5];
+    epi_json_vec(j, "principal_point1", d, 2);
+    d[0] = g->K2[2];
+    d[1] = g->K2[5];
+    epi_json_vec(j, "principal_point2", d, 2);
+    epi_json_mat(j, "R", g->R, 3, 3);
+    epi_json_vec(j, "t", g->t, 3);
+    if (r->st >= 0) {
+        double tu[3], tn = sqrt(r->t[0] * r->t[0] + r->t[1] * r->t[1] + r->t[2] * r->t[2]);
+        int a;
+        for (a = 0; a < 3; a++)
+            tu[a] = r->t[a] / tn;
+        epi_json_num(j, "rotation_error_deg", epi_cli_rotation_angle_between(r->R, g->R));
+        epi_json_num(j, "translation_error_deg", epi_cli_angle_between(tu, g->t));
+    }
+    epi_json_obj_end(j);
+}
+
 /* With robust estimation the reconstruction holds the inliers only, in
  * input order: the per-point arrays of the JSON keep one entry per input
  * correspondence, null for an outlier, so that entry i is always input
@@ -214,7 +245,6 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_opts *o, const epi_cli_i
                                const epi_cli_robust *rb)
 {
     epi_json j;
-    double d[3];
     size_t i, k;
     const unsigned char *mask = (rb->method != EPI_FMAT_ROBUST_NONE && rb->have_result) ? rb->mask : NULL;
     epi_json_begin(&j, out);
@@ -321,34 +351,73 @@ static void epi_cli_recon_json(FILE *out, const epi_cli_opts *o, const epi_cli_i
             epi_json_arr_end(&j);
         }
     }
-    if (g != NULL && g->ok) {
-        epi_json_obj(&j, "ground_truth");
-        epi_json_str(&j, "source", "camera matrices of the VGG data (RQ decomposition)");
-        d[0] = g->K1[0];
-        d[1] = g->K1[4];
-        epi_json_vec(&j, "focal1_fx_fy", d, 2);
-        d[0] = g->K2[0];
-        d[1] = g->K2[4];
-        epi_json_vec(&j, "focal2_fx_fy", d, 2);
-        d[0] = g->K1[2];
-        d[1] = g->K1[5];
-        epi_json_vec(&j, "principal_point1", d, 2);
-        d[0] = g->K2[2];
-        d[1] = g->K2[5];
-        epi_json_vec(&j, "principal_point2", d, 2);
-        epi_json_mat(&j, "R", g->R, 3, 3);
-        epi_json_vec(&j, "t", g->t, 3);
-        if (r->st >= 0) {
-            double tu[3], tn = sqrt(r->t[0] * r->t[0] + r->t[1] * r->t[1] + r->t[2] * r->t[2]);
-            int a;
-            for (a = 0; a < 3; a++)
-                tu[a] = r->t[a] / tn;
-            epi_json_num(&j, "rotation_error_deg", epi_cli_rotation_angle_between(r->R, g->R));
-            epi_json_num(&j, "translation_error_deg", epi_cli_angle_between(tu, g->t));
-        }
-        epi_json_obj_end(&j);
-    }
+    if (g != NULL && g->ok)
+        epi_cli_truth_json(&j, g, r);
     epi_json_end(&j);
+}
+
+/* The text report of a successful run (reconstruct without --json). */
+static void epi_cli_recon_text(const epi_cli_input *in, const epi_cli_recon_result *r, const epi_cli_truth *g,
+                               const epi_cli_robust *rb, const char *pp_source)
+{
+    printf("Input          %zu correspondences from %s\n", in->n, in->source);
+    printf("Principal pts  (%.2f, %.2f) and (%.2f, %.2f) px  (%s)\n", r->pp1[0], r->pp1[1], r->pp2[0], r->pp2[1],
+           pp_source);
+    printf("Status         %s (%s)\n", epi_status_message(r->st), epi_status_name(r->st));
+    epi_cli_robust_print(stdout, rb, "only the inliers are reconstructed");
+    epi_cli_recon_print(stdout, r);
+    if (g->ok) {
+        double tu[3], tn = sqrt(r->t[0] * r->t[0] + r->t[1] * r->t[1] + r->t[2] * r->t[2]);
+        int a;
+        for (a = 0; a < 3; a++)
+            tu[a] = r->t[a] / tn;
+        printf("Ground truth   (the VGG camera matrices) f1 = %.1f/%.1f, f2 = %.1f/%.1f px (fx/fy),\n",
+               g->K1[0], g->K1[4], g->K2[0], g->K2[4]);
+        printf("               principal points (%.1f, %.1f) and (%.1f, %.1f) px;\n", g->K1[2], g->K1[5], g->K2[2],
+               g->K2[5]);
+        printf("               R differs by %.3f deg, the direction of t by %.3f deg\n",
+               epi_cli_rotation_angle_between(r->R, g->R), epi_cli_angle_between(tu, g->t));
+    }
+}
+
+/* The principal points: given, or the centre of the image size (given, or
+ * read from the image files), as epi_recon_set_image_size defines it; none
+ * with --K1 (the cameras hold them). pp: cx1, cy1, cx2, cy2.
+ * @return where they come from, for the report */
+static const char *epi_cli_recon_principal_points(const epi_cli_opts *o, const epi_cli_input *in, double pp[4],
+                                                  int *have_pp)
+{
+    const char *source = "none";
+    double isz[4];
+    int n_size = o->n_size, v;
+    *have_pp = 0;
+    if (o->has_K[0])
+        return "--K1/--K2";
+    if (o->n_pp > 0) {
+        memcpy(pp, o->pp, 4 * sizeof(double));
+        *have_pp = 1;
+        return "--principal-point";
+    }
+    memcpy(isz, o->size, sizeof isz);
+    if (n_size == 0) {
+        const char *img1 = o->image1 ? o->image1 : (in->image1[0] ? in->image1 : NULL);
+        const char *img2 = o->image2 ? o->image2 : (in->image2[0] ? in->image2 : NULL);
+        if (img1 != NULL && img2 != NULL && epi_cli_image_size(img1, &isz[0], &isz[1]) == 0 &&
+            epi_cli_image_size(img2, &isz[2], &isz[3]) == 0) {
+            n_size = 2;
+            source = "centre of the image files";
+        }
+    } else {
+        source = "centre of --image-size";
+    }
+    if (n_size > 0) {
+        for (v = 0; v < 2; v++) {
+            pp[2 * v] = 0.5 * (isz[2 * v] - 1.0);
+            pp[2 * v + 1] = 0.5 * (isz[2 * v + 1] - 1.0);
+        }
+        *have_pp = 1;
+    }
+    return source;
 }
 
 int epi_cli_reconstruct(const epi_cli_opts *o)
@@ -356,11 +425,11 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
     epi_cli_input in;
     epi_cli_recon_result r;
     epi_cli_truth g;
-    double pp[4], isz[4];
+    double pp[4];
     epi_cli_robust rb;
-    const char *pp_source = "none";
+    const char *pp_source;
     size_t *index = NULL, m; /* index[k]: the input correspondence of reconstructed point k */
-    int rc, rc_mask, have_pp = 0, v, show, robust_failed = 0;
+    int rc, rc_mask, have_pp = 0, show, robust_failed = 0;
     memset(&rb, 0, sizeof rb);
     memset(&r, 0, sizeof r);
     /* option conflicts first: a usage error is reported before any input is read */
@@ -380,36 +449,7 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
         return rc;
     m = in.n;
     show = !o->json && !o->quiet;
-    /* principal points: given, or the centre of the image size (given, or
-     * read from the image files), as epi_recon_set_image_size defines it */
-    if (o->has_K[0]) {
-        pp_source = "--K1/--K2";
-    } else if (o->n_pp > 0) {
-        memcpy(pp, o->pp, sizeof pp);
-        have_pp = 1;
-        pp_source = "--principal-point";
-    } else {
-        int n_size = o->n_size;
-        memcpy(isz, o->size, sizeof isz);
-        if (n_size == 0) {
-            const char *img1 = o->image1 ? o->image1 : (in.image1[0] ? in.image1 : NULL);
-            const char *img2 = o->image2 ? o->image2 : (in.image2[0] ? in.image2 : NULL);
-            if (img1 != NULL && img2 != NULL && epi_cli_image_size(img1, &isz[0], &isz[1]) == 0 &&
-                epi_cli_image_size(img2, &isz[2], &isz[3]) == 0) {
-                n_size = 2;
-                pp_source = "centre of the image files";
-            }
-        } else {
-            pp_source = "centre of --image-size";
-        }
-        if (n_size > 0) {
-            for (v = 0; v < 2; v++) {
-                pp[2 * v] = 0.5 * (isz[2 * v] - 1.0);
-                pp[2 * v + 1] = 0.5 * (isz[2 * v + 1] - 1.0);
-            }
-            have_pp = 1;
-        }
-    }
+    pp_source = epi_cli_recon_principal_points(o, &in, pp, &have_pp);
     /* with --robust the handle searches all n correspondences and
      * reconstructs its inliers; the per-point arrays keep those */
     rc = epi_cli_recon_compute(o, in.x1, in.x2, in.n, have_pp ? pp : NULL, have_pp ? pp + 2 : NULL, &r, &rb);
@@ -445,26 +485,8 @@ int epi_cli_reconstruct(const epi_cli_opts *o)
         return EPI_EXIT_FAILED;
     }
     epi_cli_recon_warnings(&r);
-    if (show) {
-        printf("Input          %zu correspondences from %s\n", in.n, in.source);
-        printf("Principal pts  (%.2f, %.2f) and (%.2f, %.2f) px  (%s)\n", r.pp1[0], r.pp1[1], r.pp2[0], r.pp2[1],
-               pp_source);
-        printf("Status         %s (%s)\n", epi_status_message(r.st), epi_status_name(r.st));
-        epi_cli_robust_print(stdout, &rb, "only the inliers are reconstructed");
-        epi_cli_recon_print(stdout, &r);
-        if (g.ok) {
-            double tu[3], tn = sqrt(r.t[0] * r.t[0] + r.t[1] * r.t[1] + r.t[2] * r.t[2]);
-            int a;
-            for (a = 0; a < 3; a++)
-                tu[a] = r.t[a] / tn;
-            printf("Ground truth   (the VGG camera matrices) f1 = %.1f/%.1f, f2 = %.1f/%.1f px (fx/fy),\n",
-                   g.K1[0], g.K1[4], g.K2[0], g.K2[4]);
-            printf("               principal points (%.1f, %.1f) and (%.1f, %.1f) px;\n", g.K1[2], g.K1[5], g.K2[2],
-                   g.K2[5]);
-            printf("               R differs by %.3f deg, the direction of t by %.3f deg\n",
-                   epi_cli_rotation_angle_between(r.R, g.R), epi_cli_angle_between(tu, g.t));
-        }
-    }
+    if (show)
+        epi_cli_recon_text(&in, &r, &g, &rb, pp_source);
     rc = rc_mask;
     if (o->inliers != NULL && rc_mask == 0 && show)
         printf("Wrote          %s (the inlier mask)\n", o->inliers);
