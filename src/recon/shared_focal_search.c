@@ -162,14 +162,31 @@ static void epi__sf_local(epi__sf_state *st, double *f, double E[9], double *cos
 #define EPI__SF_SPRT_A 1000.0
 #define EPI__SF_SPRT_DELTA 0.05
 #define EPI__SF_SPRT_STRIDE 7919 /* a prime: i -> (j * STRIDE) mod n visits every point when n is not its multiple */
+/* The step of that order: STRIDE mod n, or 1 when n is a multiple of
+ * STRIDE (or STRIDE of n), by subtraction: a run-time division pulls
+ * libgcc's division routines, which can raise SIGFPE, into the library on
+ * 32-bit ARM (the silence check of tests/reliability). */
+static size_t epi__sf_sprt_step(size_t n)
+{
+    size_t r;
+    if (n == 0)
+        return 1;
+    if (n > EPI__SF_SPRT_STRIDE) {
+        for (r = n; r >= EPI__SF_SPRT_STRIDE; r -= EPI__SF_SPRT_STRIDE) /* n mod STRIDE */
+            ;
+        return r == 0 ? 1 : EPI__SF_SPRT_STRIDE;
+    }
+    for (r = EPI__SF_SPRT_STRIDE; r >= n; r -= n) /* STRIDE mod n */
+        ;
+    return r == 0 ? 1 : r;
+}
+
 static int epi__sf_sprt(const epi__sf_state *st, double f, const double E[9], double eps)
 {
     double F[9], lam = 1.0, up, down;
-    size_t j, i = 0, step = st->n % EPI__SF_SPRT_STRIDE != 0 ? EPI__SF_SPRT_STRIDE % st->n : 1;
+    size_t j, i = 0, step = epi__sf_sprt_step(st->n);
     if (!(eps > EPI__SF_SPRT_DELTA) || eps >= 1.0)
         return 1;
-    if (step == 0)
-        step = 1;
     up = (1.0 - EPI__SF_SPRT_DELTA) / (1.0 - eps);
     down = EPI__SF_SPRT_DELTA / eps;
     {
