@@ -5,7 +5,7 @@ forward; X2 = R X1 + t; x2_h^T F x1_h = 0; F unit norm, largest entry > 0."""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Optional, Sequence
+from typing import Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -112,3 +112,25 @@ def epipolar_residuals(F: np.ndarray, x1: np.ndarray, x2: np.ndarray) -> np.ndar
     h1 = np.column_stack([x1, np.ones(len(x1))])
     h2 = np.column_stack([x2, np.ones(len(x2))])
     return np.einsum("ij,jk,ik->i", h2, F, h1)
+
+
+def observe_with_mismatches(rng: np.random.Generator, X: np.ndarray, K1: np.ndarray, K2: np.ndarray,
+                            R: np.ndarray, t: np.ndarray, sigma: float,
+                            outliers: float) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Both images of the camera-1 points X (X2 = R X1 + t) with N(0, sigma^2)
+    pixel noise, then the image-2 points of a share ``outliers`` replaced by
+    uniform points of a 640 x 480 image. Returns (x1, x2, bad)."""
+    n = X.shape[0]
+    p1 = X @ K1.T
+    p2 = (X @ R.T + t) @ K2.T
+    x1 = p1[:, :2] / p1[:, 2:] + sigma * rng.standard_normal((n, 2))
+    x2 = p2[:, :2] / p2[:, 2:] + sigma * rng.standard_normal((n, 2))
+    bad = np.zeros(n, dtype=bool)
+    bad[rng.choice(n, int(outliers * n), replace=False)] = True
+    x2[bad] = rng.uniform([0, 0], [640, 480], (int(bad.sum()), 2))
+    return x1, x2, bad
+
+
+def rot_deg(A: np.ndarray, B: np.ndarray) -> float:
+    """The angle of A^T B, degrees."""
+    return float(np.degrees(np.arccos(np.clip((np.trace(A.T @ B) - 1) / 2, -1, 1))))

@@ -10,7 +10,7 @@ import pytest
 
 import epipolar
 
-from scenes import rotation
+from scenes import observe_with_mismatches, rot_deg, rotation
 
 K1 = np.array([[820.0, 2.5, 310.0], [0.0, 790.0, 245.0], [0.0, 0.0, 1.0]])
 K2 = np.array([[700.0, -1.5, 330.0], [0.0, 735.0, 228.0], [0.0, 0.0, 1.0]])
@@ -23,18 +23,8 @@ def scene(n=300, outliers=0.3, sigma=0.5, seed=0, planar=False):
     t /= np.linalg.norm(t)
     z = np.full(n, 6.0) if planar else rng.uniform(4, 9, n)
     X = np.column_stack([rng.uniform(-2, 2, n), rng.uniform(-1.5, 1.5, n), z])
-    p1 = X @ K1.T
-    p2 = (X @ R.T + t) @ K2.T
-    x1 = p1[:, :2] / p1[:, 2:] + sigma * rng.standard_normal((n, 2))
-    x2 = p2[:, :2] / p2[:, 2:] + sigma * rng.standard_normal((n, 2))
-    bad = np.zeros(n, dtype=bool)
-    bad[rng.choice(n, int(outliers * n), replace=False)] = True
-    x2[bad] = rng.uniform([0, 0], [640, 480], (int(bad.sum()), 2))
+    x1, x2, bad = observe_with_mismatches(rng, X, K1, K2, R, t, sigma, outliers)
     return x1, x2, R, t, bad
-
-
-def rot_deg(A, B):
-    return float(np.degrees(np.arccos(np.clip((np.trace(A.T @ B) - 1) / 2, -1, 1))))
 
 
 @pytest.mark.parametrize("robust", ["ransac", "msac", "lo_ransac"])

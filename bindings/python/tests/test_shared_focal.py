@@ -11,7 +11,7 @@ import pytest
 
 import epipolar
 
-from scenes import rotation
+from scenes import observe_with_mismatches, rot_deg, rotation
 
 F_TRUE = 900.0
 PP = np.array([320.0, 240.0])
@@ -24,18 +24,8 @@ def scene(n=200, outliers=0.4, sigma=0.5, seed=0):
     t /= np.linalg.norm(t)
     X = np.column_stack([rng.uniform(-2, 2, n), rng.uniform(-1.5, 1.5, n), rng.uniform(4, 10, n)])
     K = np.array([[F_TRUE, 0.0, PP[0]], [0.0, F_TRUE, PP[1]], [0.0, 0.0, 1.0]])
-    p1 = X @ K.T
-    p2 = (X @ R.T + t) @ K.T
-    x1 = p1[:, :2] / p1[:, 2:] + sigma * rng.standard_normal((n, 2))
-    x2 = p2[:, :2] / p2[:, 2:] + sigma * rng.standard_normal((n, 2))
-    bad = np.zeros(n, dtype=bool)
-    bad[rng.choice(n, int(outliers * n), replace=False)] = True
-    x2[bad] = rng.uniform([0, 0], [640, 480], (int(bad.sum()), 2))
+    x1, x2, bad = observe_with_mismatches(rng, X, K, K, R, t, sigma, outliers)
     return x1, x2, R, t, bad
-
-
-def rot_deg(A, B):
-    return float(np.degrees(np.arccos(np.clip((np.trace(A.T @ B) - 1) / 2, -1, 1))))
 
 
 def run(x1, x2, **kw):
