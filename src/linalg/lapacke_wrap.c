@@ -45,41 +45,6 @@ epi_status epi__la_sym_eig(int n, const double *A, double *eval_out, double *eve
     return EPI_OK;
 }
 
-epi_status epi__la_chol(int n, double *A)
-{
-    /* symmetric: row-major is column-major; dpotrf touches no workspace */
-    if (!epi__la_valid_order(n) || !epi__all_finite(A, (size_t)(n * n)))
-        return EPI_E_NUMERICAL;
-    return LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'U', n, A, n) == 0 ? EPI_OK : EPI_E_NUMERICAL;
-}
-
-epi_status epi__la_chol_solve(int n, int k, const double *R, double *B)
-{
-    /* R^T R x = b for each of the k rows of B, by the two triangular solves
-     * written out (dpotrs calls dtrsm, which OpenBLAS's pthreads build runs
-     * on its thread pool: tests/lapack_threads); column-major upper factor:
-     * R(i, j) = R[i + n j], i <= j */
-    int i, j, l;
-    if (!epi__la_valid_order(n) || k < 1 || k > n)
-        return EPI_E_NUMERICAL;
-    for (j = 0; j < k; j++) {
-        double *b = B + n * j;
-        for (i = 0; i < n; i++) { /* R^T y = b */
-            double s = b[i];
-            for (l = 0; l < i; l++)
-                s -= R[l + n * i] * b[l];
-            b[i] = s / R[i + n * i];
-        }
-        for (i = n - 1; i >= 0; i--) { /* R x = y */
-            double s = b[i];
-            for (l = i + 1; l < n; l++)
-                s -= R[i + n * l] * b[l];
-            b[i] = s / R[i + n * i];
-        }
-    }
-    return epi__all_finite(B, (size_t)(n * k)) ? EPI_OK : EPI_E_NUMERICAL;
-}
-
 epi_status epi__la_sym_geneig(int n, const double *A, const double *B, double *eval_out, double *evec_out)
 {
     /* B = R^T R (dpotrf), C = R^-T A R^-1, C y = lambda y, v = R^-1 y: the

@@ -23,11 +23,11 @@
 
 /** Eigenvalues (ascending) and eigenvectors (rows) of the symmetric n x n A. */
 epi_status epi__la_sym_eig(int n, const double *A, double *eval_out, double *evec_out);
-/** Cholesky factor of the symmetric n x n A in place (dpotrf, upper).
- *  @return EPI_E_NUMERICAL unless A is positive definite. */
+/** Cholesky factor of the symmetric n x n A in place (dpotrf's layout,
+ *  upper); cholesky.c. @return EPI_E_NUMERICAL unless A is positive definite. */
 epi_status epi__la_chol(int n, double *A);
 /** Solve A X = B for k right-hand sides (the rows of B, in place) with the
- *  factor from epi__la_chol (dpotrs). */
+ *  factor from epi__la_chol (as dpotrs); cholesky.c. */
 epi_status epi__la_chol_solve(int n, int k, const double *R, double *B);
 /** The k (1 or 2) smallest eigenvalues (ascending) and their eigenvectors
  *  (rows) of the symmetric n x n A, by inverse iteration from start (k rows

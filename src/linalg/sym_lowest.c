@@ -6,7 +6,7 @@
  * of the start. The iterative estimators (FNS, EFNS) change their matrix
  * little from one iteration to the next, so the previous iterate spans the
  * wanted subspace nearly exactly and two or three solves with one 9x9
- * Cholesky factor (dpotrf: some 0.3 us) replace a full dsyev (4-9 us).
+ * Cholesky factor (cholesky.c) replace a full decomposition (dsbev).
  *
  * Why the result is the smallest pair: a Cholesky factorisation of
  * A - sigma I exists only if every eigenvalue of A exceeds sigma, and then
@@ -18,14 +18,16 @@
 #include "linalg.h"
 
 #define EPI__LOWEST_MAX_ITER 6
-/* sigma = (smallest Ritz value) - EPI__LOWEST_SHIFT * trace / n: far below
- * the gaps of the moment matrices (relative 1e-9 and above), far above the
- * rounding of a Cholesky factorisation (n eps) */
-#define EPI__LOWEST_SHIFT 1e-11
-/* shifts tried when the factorisation fails: EPI__LOWEST_SHIFT times
- * 1, 1e3, 1e6 (relative 1e-11 ... 1e-5 of the mean eigenvalue) */
-#define EPI__LOWEST_SHIFTS 3
-#define EPI__LOWEST_SHIFT_STEP 1e3
+/* sigma = (smallest Ritz value) - shift * trace / n, the shifts tried in
+ * turn while the factorisation fails. The first is far below the gaps of
+ * the moment matrices (relative 1e-9 and above) and far above the rounding
+ * of a Cholesky factorisation (n eps). The others reach below the negative
+ * eigenvalue that M - L has in EFNS's first iterations and in the trial
+ * fits of robust estimation (some 1e-5 to 1e-4 of the mean eigenvalue, the
+ * next eigenvalues some 1e-2): a lower shift costs iterations, not
+ * correctness. */
+#define EPI__LOWEST_SHIFTS 5
+static const double epi__lowest_shift[EPI__LOWEST_SHIFTS] = { 1e-11, 1e-8, 1e-5, 1e-4, 1e-3 };
 /* accepted when |A s - theta s| <= EPI__LOWEST_RESID * trace for each vector */
 #define EPI__LOWEST_RESID 1e-14
 
@@ -120,7 +122,7 @@ epi_status epi__la_sym_eig_lowest(int n, int k, const double *A, const double *s
                                   double *evec_out)
 {
     double S[2 * EPI__LA_MAX_N], AS[2 * EPI__LA_MAX_N], Lf[EPI__LA_MAX_N * EPI__LA_MAX_N], theta[2];
-    double trace = 0.0, sigma, resid, shift;
+    double trace = 0.0, sigma, resid;
     int i, it;
     if (n < 1 || n > EPI__LA_MAX_N || k < 1 || k > 2 || k > n || !epi__all_finite(A, (size_t)(n * n)) ||
         !epi__all_finite(start, (size_t)(n * k)))
@@ -136,11 +138,10 @@ epi_status epi__la_sym_eig_lowest(int n, int k, const double *A, const double *s
     /* a factorisation that fails says that an eigenvalue lies at or below
      * sigma (the start's Ritz value is above the smallest eigenvalue, e.g.
      * a slightly negative one of M - L in the first FNS/EFNS iterations):
-     * shift further down, EPI__LOWEST_SHIFTS times in all; a lower shift
-     * costs iterations, not correctness */
-    for (i = 0, shift = EPI__LOWEST_SHIFT;; shift *= EPI__LOWEST_SHIFT_STEP) {
+     * shift further down */
+    for (i = 0;;) {
         int j;
-        sigma = theta[0] - shift * trace / n;
+        sigma = theta[0] - epi__lowest_shift[i] * trace / n;
         memcpy(Lf, A, sizeof(double) * (size_t)(n * n));
         for (j = 0; j < n; j++)
             Lf[j * n + j] -= sigma;
