@@ -157,6 +157,7 @@ void epi__rs_plane_parallax(epi__rs *s, const double H[9], epi__rs_model *c)
     for (t = 0; t < cap && (double)t < needed; t++) {
         size_t a = s->off[epi__rng_below(s->rng, noff)], b = s->off[epi__rng_below(s->rng, noff)];
         double la[3], lb[3], e[3], S[9], Gp[9], sc;
+        size_t count;
         int k;
         if (a == b)
             continue;
@@ -178,12 +179,12 @@ void epi__rs_plane_parallax(epi__rs *s, const double H[9], epi__rs_model *c)
             if (!epi__rs_oriented(s, Gp, pair, 2))
                 continue;
         }
-        sc = epi__rs_screen(s, Gp, c->score);
+        sc = epi__rs_screen(s, Gp, c->score, &count);
         if (sc < c->score) {
             double w;
             memcpy(c->G, Gp, sizeof Gp);
             c->score = sc;
-            c->count = epi__rs_count(s, c);
+            c->count = count;
             /* the good pairs are the inliers off the plane */
             w = ((double)c->count - (double)(s->n - noff)) / (double)noff;
             if (s->o->adaptive && w > 0.0)

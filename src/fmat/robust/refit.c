@@ -84,7 +84,7 @@ static epi_status epi__rs_inner(epi__rs *s, double t2, double G[9])
     }
     if (m < 2 * EPI__INNER_SIZE || m > EPI__INNER_MAX)
         return EPI_OK;
-    best = epi__rs_score(s, G, HUGE_VAL);
+    best = epi__rs_score(s, G, HUGE_VAL, NULL);
     for (r = 0; r < EPI__INNER_SAMPLES; r++) {
         epi__data d;
         double u[9], Gk[9], sc;
@@ -117,7 +117,7 @@ static epi_status epi__rs_inner(epi__rs *s, double t2, double G[9])
             epi__msg_clear(s->msg);
             continue;
         }
-        sc = epi__rs_score(s, Gk, best);
+        sc = epi__rs_score(s, Gk, best, NULL);
         if (sc < best) {
             best = sc;
             memcpy(G, Gk, sizeof Gk);

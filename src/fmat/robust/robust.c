@@ -99,7 +99,7 @@ epi_status epi__robust_estimate(epi__msg *msg, const epi__allocator *al, const e
         st = epi__rs_refit(&s, t2, F);
     }
     if (st >= 0) {
-        double score = epi__rs_score(&s, s.G, HUGE_VAL);
+        double score = epi__rs_score(&s, s.G, HUGE_VAL, NULL);
         for (i = 0; i < n; i++)
             mask_out[s.perm[i]] = s.m1[i];
         memcpy(F_out, F, sizeof F);

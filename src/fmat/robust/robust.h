@@ -116,15 +116,19 @@ static inline double epi__rs_d2(const double G[9], const double *q)
 /** 0 if the points idx[0..k) (on their epipolar lines of G) are clearly on
  *  both sides of the epipole (a point behind a camera), else 1. */
 int epi__rs_oriented(const epi__rs *s, const double G[9], const size_t *idx, int k);
-/** Wald's test of G against @p bound: 1 passed (*score_out exact), 0
- *  dropped, -1 cannot tell (score it with epi__rs_score). */
-int epi__rs_sprt(epi__rs *s, const double G[9], double bound, double *score_out);
+/** Wald's test of G against @p bound: 1 passed (*score_out exact,
+ *  *count_out its inliers within t), 0 dropped, -1 cannot tell (score it
+ *  with epi__rs_score). */
+int epi__rs_sprt(epi__rs *s, const double G[9], double bound, double *score_out, size_t *count_out);
 /** Sequential test (except LMedS) then the exact score: HUGE_VAL when G
- *  is dropped or cannot beat @p bound. */
-double epi__rs_screen(epi__rs *s, const double G[9], double bound);
+ *  is dropped or cannot beat @p bound. A score below the bound comes with
+ *  the model's inlier count (epi__rs_count) in *count_out. */
+double epi__rs_screen(epi__rs *s, const double G[9], double bound, size_t *count_out);
 /** Score of G over all points, lower is better; HUGE_VAL as soon as it
- *  cannot be below @p bound. */
-double epi__rs_score(epi__rs *s, const double G[9], double bound);
+ *  cannot be below @p bound. A score below the bound comes with the
+ *  model's inlier count (epi__rs_count) in *count_out when that is not NULL:
+ *  one pass over the points for both. */
+double epi__rs_score(epi__rs *s, const double G[9], double bound, size_t *count_out);
 /** Inlier set of G under t2 into mask (may be NULL); @return the count. */
 size_t epi__rs_inliers(const epi__rs *s, const double G[9], double t2, unsigned char *mask);
 /** LMedS inlier threshold (squared, normalised) from the median of d^2. */

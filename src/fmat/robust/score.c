@@ -85,7 +85,7 @@ static size_t epi__median_index(size_t n)
  * lambda is multiplied by delta / eps or (1 - delta) / (1 - eps). A wrong
  * hypothesis is dropped after a few dozen points instead of hundreds; the
  * stopping rule accounts for the right ones dropped. */
-int epi__rs_sprt(epi__rs *s, const double G[9], double bound, double *score_out)
+int epi__rs_sprt(epi__rs *s, const double G[9], double bound, double *score_out, size_t *count_out)
 {
     const size_t n = s->n;
     const double eps = s->have ? (double)s->count / (double)n : EPI__SPRT_EPS0;
@@ -122,22 +122,23 @@ int epi__rs_sprt(epi__rs *s, const double G[9], double bound, double *score_out)
             return 0;
     }
     *score_out = sum;
+    *count_out = consistent;
     return 1;
 }
 
-double epi__rs_screen(epi__rs *s, const double G[9], double bound)
+double epi__rs_screen(epi__rs *s, const double G[9], double bound, size_t *count_out)
 {
     /* LMedS's median has no per-point consistency to test sequentially */
     double sc;
-    int pass = s->o->kind == EPI_FMAT_ROBUST_LMEDS ? -1 : epi__rs_sprt(s, G, bound, &sc);
+    int pass = s->o->kind == EPI_FMAT_ROBUST_LMEDS ? -1 : epi__rs_sprt(s, G, bound, &sc, count_out);
     if (pass == 0)
         return HUGE_VAL;
     if (pass < 0)
-        sc = epi__rs_score(s, G, bound);
+        sc = epi__rs_score(s, G, bound, count_out);
     return sc;
 }
 
-double epi__rs_score(epi__rs *s, const double G[9], double bound)
+double epi__rs_score(epi__rs *s, const double G[9], double bound, size_t *count_out)
 {
     const size_t n = s->n;
     const double *q = s->q;
@@ -151,6 +152,8 @@ double epi__rs_score(epi__rs *s, const double G[9], double bound)
                 if (out >= bound)
                     return HUGE_VAL;
             }
+        if (count_out != NULL)
+            *count_out = n - (size_t)out;
         return out;
     }
     case EPI_FMAT_ROBUST_LMEDS: {
@@ -163,16 +166,31 @@ double epi__rs_score(epi__rs *s, const double G[9], double bound)
             if (!(d2 < bound) && ++above > allowed)
                 return HUGE_VAL;
         }
-        return epi__select(s->sel, n, k);
+        {
+            /* the k-th smallest (select permutes sel), then the count
+             * within the threshold of that median, as epi__rs_count */
+            const double med = epi__select(s->sel, n, k), t2 = epi__lmeds_t2(n, med);
+            if (count_out != NULL) {
+                size_t c = 0;
+                for (i = 0; i < n; i++)
+                    c += s->sel[i] <= t2;
+                *count_out = c;
+            }
+            return med;
+        }
     }
     default: { /* MSAC, LO-RANSAC */
         double sum = 0.0;
+        size_t c = 0;
         for (i = 0; i < n; i++) {
             double d2 = epi__rs_d2(G, q + 4 * i);
             sum += d2 < s->t2 ? d2 : s->t2;
+            c += d2 <= s->t2;
             if (sum >= bound)
                 return HUGE_VAL;
         }
+        if (count_out != NULL)
+            *count_out = c;
         return sum;
     }
     }
@@ -246,14 +264,15 @@ size_t epi__rs_compact(epi__rs *s, const unsigned char *mask)
      * epi_fmat_estimate computes on the inliers alone */
     for (i = 0; i < s->n; i++)
         s->m4[s->perm[i]] = mask[i];
-    for (i = 0; i < s->n; i++)
-        if (s->m4[i]) {
-            s->xs1[2 * m] = s->x1[2 * i];
-            s->xs1[2 * m + 1] = s->x1[2 * i + 1];
-            s->xs2[2 * m] = s->x2[2 * i];
-            s->xs2[2 * m + 1] = s->x2[2 * i + 1];
-            m++;
-        }
+    /* every point is written at m, which advances only past those of the
+     * mask (m <= i: in bounds; no branch on the mask) */
+    for (i = 0; i < s->n; i++) {
+        s->xs1[2 * m] = s->x1[2 * i];
+        s->xs1[2 * m + 1] = s->x1[2 * i + 1];
+        s->xs2[2 * m] = s->x2[2 * i];
+        s->xs2[2 * m + 1] = s->x2[2 * i + 1];
+        m += s->m4[i] != 0;
+    }
     return m;
 }
 

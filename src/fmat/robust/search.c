@@ -38,7 +38,7 @@ static epi_status epi__rs_local_opt(epi__rs *s, epi__rs_model *c)
     int step;
     for (step = 0; step < EPI__LO_MAX_STEPS; step++) {
         double Gn[9], sc;
-        size_t m;
+        size_t m, count;
         epi_status st;
         m = epi__rs_inliers(s, c->G, s->t2, s->m1);
         if (m < EPI__RS_MIN_FIT || (step > 0 && memcmp(s->m1, s->m2, s->n) == 0))
@@ -51,12 +51,12 @@ static epi_status epi__rs_local_opt(epi__rs *s, epi__rs_model *c)
             epi__msg_clear(s->msg);
             break;
         }
-        sc = epi__rs_score(s, Gn, c->score);
+        sc = epi__rs_score(s, Gn, c->score, &count);
         if (!(sc < c->score))
             break;
         memcpy(c->G, Gn, sizeof Gn);
         c->score = sc;
-        c->count = epi__rs_count(s, c);
+        c->count = count;
     }
     return EPI_OK;
 }
@@ -84,7 +84,7 @@ static int epi__rs_lo_worth(const epi__rs *s, const epi__rs_model *c)
  * compete with samples (the raw score), not with refined hypotheses: a
  * sample of the right basin would otherwise lose to a refined hypothesis of
  * a wrong one and never be refined. */
-static epi_status epi__rs_candidate(epi__rs *s, const double G[9], double score, const size_t smp[7])
+static epi_status epi__rs_candidate(epi__rs *s, const double G[9], double score, size_t count, const size_t smp[7])
 {
     epi__rs_model c, pp;
     double H[9];
@@ -92,7 +92,7 @@ static epi_status epi__rs_candidate(epi__rs *s, const double G[9], double score,
     int refined = 0;
     memcpy(c.G, G, sizeof c.G);
     c.score = score;
-    c.count = epi__rs_count(s, &c);
+    c.count = count;
     s->raw = score;
     if (epi__rs_lo_worth(s, &c)) {
         EPI_TRY(epi__rs_local_opt(s, &c));
@@ -159,11 +159,12 @@ epi_status epi__rs_search(epi__rs *s)
         m = epi__seven_point_solve(q1, q2, G);
         for (j = 0; j < m; j++) {
             double sc;
+            size_t count;
             if (!epi__rs_oriented(s, G + 9 * j, smp, EPI__RS_SAMPLE))
                 continue;
-            sc = epi__rs_screen(s, G + 9 * j, s->raw);
+            sc = epi__rs_screen(s, G + 9 * j, s->raw, &count);
             if (sc < s->raw) {
-                EPI_TRY(epi__rs_candidate(s, G + 9 * j, sc, smp));
+                EPI_TRY(epi__rs_candidate(s, G + 9 * j, sc, count, smp));
                 if (o->adaptive && s->have)
                     s->needed = epi__trials_needed(o->confidence, epi__rs_stop_fraction(s), EPI__RS_SAMPLE);
             }
