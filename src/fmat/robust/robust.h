@@ -129,6 +129,11 @@ double epi__rs_screen(epi__rs *s, const double G[9], double bound, size_t *count
  *  model's inlier count (epi__rs_count) in *count_out when that is not NULL:
  *  one pass over the points for both. */
 double epi__rs_score(epi__rs *s, const double G[9], double bound, size_t *count_out);
+/** The score of MSAC and LO-RANSAC (epi__rs_score) with, when it is below
+ *  @p bound, the inliers within t in mask (n bytes, overwritten from the
+ *  start as far as the pass went) and *count_out. */
+double epi__rs_msac_inliers(const epi__rs *s, const double G[9], double bound, unsigned char *mask,
+                            size_t *count_out);
 /** Inlier set of G under t2 into mask (may be NULL); @return the count. */
 size_t epi__rs_inliers(const epi__rs *s, const double G[9], double t2, unsigned char *mask);
 /** LMedS inlier threshold (squared, normalised) from the median of d^2. */

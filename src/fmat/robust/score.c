@@ -138,6 +138,34 @@ double epi__rs_screen(epi__rs *s, const double G[9], double bound, size_t *count
     return sc;
 }
 
+/* The MSAC score (sum of min(d^2, t^2)); a completed pass also gives the
+ * inliers within t, as a count and, when mask is not NULL, as a mask */
+static double epi__rs_msac(const epi__rs *s, const double G[9], double bound, unsigned char *mask,
+                           size_t *count_out)
+{
+    const double *q = s->q;
+    double sum = 0.0;
+    size_t i, c = 0;
+    for (i = 0; i < s->n; i++) {
+        const double d2 = epi__rs_d2(G, q + 4 * i);
+        const int in = d2 <= s->t2;
+        sum += d2 < s->t2 ? d2 : s->t2;
+        c += (size_t)in;
+        if (mask != NULL)
+            mask[i] = (unsigned char)in;
+        if (sum >= bound)
+            return HUGE_VAL;
+    }
+    if (count_out != NULL)
+        *count_out = c;
+    return sum;
+}
+
+double epi__rs_msac_inliers(const epi__rs *s, const double G[9], double bound, unsigned char *mask, size_t *count_out)
+{
+    return epi__rs_msac(s, G, bound, mask, count_out);
+}
+
 double epi__rs_score(epi__rs *s, const double G[9], double bound, size_t *count_out)
 {
     const size_t n = s->n;
@@ -179,20 +207,8 @@ double epi__rs_score(epi__rs *s, const double G[9], double bound, size_t *count_
             return med;
         }
     }
-    default: { /* MSAC, LO-RANSAC */
-        double sum = 0.0;
-        size_t c = 0;
-        for (i = 0; i < n; i++) {
-            double d2 = epi__rs_d2(G, q + 4 * i);
-            sum += d2 < s->t2 ? d2 : s->t2;
-            c += d2 <= s->t2;
-            if (sum >= bound)
-                return HUGE_VAL;
-        }
-        if (count_out != NULL)
-            *count_out = c;
-        return sum;
-    }
+    default: /* MSAC, LO-RANSAC */
+        return epi__rs_msac(s, G, bound, NULL, count_out);
     }
 }
 

@@ -32,15 +32,17 @@
 /* The caller's method on the inliers of the best hypothesis, started from
  * it, while that lowers the score and changes the inlier set. Failures of
  * the fit (a degenerate subset) end it; only running out of memory is
- * passed on. */
+ * passed on. Local optimisation is LO-RANSAC's, whose score is MSAC's:
+ * the score of each step's fit also gives that fit's inliers (s->m1) for
+ * the next step. */
 static epi_status epi__rs_local_opt(epi__rs *s, epi__rs_model *c)
 {
+    size_t m = epi__rs_inliers(s, c->G, s->t2, s->m1);
     int step;
     for (step = 0; step < EPI__LO_MAX_STEPS; step++) {
         double Gn[9], sc;
-        size_t m, count;
+        size_t count;
         epi_status st;
-        m = epi__rs_inliers(s, c->G, s->t2, s->m1);
         if (m < EPI__RS_MIN_FIT || (step > 0 && memcmp(s->m1, s->m2, s->n) == 0))
             break; /* the fit would repeat the last one */
         memcpy(s->m2, s->m1, s->n);
@@ -51,12 +53,12 @@ static epi_status epi__rs_local_opt(epi__rs *s, epi__rs_model *c)
             epi__msg_clear(s->msg);
             break;
         }
-        sc = epi__rs_score(s, Gn, c->score, &count);
+        sc = epi__rs_msac_inliers(s, Gn, c->score, s->m1, &count);
         if (!(sc < c->score))
             break;
         memcpy(c->G, Gn, sizeof Gn);
         c->score = sc;
-        c->count = count;
+        c->count = m = count;
     }
     return EPI_OK;
 }
