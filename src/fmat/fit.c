@@ -228,12 +228,17 @@ typedef struct epi__fit_ctx {
 } epi__fit_ctx;
 
 static epi_status epi__fmat_fit_cb(void *ctx, const double *F_start, const double *x1, const double *x2, size_t m,
-                                   double F_out[9])
+                                   double F_out[9], epi__fit_moments *moments)
 {
     epi__fit_ctx *c = (epi__fit_ctx *)ctx;
     epi__fit *r = F_start == NULL ? c->r : &c->trial;
     EPI_TRY(epi__fmat_fit(c->f, x1, x2, m, F_start, r));
     memcpy(F_out, r->F, sizeof r->F);
+    if (moments != NULL) {
+        memcpy(moments->u, r->u, sizeof r->u);
+        memcpy(moments->M, r->M, sizeof r->M);
+        moments->fr = r->fr;
+    }
     return EPI_OK;
 }
 

@@ -105,14 +105,24 @@ typedef struct epi__robust_opts {
     uint64_t seed;
 } epi__robust_opts;
 
+/** What a final fit knows of its points: its result u in its own frame fr
+ *  and M = sum xi xi^T / (u, V0 u) there (the matrix of its covariance). */
+typedef struct epi__fit_moments {
+    double u[9];
+    double M[81];
+    epi__frame fr;
+} epi__fit_moments;
+
 /** Fit F (user convention) on the m >= 8 correspondences x1, x2 (pixels)
  *  with the configured method. F_start == NULL: a final fit, computed as
  *  epi_fmat_estimate would on these points alone (the caller keeps its
- *  details; the last final fit is the result). Otherwise a trial fit (local
- *  optimisation, deletion tests) whose iterations start from the user F
- *  F_start; its failures, other than EPI_E_NO_MEMORY, only end that trial. */
+ *  details; the last final fit is the result); moments (may be NULL)
+ *  receives its u, M and frame. Otherwise a trial fit (local optimisation,
+ *  deletion tests) whose iterations start from the user F F_start (moments
+ *  is then NULL); its failures, other than EPI_E_NO_MEMORY, only end that
+ *  trial. */
 typedef epi_status (*epi__robust_fit_fn)(void *ctx, const double *F_start, const double *x1, const double *x2,
-                                         size_t m, double F_out[9]);
+                                         size_t m, double F_out[9], epi__fit_moments *moments);
 
 typedef struct epi__robust_info {
     size_t inliers;    /* of the returned F */

@@ -50,7 +50,7 @@ static epi_status epi__rs_widen(epi__rs *s, double t2, double G[9])
         size_t m = epi__rs_inliers(s, G, epi__widen2[k] * t2, s->m1);
         if (m < EPI__RS_MIN_FIT)
             break;
-        st = epi__rs_fit_mask(s, s->m1, m, G, G, NULL);
+        st = epi__rs_fit_mask(s, s->m1, m, G, G, NULL, NULL);
         if (st == EPI_E_NO_MEMORY)
             return st;
         if (st < 0) {
@@ -110,7 +110,7 @@ static epi_status epi__rs_inner(epi__rs *s, double t2, double G[9])
         mk = epi__rs_inliers(s, Gk, t2, s->m2);
         if (mk < EPI__RS_MIN_FIT || memcmp(s->m2, s->m3, s->n) == 0)
             continue; /* too few, or the incumbent's set again */
-        st = epi__rs_fit_mask(s, s->m2, mk, Gk, Gk, NULL);
+        st = epi__rs_fit_mask(s, s->m2, mk, Gk, Gk, NULL, NULL);
         if (st == EPI_E_NO_MEMORY)
             return st;
         if (st < 0) {
@@ -127,29 +127,27 @@ static epi_status epi__rs_inner(epi__rs *s, double t2, double G[9])
     return EPI_OK;
 }
 
-/* Leverage h_i of every point for the fit G on the points of mask: the
- * fraction of a point's residual that the fit absorbs. With the residuals
- * (u, xi_i) / sqrt(u, V0 u) linearised in the tangent space of u, the hat
- * matrix has the diagonal h_i = (xi_i, V xi_i) / (u, V0[xi_i] u), V =
- * (P M P)^-_7 and M = sum xi xi^T / (u, V0 u) over mask (the matrix of the
- * KCR bound, 000 eq. 12, at sigma = 1); the h_i of the fit add up to 7. A
- * point outside the fit gets the leverage it would have in it, h / (1 + h)
- * for its h = (xi_i, V xi_i) / (u, V0 u). */
-static epi_status epi__rs_leverage(epi__rs *s, const double G[9], const unsigned char *mask, double t2c, double *h)
+/* Leverage h_i of every point for the final fit G on the points of mask:
+ * the fraction of a point's residual that the fit absorbs. With the
+ * residuals (u, xi_i) / sqrt(u, V0 u) linearised in the tangent space of
+ * u, the hat matrix has the diagonal h_i = (xi_i, V xi_i) / (u, V0[xi_i]
+ * u), V = (P M P)^-_7 and M = sum xi xi^T / (u, V0 u) over mask (the
+ * matrix of the KCR bound, 000 eq. 12, at sigma = 1); the h_i of the fit
+ * add up to 7. A point outside the fit gets the leverage it would have in
+ * it, h / (1 + h) for its h = (xi_i, V xi_i) / (u, V0 u). All of it in the
+ * final fit's own frame, with the M it computed (mom): a leverage, a
+ * fraction of a residual, does not depend on the frame. */
+static epi_status epi__rs_leverage(epi__rs *s, const double G[9], const unsigned char *mask,
+                                   const epi__fit_moments *mom, double t2c, double *h)
 {
     epi__data d;
-    double u[9], M[81], V[81];
+    double V[81];
     size_t i, j, m = 0;
-    d.fr = *s->fr;
+    d.fr = mom->fr;
     d.tilde = NULL;
     d.x1 = s->xs1;
     d.x2 = s->xs2;
-    epi__mat3_transpose(G, u);
-    /* M over the fit (the caller's order, as every fit sees it) */
-    d.n = epi__rs_compact(s, mask);
-    if (epi__accum_ml(&d, u, M, NULL, NULL) < 0)
-        return EPI_E_NUMERICAL;
-    EPI_TRY(epi__cov_u_from_M(u, M, 1.0, V));
+    EPI_TRY(epi__cov_u_from_M(mom->u, mom->M, 1.0, V));
     /* the candidates, in the order of s->q: the fit and the points with d^2 <= t2c */
     for (i = 0; i < s->n; i++)
         if (mask[i] || epi__rs_d2(G, s->q + 4 * i) <= t2c) {
@@ -164,7 +162,7 @@ static epi_status epi__rs_leverage(epi__rs *s, const double G[9], const unsigned
             s->m4[i] = 0;
         }
     d.n = m;
-    epi__leverage_forms(&d, u, V, h); /* h[0 .. m-1], then spread out in place from the end */
+    epi__leverage_forms(&d, mom->u, V, h); /* h[0 .. m-1], then spread out in place from the end */
     for (i = s->n, j = m; i-- > 0;) {
         if (!s->m4[i]) {
             h[i] = 1.0; /* not a candidate: its leverage is not used */
@@ -192,7 +190,7 @@ static epi_status epi__rs_deleted_alone(epi__rs *s, unsigned char *fit, size_t m
     fit[i] = 1;
     memcpy(Fa, F, sizeof Fa);
     for (k = 0; k < EPI__SINGLE_STEPS && st >= 0; k++) {
-        st = s->fit(s->ctx, Fa, s->xs1, s->xs2, m - 1, Fb);
+        st = s->fit(s->ctx, Fa, s->xs1, s->xs2, m - 1, Fb, NULL);
         memcpy(Fa, Fb, sizeof Fa);
     }
     if (st < 0)
@@ -208,6 +206,7 @@ typedef struct epi__refit {
     double t2;
     int hard;
     double G[9], F[9], Gh[9];
+    epi__fit_moments moments; /* of the final fit G, F */
     unsigned char *fit, *nfit;
     size_t m;
     /* leverage limits of the current round (see epi__rs_refit) */
@@ -244,7 +243,7 @@ static epi_status epi__refit_plain(epi__rs *s, epi__refit *r)
         int stable;
         if (r->m < EPI__RS_MIN_FIT)
             return epi__refit_too_few(s, r);
-        EPI_TRY(epi__rs_fit_mask(s, r->fit, r->m, r->G, r->G, r->F));
+        EPI_TRY(epi__rs_fit_mask(s, r->fit, r->m, r->G, r->G, r->F, NULL));
         r->m = epi__rs_inliers(s, r->G, r->t2, r->nfit);
         stable = memcmp(r->fit, r->nfit, s->n) == 0;
         epi__refit_swap(r);
@@ -290,7 +289,7 @@ static epi_status epi__refit_group(epi__rs *s, epi__refit *r, const double *h)
         for (i = 0; i < s->n; i++)
             r->nfit[i] = r->fit[i] && !r->nfit[i];
         epi__rs_compact(s, r->nfit);
-        st = s->fit(s->ctx, r->F, s->xs1, s->xs2, r->m - nhigh, Fh);
+        st = s->fit(s->ctx, r->F, s->xs1, s->xs2, r->m - nhigh, Fh, NULL);
         if (st == EPI_E_NO_MEMORY)
             return st;
         if (st < 0) { /* the rest does not determine F: no group test */
@@ -383,7 +382,7 @@ static epi_status epi__refit_round(epi__rs *s, epi__refit *r)
     double *h = s->sel;
     epi__refit_limits(r);
     /* leverages of the fit and of the points that could join it: d (1 - h) <= t */
-    EPI_FAIL_IF(epi__rs_leverage(s, r->G, r->fit,
+    EPI_FAIL_IF(epi__rs_leverage(s, r->G, r->fit, &r->moments,
                                  r->t2 / ((1.0 - r->hlow) * (1.0 - r->hlow)) * EPI__CANDIDATE_MARGIN, h) < 0,
                 s->msg, EPI_E_NUMERICAL, "robust estimation: the leverages of the inliers are not defined");
     EPI_TRY(epi__refit_group(s, r, h));
@@ -463,7 +462,7 @@ epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
     for (k = 0;; k++) {
         if (r.m < EPI__RS_MIN_FIT)
             return epi__refit_too_few(s, &r);
-        EPI_TRY(epi__rs_fit_mask(s, r.fit, r.m, NULL, r.G, r.F));
+        EPI_TRY(epi__rs_fit_mask(s, r.fit, r.m, NULL, r.G, r.F, &r.moments));
         EPI_TRY(epi__refit_round(s, &r));
         if (memcmp(r.fit, r.nfit, s->n) == 0)
             break; /* stable: F is the final fit on its own inlier set */

@@ -152,12 +152,12 @@ void epi__rs_G_from_F(const epi__rs *s, const double F[9], double G[9]);
  *  @return their number. */
 size_t epi__rs_compact(epi__rs *s, const unsigned char *mask);
 /** The fit function on the m points of mask: a trial fit started from
- *  G_start, or the final fit when G_start is NULL. On success G_out (may
- *  alias G_start) and F_out (may be NULL) receive the result; a failure's
- *  status is returned as it is (the caller decides whether it only ends a
- *  trial). */
+ *  G_start, or the final fit when G_start is NULL (with its moments when
+ *  @p moments is not NULL). On success G_out (may alias G_start) and F_out
+ *  (may be NULL) receive the result; a failure's status is returned as it
+ *  is (the caller decides whether it only ends a trial). */
 epi_status epi__rs_fit_mask(epi__rs *s, const unsigned char *mask, size_t m, const double *G_start,
-                            double G_out[9], double *F_out);
+                            double G_out[9], double *F_out, epi__fit_moments *moments);
 
 /* ---- degeneracy.c */
 /** Left epipole e2 (G^T e2 = 0); -1 for rank < 2. */

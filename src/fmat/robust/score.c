@@ -293,14 +293,15 @@ size_t epi__rs_compact(epi__rs *s, const unsigned char *mask)
 }
 
 epi_status epi__rs_fit_mask(epi__rs *s, const unsigned char *mask, size_t m, const double *G_start,
-                            double G_out[9], double *F_out)
+                            double G_out[9], double *F_out, epi__fit_moments *moments)
 {
     double F0[9], F[9];
     epi_status st;
     epi__rs_compact(s, mask);
     if (G_start != NULL)
         epi__rs_F_from_G(s, G_start, F0);
-    st = s->fit(s->ctx, G_start != NULL ? F0 : NULL, s->xs1, s->xs2, m, F_out != NULL ? F_out : F);
+    st = s->fit(s->ctx, G_start != NULL ? F0 : NULL, s->xs1, s->xs2, m, F_out != NULL ? F_out : F,
+                G_start != NULL ? NULL : moments);
     if (st < 0)
         return st;
     epi__rs_G_from_F(s, F_out != NULL ? F_out : F, G_out);

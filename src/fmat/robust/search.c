@@ -46,7 +46,7 @@ static epi_status epi__rs_local_opt(epi__rs *s, epi__rs_model *c)
         if (m < EPI__RS_MIN_FIT || (step > 0 && memcmp(s->m1, s->m2, s->n) == 0))
             break; /* the fit would repeat the last one */
         memcpy(s->m2, s->m1, s->n);
-        st = epi__rs_fit_mask(s, s->m1, m, c->G, Gn, NULL);
+        st = epi__rs_fit_mask(s, s->m1, m, c->G, Gn, NULL, NULL);
         if (st == EPI_E_NO_MEMORY)
             return st;
         if (st < 0) {
