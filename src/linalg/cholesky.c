@@ -2,11 +2,11 @@
 /*
  * Cholesky factorisation and solves of the small (n <= 9) symmetric
  * positive definite matrices of the inverse iterations (sym_lowest.c),
- * written out: a 9x9 factor is some 250 multiply-adds, which reference
- * LAPACK's dpotrf reaches through its recursive dpotrf2 and BLAS level 3
- * calls at several times that cost in argument checks and dispatch, and
- * OpenBLAS's pthreads build may run those BLAS calls on its thread pool
- * (tests/lapack_threads).
+ * written out: a 9x9 factor is some 120 multiply-adds (n^3 / 6), which
+ * reference LAPACK's dpotrf reaches through its recursive dpotrf2 and BLAS
+ * level 3 calls at several times that cost in argument checks and
+ * dispatch, and OpenBLAS's pthreads build may run those BLAS calls on its
+ * thread pool (tests/lapack_threads).
  * Storage as dpotrf's with uplo = 'U' in column-major order: A = R^T R,
  * R(i, j) = R[i + n j] for i <= j; the strict lower triangle is not read
  * and is left as it is.

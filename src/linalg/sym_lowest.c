@@ -23,9 +23,9 @@
  * the moment matrices (relative 1e-9 and above) and far above the rounding
  * of a Cholesky factorisation (n eps). The others reach below the negative
  * eigenvalue that M - L has in EFNS's first iterations and in the trial
- * fits of robust estimation (some 1e-5 to 1e-4 of the mean eigenvalue, the
- * next eigenvalues some 1e-2): a lower shift costs iterations, not
- * correctness. */
+ * fits of robust estimation, which start from another set's F (far below
+ * the first shifts, and still far above the next eigenvalues): a lower
+ * shift costs iterations, not correctness. */
 #define EPI__LOWEST_SHIFTS 5
 static const double epi__lowest_shift[EPI__LOWEST_SHIFTS] = { 1e-11, 1e-8, 1e-5, 1e-4, 1e-3 };
 /* accepted when |A s - theta s| <= EPI__LOWEST_RESID * trace for each vector */

@@ -122,12 +122,13 @@ int epi__rs_oriented(const epi__rs *s, const double G[9], const size_t *idx, int
 int epi__rs_sprt(epi__rs *s, const double G[9], double bound, double *score_out, size_t *count_out);
 /** Sequential test (except LMedS) then the exact score: HUGE_VAL when G
  *  is dropped or cannot beat @p bound. A score below the bound comes with
- *  the model's inlier count (epi__rs_count) in *count_out. */
+ *  the model's inlier count in *count_out (as epi__rs_score's). */
 double epi__rs_screen(epi__rs *s, const double G[9], double bound, size_t *count_out);
 /** Score of G over all points, lower is better; HUGE_VAL as soon as it
  *  cannot be below @p bound. A score below the bound comes with the
- *  model's inlier count (epi__rs_count) in *count_out when that is not NULL:
- *  one pass over the points for both. */
+ *  model's inlier count in *count_out when that is not NULL (the points
+ *  within t; LMedS: within its threshold from the median): one pass over
+ *  the points for both. */
 double epi__rs_score(epi__rs *s, const double G[9], double bound, size_t *count_out);
 /** The score of MSAC and LO-RANSAC (epi__rs_score) with, when it is below
  *  @p bound, the inliers within t in mask (n bytes, overwritten from the
@@ -138,8 +139,6 @@ double epi__rs_msac_inliers(const epi__rs *s, const double G[9], double bound, u
 size_t epi__rs_inliers(const epi__rs *s, const double G[9], double t2, unsigned char *mask);
 /** LMedS inlier threshold (squared, normalised) from the median of d^2. */
 double epi__lmeds_t2(size_t n, double median);
-/** Inliers of a model: within t, or LMedS's threshold from its median. */
-size_t epi__rs_count(const epi__rs *s, const epi__rs_model *c);
 /** The inlier fraction of the stopping rule for the best so far. */
 double epi__rs_stop_fraction(const epi__rs *s);
 /** 1 if a hypothesis with @p count inliers still needs more than

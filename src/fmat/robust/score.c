@@ -174,14 +174,18 @@ double epi__rs_score(epi__rs *s, const double G[9], double bound, size_t *count_
     switch (s->o->kind) {
     case EPI_FMAT_ROBUST_RANSAC: {
         double out = 0.0;
-        for (i = 0; i < n; i++)
-            if (epi__rs_d2(G, q + 4 * i) > s->t2) {
+        size_t c = 0;
+        for (i = 0; i < n; i++) {
+            const double d2 = epi__rs_d2(G, q + 4 * i);
+            c += d2 <= s->t2;
+            if (d2 > s->t2) {
                 out += 1.0;
                 if (out >= bound)
                     return HUGE_VAL;
             }
+        }
         if (count_out != NULL)
-            *count_out = n - (size_t)out;
+            *count_out = c;
         return out;
     }
     case EPI_FMAT_ROBUST_LMEDS: {
@@ -196,7 +200,7 @@ double epi__rs_score(epi__rs *s, const double G[9], double bound, size_t *count_
         }
         {
             /* the k-th smallest (select permutes sel), then the count
-             * within the threshold of that median, as epi__rs_count */
+             * within the threshold of that median */
             const double med = epi__select(s->sel, n, k), t2 = epi__lmeds_t2(n, med);
             if (count_out != NULL) {
                 size_t c = 0;
@@ -228,14 +232,6 @@ double epi__lmeds_t2(size_t n, double median)
 {
     double s2 = epi__sq(EPI__LMEDS_CONSISTENCY * (1.0 + EPI__LMEDS_SMALL_N / (double)(n - EPI__RS_SAMPLE))) * median;
     return (EPI__LMEDS_CUT * EPI__LMEDS_CUT) * (s2 > EPI__LMEDS_FLOOR2 ? s2 : EPI__LMEDS_FLOOR2);
-}
-
-size_t epi__rs_count(const epi__rs *s, const epi__rs_model *c)
-{
-    double t2 = s->t2;
-    if (s->o->kind == EPI_FMAT_ROBUST_LMEDS)
-        t2 = epi__lmeds_t2(s->n, c->score);
-    return epi__rs_inliers(s, c->G, t2, NULL);
 }
 
 /* The inlier fraction w of the stopping rule. A right sample passes the
