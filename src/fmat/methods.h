@@ -136,10 +136,13 @@ typedef struct epi__robust_info {
 /** Seed the per-handle generator. */
 void epi__robust_seed(uint64_t *state, uint64_t seed);
 
+/** Doubles of one epi__fit_moments */
+#define EPI__FIT_MOMENTS_DOUBLES ((sizeof(epi__fit_moments) + sizeof(double) - 1) / sizeof(double))
 /** Doubles of the one block epi__robust_estimate allocates for n points:
- *  9n doubles, 2n indices, 4n bytes (n <= SIZE_MAX / 64, checked by the caller). */
+ *  9n doubles, the final fit's moments, 2n indices, 4n bytes (n <= SIZE_MAX
+ *  / 64, checked by the caller). */
 #define EPI__ROBUST_WORK_DOUBLES(n) \
-    (9 * (n) + 2 * (n) * ((sizeof(size_t) + sizeof(double) - 1) / sizeof(double)) + \
+    (9 * (n) + EPI__FIT_MOMENTS_DOUBLES + 2 * (n) * ((sizeof(size_t) + sizeof(double) - 1) / sizeof(double)) + \
      (4 * (n) + sizeof(double) - 1) / sizeof(double))
 /** Robust estimate on n >= 8 points (checked by the caller) in the frame fr
  *  of all points: search, then refit with @p fit on the inliers until the

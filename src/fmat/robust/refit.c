@@ -206,7 +206,7 @@ typedef struct epi__refit {
     double t2;
     int hard;
     double G[9], F[9], Gh[9];
-    epi__fit_moments moments; /* of the final fit G, F */
+    epi__fit_moments *moments; /* of the final fit G, F (in the scratch block) */
     unsigned char *fit, *nfit;
     size_t m;
     /* leverage limits of the current round (see epi__rs_refit) */
@@ -382,7 +382,7 @@ static epi_status epi__refit_round(epi__rs *s, epi__refit *r)
     double *h = s->sel;
     epi__refit_limits(r);
     /* leverages of the fit and of the points that could join it: d (1 - h) <= t */
-    EPI_FAIL_IF(epi__rs_leverage(s, r->G, r->fit, &r->moments,
+    EPI_FAIL_IF(epi__rs_leverage(s, r->G, r->fit, r->moments,
                                  r->t2 / ((1.0 - r->hlow) * (1.0 - r->hlow)) * EPI__CANDIDATE_MARGIN, h) < 0,
                 s->msg, EPI_E_NUMERICAL, "robust estimation: the leverages of the inliers are not defined");
     EPI_TRY(epi__refit_group(s, r, h));
@@ -448,6 +448,7 @@ epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
     r.t2 = t2;
     r.fit = s->m1;
     r.nfit = s->m2;
+    r.moments = s->mom;
     memcpy(r.G, s->G, sizeof r.G);
     r.hard = epi__rs_hard(s, s->count);
     EPI_TRY(epi__rs_widen(s, t2, r.G));
@@ -462,7 +463,7 @@ epi_status epi__rs_refit(epi__rs *s, double t2, double F_out[9])
     for (k = 0;; k++) {
         if (r.m < EPI__RS_MIN_FIT)
             return epi__refit_too_few(s, &r);
-        EPI_TRY(epi__rs_fit_mask(s, r.fit, r.m, NULL, r.G, r.F, &r.moments));
+        EPI_TRY(epi__rs_fit_mask(s, r.fit, r.m, NULL, r.G, r.F, r.moments));
         EPI_TRY(epi__refit_round(s, &r));
         if (memcmp(r.fit, r.nfit, s->n) == 0)
             break; /* stable: F is the final fit on its own inlier set */

@@ -14,7 +14,9 @@ void epi__robust_seed(uint64_t *state, uint64_t seed)
     epi__rng_seed(state, seed);
 }
 
-/* One scratch block: 9n doubles, 2n indices, 4n bytes (n <= SIZE_MAX / 64
+/* One scratch block: 9n doubles, the final fit's moments (off the stack:
+ * the call chains of robust estimation are the library's deepest,
+ * tests/stack), 2n indices, 4n bytes (n <= SIZE_MAX / 64
  * is checked by the caller; the handle's workspace is sized by the same
  * EPI__ROBUST_WORK_DOUBLES). @return the block, or NULL. */
 static void *epi__rs_scratch(epi__rs *s, const epi__allocator *al)
@@ -30,7 +32,8 @@ static void *epi__rs_scratch(epi__rs *s, const epi__allocator *al)
     s->sel = s->q + 4 * n;
     s->xs1 = s->sel + n;
     s->xs2 = s->xs1 + 2 * n;
-    s->off = (size_t *)(void *)(s->xs2 + 2 * n);
+    s->mom = (epi__fit_moments *)(void *)(s->xs2 + 2 * n);
+    s->off = (size_t *)(void *)((double *)(void *)s->mom + EPI__FIT_MOMENTS_DOUBLES);
     s->perm = s->off + n;
     s->m1 = (unsigned char *)(void *)(s->perm + n);
     s->m2 = s->m1 + n;

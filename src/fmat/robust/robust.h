@@ -70,6 +70,7 @@ typedef struct epi__rs {
     double *q;             /* 4n: normalised x1, y1, x2, y2 of each point */
     double *sel;           /* n: squared distances for the median (LMedS), leverages (refit) */
     double *xs1, *xs2;     /* 2n each: a subset, in pixels, for the fit function */
+    epi__fit_moments *mom; /* the last final fit's moments (refit.c) */
     size_t *off;           /* n: points off a homography */
     size_t *perm;          /* n: q[k] is the point perm[k] (a random order, for the sequential test) */
     unsigned char *m1, *m2, *m3, *m4; /* n each: inlier sets (m4 in the caller's order) */
