@@ -88,7 +88,7 @@ static void epi__cfns_min_right_sv(const double N[81], double v_out[9], double *
         int rotated = 0;
         for (p = 0; p < 8; p++)
             for (q = p + 1; q < 9; q++) {
-                double al = 0.0, be = 0.0, ga = 0.0, ze, t, c, s;
+                double al = 0.0, be = 0.0, ga = 0.0, c, s;
                 for (i = 0; i < 9; i++) {
                     al += G[9 * i + p] * G[9 * i + p];
                     be += G[9 * i + q] * G[9 * i + q];
@@ -97,10 +97,7 @@ static void epi__cfns_min_right_sv(const double N[81], double v_out[9], double *
                 if (!(fabs(ga) > 1e-15 * sqrt(al * be)))
                     continue; /* columns orthogonal to working precision */
                 rotated = 1;
-                ze = (be - al) / (2.0 * ga);
-                t = (ze >= 0.0 ? 1.0 : -1.0) / (fabs(ze) + sqrt(1.0 + ze * ze));
-                c = 1.0 / sqrt(1.0 + t * t);
-                s = c * t;
+                (void)epi__jacobi_rotation(al, be, ga, &c, &s);
                 for (i = 0; i < 9; i++) {
                     double gp = G[9 * i + p], gq = G[9 * i + q], vp = V[9 * i + p], vq = V[9 * i + q];
                     G[9 * i + p] = c * gp - s * gq;

@@ -36,14 +36,11 @@ static double epi__jacobi3(const double A[9], double c[3][3], double v[3][3])
             for (q = p + 1; q < 3; q++) {
                 const double alpha = epi__dot3(c[p], c[p]), beta = epi__dot3(c[q], c[q]),
                              gamma = epi__dot3(c[p], c[q]);
-                double zeta, t, cs, sn;
+                double cs, sn;
                 if (!(fabs(gamma) > EPI__LA_JACOBI_TOL * sqrt(alpha * beta)))
                     continue; /* orthogonal to rounding (or a zero column) */
                 rotated = 1;
-                zeta = (beta - alpha) / (2.0 * gamma);
-                t = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
-                cs = 1.0 / sqrt(1.0 + t * t);
-                sn = cs * t;
+                (void)epi__jacobi_rotation(alpha, beta, gamma, &cs, &sn);
                 for (k = 0; k < 3; k++) {
                     const double x = c[p][k], y = c[q][k];
                     c[p][k] = cs * x - sn * y;

@@ -72,6 +72,19 @@ static inline double epi__dot3(const double *a, const double *b)
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+/** The rotation (cs, sn) that diagonalises the symmetric [[alpha, gamma],
+ *  [gamma, beta]] (gamma != 0) by the smaller angle, as a Jacobi step of
+ *  the one-sided and two-sided methods takes it (Golub & Van Loan, sec.
+ *  8.5); @return its tangent. */
+static inline double epi__jacobi_rotation(double alpha, double beta, double gamma, double *cs, double *sn)
+{
+    const double zeta = (beta - alpha) / (2.0 * gamma);
+    const double t = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
+    *cs = 1.0 / sqrt(1.0 + t * t);
+    *sn = *cs * t;
+    return t;
+}
+
 static inline double epi__dot9(const double *a, const double *b)
 {
     double s = 0.0;

@@ -69,17 +69,14 @@ static double epi__ritz(int n, int k, const double *A, double *S, double *AS, do
         h00 += S[i] * AS[i];
     theta[0] = h00;
     if (k == 2) {
-        double d, t, tmp;
+        double t, tmp;
         for (i = 0; i < n; i++) {
             h01 += S[i] * AS[n + i];
             h11 += S[n + i] * AS[n + i];
         }
         /* Jacobi rotation diagonalising [[h00 h01] [h01 h11]] */
         if (h01 != 0.0) {
-            d = (h11 - h00) / (2.0 * h01);
-            t = (d >= 0.0 ? 1.0 : -1.0) / (fabs(d) + sqrt(1.0 + d * d));
-            cs = 1.0 / sqrt(1.0 + t * t);
-            sn = t * cs;
+            t = epi__jacobi_rotation(h00, h11, h01, &cs, &sn);
             theta[0] = h00 - t * h01;
             theta[1] = h11 + t * h01;
         } else {

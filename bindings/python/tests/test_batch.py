@@ -98,7 +98,7 @@ def test_batch_result_has_no_covariance(pairs):
 def test_gil_released_during_the_call():
     """The main thread keeps running Python while the batch runs: with the
     GIL held during the C call, it would stall for the whole call."""
-    items = [with_mismatches(500 + k, 300) for k in range(1000)]  # about 0.7 s of robust fits
+    items = [with_mismatches(500 + k, 300) for k in range(1000)]  # robust fits: well above the 0.2 s below
     done = threading.Event()
     span = []
 

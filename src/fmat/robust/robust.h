@@ -132,8 +132,9 @@ double epi__rs_screen(epi__rs *s, const double G[9], double bound, size_t *count
  *  the points for both. */
 double epi__rs_score(epi__rs *s, const double G[9], double bound, size_t *count_out);
 /** The score of MSAC and LO-RANSAC (epi__rs_score) with, when it is below
- *  @p bound, the inliers within t in mask (n bytes, overwritten from the
- *  start as far as the pass went) and *count_out. */
+ *  @p bound, the inliers within t in mask (may be NULL; n bytes,
+ *  overwritten from the start as far as the pass went) and *count_out
+ *  (may be NULL). */
 double epi__rs_msac_inliers(const epi__rs *s, const double G[9], double bound, unsigned char *mask,
                             size_t *count_out);
 /** Inlier set of G under t2 into mask (may be NULL); @return the count. */

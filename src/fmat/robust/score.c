@@ -138,11 +138,10 @@ double epi__rs_screen(epi__rs *s, const double G[9], double bound, size_t *count
     return sc;
 }
 
-/* The MSAC score (sum of min(d^2, t^2)); a completed pass also gives the
- * inliers within t, as a count and, when mask is not NULL, as a mask */
-static double epi__rs_msac(const epi__rs *s, const double G[9], double bound, unsigned char *mask,
-                           size_t *count_out)
+double epi__rs_msac_inliers(const epi__rs *s, const double G[9], double bound, unsigned char *mask, size_t *count_out)
 {
+    /* sum of min(d^2, t^2); a completed pass also gives the inliers within
+     * t, as a count and, when mask is not NULL, as a mask */
     const double *q = s->q;
     double sum = 0.0;
     size_t i, c = 0;
@@ -159,11 +158,6 @@ static double epi__rs_msac(const epi__rs *s, const double G[9], double bound, un
     if (count_out != NULL)
         *count_out = c;
     return sum;
-}
-
-double epi__rs_msac_inliers(const epi__rs *s, const double G[9], double bound, unsigned char *mask, size_t *count_out)
-{
-    return epi__rs_msac(s, G, bound, mask, count_out);
 }
 
 double epi__rs_score(epi__rs *s, const double G[9], double bound, size_t *count_out)
@@ -212,7 +206,7 @@ double epi__rs_score(epi__rs *s, const double G[9], double bound, size_t *count_
         }
     }
     default: /* MSAC, LO-RANSAC */
-        return epi__rs_msac(s, G, bound, NULL, count_out);
+        return epi__rs_msac_inliers(s, G, bound, NULL, count_out);
     }
 }
 
