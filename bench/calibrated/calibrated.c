@@ -221,6 +221,7 @@ static double ratio_se(const double *a, const double *b, long k, double *se_out)
     return sqrt(r2);
 }
 
+#ifdef EPI_BENCH_OPENCV /* OpenCV's solver takes normalised coordinates */
 static void normalise(const double K[9], const double *x, double *y, size_t n)
 {
     size_t i;
@@ -229,6 +230,7 @@ static void normalise(const double K[9], const double *x, double *y, size_t n)
         y[2 * i] = (x[2 * i] - K[2] - K[1] * y[2 * i + 1]) / K[0];
     }
 }
+#endif
 
 /* one method on one scene: R, t, time; 0 or -1 */
 static int run(int m, epi_emat *h, const scene *sc, double thr, double R[9], double t[3], double *sec,

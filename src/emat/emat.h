@@ -142,8 +142,9 @@ size_t epi__emat_inliers_of(const double *x1, const double *x2, size_t n, const 
 /** The noise level sigma, px, of the correspondences under E: the fixed
  *  point of the truncated second moment of the Sampson distances within
  *  3 sigma, corrected for the mismatches near the epipolar lines, from
- *  sigma0 > 0. *few_out = 1 when fewer than 20 points lie within 3 x the
- *  current estimate (which is returned; E may fit them exactly), else 0. */
+ *  sigma0 > 0. *few_out = 1 when fewer than EPI__EMAT_NOISE_MIN_POINTS
+ *  points lie within 3 x the current estimate (which is returned), else 0. */
+#define EPI__EMAT_NOISE_MIN_POINTS 20.0 /* fewer near E: E may fit them exactly (5 DOF), no estimate */
 double epi__emat_noise_level(const double *x1, const double *x2, size_t n, const double Ki1[9], const double Ki2[9],
                              const double E[9], double sigma0, int *few_out);
 

@@ -10,8 +10,12 @@
  * starts at EPI__EMAT_AUTO_START px with EPI_EMAT_ROBUST_MIN_TRIALS samples
  * (drawn, and at most): its only use is
  * the noise level under its best hypothesis (noise_e.c), which sets the
- * threshold to 3 sigma (or doubles it once when too few points lie within
- * it to measure, and returns to the start if still too few). The search is
+ * threshold to 3 sigma. When too few points lie within it to measure, the
+ * threshold doubles (up to EPI__EMAT_AUTO_WIDEN times, with at least
+ * EPI__EMAT_NOISE_MIN_POINTS points; once with fewer), and again while the
+ * noise level under a widened search's hypothesis is above its threshold
+ * (most of the inliers then lay outside it); still too few after a doubling,
+ * it returns to the start. The search is
  * repeated at the new threshold (with the minimum of samples, uncapped,
  * the previous best competing as the incumbent) while that moves the threshold
  * by more than a factor EPI__EMAT_AUTO_SETTLE, and at least once after a
@@ -30,7 +34,8 @@
 #define EPI__EMAT_KEEP_FRACTION 0.5 /* a refit keeping fewer of the search's inliers is not trusted */
 #define EPI__EMAT_AUTO_START 0.5    /* px: the automatic threshold's first search */
 #define EPI__EMAT_AUTO_SETTLE 1.25  /* a new threshold within this factor of the last keeps the search */
-#define EPI__EMAT_AUTO_ROUNDS 4     /* searches at most */
+#define EPI__EMAT_AUTO_ROUNDS 4     /* searches at most, with one widening (each further one adds one) */
+#define EPI__EMAT_AUTO_WIDEN 5      /* doublings of the threshold at most (0.5 -> 16 px) */
 
 typedef struct epi__emat_work {
     double *y;          /* 4n: y1 (2n) then y2 (2n) */
@@ -213,14 +218,18 @@ static epi_status epi__emat_search_auto(epi_emat *est, epi__emat_search *s, doub
     const double lo = EPI__EMAT_P(est, EPI_EMAT_ROBUST_THRESHOLD_MIN), hi = EPI__EMAT_P(est, EPI_EMAT_ROBUST_THRESHOLD_MAX),
                  least = EPI__EMAT_P(est, EPI_EMAT_ROBUST_MIN_TRIALS);
     const int automatic = *thr == 0.0;
-    int round, widened = 0;
+    /* with fewer points than the noise estimate needs, widening cannot
+     * help: one doubling, then back to the start */
+    const int chain = (double)s->n >= EPI__EMAT_NOISE_MIN_POINTS ? EPI__EMAT_AUTO_WIDEN : 1;
+    int round, widened = 0, widenings = 0;
     double start, incumbent[9];
     epi_status st = EPI_OK;
     *trials = 0;
     start = epi__emat_clamp(EPI__EMAT_AUTO_START, lo, hi > lo ? hi : lo);
     if (automatic)
         *thr = start;
-    for (round = 0; round < EPI__EMAT_AUTO_ROUNDS; round++) {
+    /* a widening beyond the first adds a round of its own */
+    for (round = 0; round < EPI__EMAT_AUTO_ROUNDS + (widenings > 1 ? widenings - 1 : 0); round++) {
         const double cap = s->max_trials;
         long k = 0;
         double tn;
@@ -245,18 +254,32 @@ static epi_status epi__emat_search_auto(epi_emat *est, epi__emat_search *s, doub
             return st;
         {
             int few = 0;
-            tn = 3.0 * epi__emat_noise_level(s->x1, s->x2, s->n, s->Ki1, s->Ki2, Eh, *thr, &few);
-            if (few && round == 0 && round + 1 < EPI__EMAT_AUTO_ROUNDS) {
-                tn = 2.0 * *thr; /* too few points within the threshold to measure: widen it once */
-            } else if (few && round == 1 && widened) {
+            /* the noise level from the threshold itself in the first search
+             * and after a widening (a guess below sigma: the iteration grows),
+             * else from the sigma the threshold stands for (from 3 sigma, with
+             * many mismatches, the ring [T, 2T] would hold too many of them
+             * for their correction to be applied) */
+            const double sigma0 = round == 0 || widened ? *thr : *thr / 3.0;
+            tn = 3.0 * epi__emat_noise_level(s->x1, s->x2, s->n, s->Ki1, s->Ki2, Eh, sigma0, &few);
+            /* too few points within the threshold to measure, or, after a
+             * widening, a noise level above the threshold of the search that
+             * gave the hypothesis (which then fitted a minority of its
+             * inliers within it, and may be wrong): widen it */
+            if ((few || (widened && tn > 3.0 * *thr)) && (round == 0 || widened) && widenings < chain &&
+                (widenings == 0 || *thr < hi)) {
+                tn = 2.0 * *thr;
+                widenings++;
+                widened = 1;
+            } else if (few && widened) {
                 tn = start; /* still too few: a handful of inliers, keep the start */
                 *thr = tn;
                 s->t2 = tn * tn;
                 st = epi__emat_search_run_min(s, least, Eh, &k);
                 *trials += k;
                 return st;
+            } else {
+                widened = 0;
             }
-            widened = few && round == 0;
             tn = epi__emat_clamp(tn, lo, hi > lo ? hi : lo);
         }
         /* settled, unless the capped first search may have stopped short of

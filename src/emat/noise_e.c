@@ -23,7 +23,6 @@
 
 #define EPI__EMAT_TRUNC3 0.97334 /* variance of N(0, 1) truncated to |d| < 3 */
 #define EPI__EMAT_NOISE_ITER 50
-#define EPI__EMAT_NOISE_MIN_POINTS 20.0 /* fewer near E: E may fit them exactly (5 DOF), no estimate */
 
 double epi__emat_noise_level(const double *x1, const double *x2, size_t n, const double Ki1[9], const double Ki2[9],
                              const double E[9], double sigma0, int *few_out)
