@@ -447,6 +447,100 @@ START_TEST(auto_threshold)
 }
 END_TEST
 
+/* Bounded influence: three inliers of image 2 moved at least 200 px along
+ * their epipolar lines, away from the image of their point at infinity (a
+ * depth unlike the scene's: a large parallax), then 2.7 px (Sampson) off
+ * them, to either side, within the 3 px threshold. By distance they are
+ * inliers, but most have a leverage far above the mean 5 / m: at most one
+ * of the three stays in the inlier set (with the points behind the cameras
+ * kept, so that only the leverage can take them out; without the test two
+ * or three stay in each of these scenes, and the translation is 1.2-12
+ * times further off), the scene's inliers stay in, and the translation is
+ * within 0.005 rad. A planted point left in is one the fit of the inliers
+ * alone explains to within T sqrt(5 (5 / m) / h). */
+START_TEST(bounded_influence)
+{
+    enum { PLANTED = 3 };
+    static scene_e sc;
+    double E[9], Et[9], R[9], t[3];
+    unsigned char mask[1000];
+    size_t i, planted[PLANTED], kept = 0, inliers = 0;
+    epi_synth_rng r;
+    int k = 0, tries;
+    make_scene(&sc, 300, 0.0, 0.5, 4242 + (uint64_t)_i);
+    essential(sc.R, sc.t, Et);
+    epi_synth_seed(&r, 77 + (uint64_t)_i);
+    for (tries = 0, i = 0; k < PLANTED && tries < 1000; tries++, i = (i + 37) % sc.n) {
+        const double *y1 = sc.y1 + 2 * i;
+        double l[3], L[2], M[2], y2[2], yinf[3], x2[2], xinf[2], u[2], nl, nm, shift, delta;
+        int j;
+        /* the epipolar line of y1 in image 2's pixels, L = K2^-T E y1 (its first two entries) */
+        for (j = 0; j < 3; j++)
+            l[j] = Et[3 * j] * y1[0] + Et[3 * j + 1] * y1[1] + Et[3 * j + 2];
+        L[0] = l[0] / K2c[0];
+        L[1] = (l[1] - K2c[1] * L[0]) / K2c[4];
+        nl = sqrt(L[0] * L[0] + L[1] * L[1]);
+        u[0] = -L[1] / nl; /* the line's direction */
+        u[1] = L[0] / nl;
+        for (j = 0; j < 3; j++) /* the point at infinity, R y1, in pixels */
+            yinf[j] = sc.R[3 * j] * y1[0] + sc.R[3 * j + 1] * y1[1] + sc.R[3 * j + 2];
+        if (!(yinf[2] > 0.0))
+            continue;
+        yinf[0] /= yinf[2];
+        yinf[1] /= yinf[2];
+        to_pixels(K2c, yinf, xinf, 1);
+        if (u[0] * (sc.X2t[2 * i] - xinf[0]) + u[1] * (sc.X2t[2 * i + 1] - xinf[1]) < 0.0) {
+            u[0] = -u[0]; /* away from the point at infinity */
+            u[1] = -u[1];
+        }
+        /* to 90% of the way to the image's border (10 px in), at least 200 px */
+        shift = HUGE_VAL;
+        for (j = 0; j < 2; j++) {
+            const double lo = 10.0, hi = j == 0 ? 630.0 : 470.0, c = sc.X2t[2 * i + j];
+            if (u[j] > 1e-12 && (hi - c) / u[j] < shift)
+                shift = (hi - c) / u[j];
+            if (u[j] < -1e-12 && (lo - c) / u[j] < shift)
+                shift = (lo - c) / u[j];
+        }
+        shift *= 0.9;
+        if (!(shift >= 200.0))
+            continue;
+        x2[0] = sc.X2t[2 * i] + shift * u[0];
+        x2[1] = sc.X2t[2 * i + 1] + shift * u[1];
+        /* image 1's gradient of x2^T F x1, M = K1^-T E^T y2: Sampson = delta |L| / sqrt(|L|^2 + |M|^2) */
+        y2[1] = (x2[1] - K2c[5]) / K2c[4];
+        y2[0] = (x2[0] - K2c[2] - K2c[1] * y2[1]) / K2c[0];
+        for (j = 0; j < 2; j++)
+            l[j] = Et[j] * y2[0] + Et[3 + j] * y2[1] + Et[6 + j];
+        M[0] = l[0] / K1c[0];
+        M[1] = (l[1] - K1c[1] * M[0]) / K1c[4];
+        nm = sqrt(M[0] * M[0] + M[1] * M[1]);
+        delta = 2.7 * sqrt(nl * nl + nm * nm) / nl * (epi_synth_uniform(&r) < 0.5 ? -1.0 : 1.0);
+        memcpy(sc.x1 + 2 * i, sc.X1t + 2 * i, 2 * sizeof(double));
+        sc.x2[2 * i] = x2[0] + delta * L[0] / nl;
+        sc.x2[2 * i + 1] = x2[1] + delta * L[1] / nl;
+        sc.out[i] = 1;
+        planted[k++] = i;
+    }
+    ck_assert_int_eq(k, PLANTED);
+    ck_assert_int_eq(epi_emat_set_param(est, EPI_EMAT_ROBUST_THRESHOLD, 3.0), EPI_OK);
+    ck_assert_int_eq(epi_emat_set_param(est, EPI_EMAT_DROP_BEHIND, 0.0), EPI_OK);
+    ck_assert_int_eq(epi_emat_estimate(est, sc.x1, sc.x2, sc.n, K1c, K2c, E), EPI_OK);
+    ck_assert_int_eq(epi_emat_inliers(est, mask, sc.n), EPI_OK);
+    for (k = 0, i = 0; k < PLANTED; k++)
+        i += mask[planted[k]];
+    ck_assert_msg(i <= 1, "%zu of the %d planted points kept", i, PLANTED);
+    for (i = 0; i < sc.n; i++)
+        if (!sc.out[i]) {
+            inliers++;
+            kept += mask[i];
+        }
+    ck_assert_msg(kept >= inliers - inliers / 50, "%zu of %zu inliers kept", kept, inliers);
+    ck_assert_int_eq(epi_emat_pose(est, R, t), EPI_OK);
+    ck_assert_msg(t_err(t, sc.t) < 0.005, "translation %.3g rad off", t_err(t, sc.t));
+}
+END_TEST
+
 /* bad input: a status, E_out untouched, no result */
 START_TEST(bad_input)
 {
@@ -549,6 +643,7 @@ static Suite *emat_suite(void)
         tcase_add_test(e, min_trials);
         tcase_add_loop_test(e, auto_threshold, 0, 4);
         tcase_add_test(e, repeated_points);
+        tcase_add_loop_test(e, bounded_influence, 0, 4);
         tcase_add_test(e, bad_input);
         tcase_add_test(e, params);
         suite_add_tcase(s, e);

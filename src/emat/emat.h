@@ -79,6 +79,16 @@ epi_status epi__emat_refine(const epi__emat_problem *pb, int max_iter, double to
 epi_status epi__emat_covariance(const epi__emat_problem *pb, const double R[9], const double t[3],
                                 double sigma2, double cov_out[36]);
 
+/** For each of the n points (0..n-1 of pb->x1, pb->x2): its squared Sampson
+ *  distance at (R, t), px^2 (HUGE_VAL where undefined), and its leverage
+ *  h = grad d^T H^-1 grad d in the fit of pb's points (H as in
+ *  epi__emat_normal): the fraction of its residual the fit absorbs, to
+ *  first order, for a point of the fit; h / (1 - h) of what it would have
+ *  in the fit for one outside it. pb->tilde must be NULL.
+ *  @return EPI_OK, EPI_E_NUMERICAL (H singular). */
+epi_status epi__emat_leverages(const epi__emat_problem *pb, const double R[9], const double t[3], size_t n,
+                               double *d2_out, double *h_out);
+
 /** The reprojection-error Gold Standard on the essential manifold from
  *  the Sampson refit (R, t) of pb (pb->tilde ignored): the points are
  *  eliminated by optimal correction (x~ of 000 eq. (99), the kernels of

@@ -3,8 +3,9 @@
  * The estimation pipeline of epi_emat: normalised coordinates, an initial
  * E (the robust search, or the linear 8-point solution / the best 5-point
  * solution when every point is an inlier), the pose by cheirality, and the
- * Sampson refit on the inliers, repeated while the inlier set changes,
- * then the reprojection-error Gold Standard on the final inliers
+ * Sampson refit on the inliers, repeated while the inlier set (the points
+ * within the threshold, in front of the cameras, and of bounded influence:
+ * epi__emat_bounded) changes, then the reprojection-error Gold Standard on the final inliers
  * (gold_e.c; EPI_EMAT_GOLD_STANDARD).
  * With the automatic threshold (EPI_EMAT_ROBUST_THRESHOLD = 0) the search
  * starts at EPI__EMAT_AUTO_START px with EPI_EMAT_ROBUST_MIN_TRIALS samples
@@ -31,6 +32,7 @@
 #include "emat_handle.h"
 
 #define EPI__EMAT_REFITS 4        /* refits while the inlier set changes */
+#define EPI__EMAT_BOUNDED_LEVERAGE 5.0 /* h > 5 (5 / m): the threshold shrinks (bounded influence) */
 #define EPI__EMAT_KEEP_FRACTION 0.5 /* a refit keeping fewer of the search's inliers is not trusted */
 #define EPI__EMAT_AUTO_START 0.5    /* px: the automatic threshold's first search */
 #define EPI__EMAT_AUTO_SETTLE 1.25  /* a new threshold within this factor of the last keeps the search */
@@ -120,6 +122,46 @@ static size_t epi__emat_drop_behind(const double R[9], const double t[3], const 
     return m;
 }
 
+/* Bounded influence, as in the robust F's refit (src/fmat/robust/refit.c):
+ * a mismatch within the threshold of its epipolar line cannot be told from
+ * an inlier by its distance, but the depth its two points imply is unlike
+ * the scene's, and so is its leverage h (a large parallax: it pulls t).
+ * Accepting a point at distance d moves the pose by (d / sigma)^2 h in the
+ * metric of the KCR bound (to first order), so above
+ * EPI__EMAT_BOUNDED_LEVERAGE times the mean leverage 5 / m of a fit of m
+ * points the threshold shrinks to T sqrt(c (5 / m) / h): no point moves the
+ * pose more than an inlier at c (5 / m) and distance T would. A point of
+ * the fit (in fit) is judged by its deleted residual d / (1 - h), the
+ * distance it would have from the fit without it (the fit has moved
+ * towards it by a fraction h), one outside by d and the leverage
+ * h / (1 + h) it would have in the fit. A point that fails stays out (as
+ * in the F refit: else it could come and go, in the fit judged by its
+ * deleted residual, out of it by its distance). Clears those points of
+ * mask (the candidates within T of the fit pb at (R, t)); scratch: 3 n,
+ * the last n (the points that failed, 0 or 1) kept from call to call of
+ * one refit. @return the points left (no new test if the leverages are
+ * not defined) */
+static size_t epi__emat_bounded(const epi__emat_problem *pb, const double R[9], const double t[3], size_t n,
+                                double t2, const unsigned char *fit, double *scratch, unsigned char *mask)
+{
+    double *d2 = scratch, *h = scratch + n, *failed = scratch + 2 * n;
+    const double hb = EPI__EMAT_BOUNDED_LEVERAGE * 5.0 / (double)pb->m;
+    size_t i, m = 0;
+    const int ok = epi__emat_leverages(pb, R, t, n, d2, h) == EPI_OK;
+    for (i = 0; i < n; i++) {
+        if (ok && mask[i] && failed[i] == 0.0) {
+            const double hi = fit[i] ? h[i] : h[i] / (1.0 + h[i]);
+            /* d^2 / (1 - h)^2 h > T^2 hb; 1 - h > 0 for a point of a fit of rank 5 */
+            if (hi > hb && d2[i] * hi > t2 * hb * (fit[i] ? (1.0 - hi) * (1.0 - hi) : 1.0))
+                failed[i] = 1.0;
+        }
+        if (failed[i] != 0.0)
+            mask[i] = 0;
+        m += mask[i];
+    }
+    return m;
+}
+
 static size_t epi__emat_indices(const unsigned char *mask, size_t n, size_t *idx)
 {
     size_t i, m = 0;
@@ -129,13 +171,15 @@ static size_t epi__emat_indices(const unsigned char *mask, size_t n, size_t *idx
     return m;
 }
 
-/* the refit loop from (R, t) and the inliers in mask; on success R, t,
+/* the refit loop from (R, t) and the inliers in mask (scratch: 3 n); on success R, t,
  * mask and *J, *m, *iter describe the refit */
 static epi_status epi__emat_refit(epi_emat *est, const epi__emat_search *s, int drop, double R[9], double t[3],
-                                  unsigned char *mask, unsigned char *m2, double *J, size_t *m, int *iter)
+                                  unsigned char *mask, unsigned char *m2, double *scratch, double *J, size_t *m,
+                                  int *iter)
 {
     epi_status st = EPI_OK;
     int r;
+    memset(scratch + 2 * s->n, 0, s->n * sizeof(double)); /* no point has failed the bounded-influence test */
     for (r = 0; r < EPI__EMAT_REFITS; r++) {
         epi__emat_problem pb;
         double E[9];
@@ -158,6 +202,7 @@ static epi_status epi__emat_refit(epi_emat *est, const epi__emat_search *s, int 
         m_new = epi__emat_inliers_of(s->x1, s->x2, s->n, s->Ki1, s->Ki2, E, s->t2, m2, NULL);
         if (drop)
             m_new = epi__emat_drop_behind(R, t, s->y1, s->y2, s->n, m2);
+        m_new = epi__emat_bounded(&pb, R, t, s->n, s->t2, mask, scratch, m2);
         for (k = 0; k < s->n; k++)
             same &= m2[k] == mask[k];
         /* the last round keeps the set it fitted: mask, *m and *J describe one fit */
@@ -356,7 +401,7 @@ epi_status epi__emat_run(epi_emat *est, const double *x1, const double *x2, size
     memcpy(R, Rh, sizeof R);
     memcpy(t, th, sizeof t);
     memcpy(w.m2 + n, est->mask, n); /* the search's inliers, kept for a fallback */
-    st = epi__emat_refit(est, &s, drop, R, t, est->mask, w.m2, &J, &m, &iter);
+    st = epi__emat_refit(est, &s, drop, R, t, est->mask, w.m2, w.tilde, &J, &m, &iter);
     if (st < 0 || (kind != EPI_EMAT_ROBUST_NONE && (double)m < EPI__EMAT_KEEP_FRACTION * (double)m_search)) {
         if (kind == EPI_EMAT_ROBUST_NONE) {
             (void)epi__fail(&est->msg, st < 0 ? st : EPI_E_DEGENERATE, "the refit on all %zu points failed", n);

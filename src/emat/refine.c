@@ -67,55 +67,76 @@ static void epi__emat_dF(const epi__emat_problem *pb, const double R[9], const d
     }
 }
 
-/* H = sum grad d grad d^T, grad = sum d grad d, J = sum d^2 at (R, t) */
-static epi_status epi__emat_normal(const epi__emat_problem *pb, const double R[9], const double t[3],
-                                   double H[25], double grad[5], double *J_out)
+/* the pose's F and its derivatives dF/dp_k for the chart at (R, t) */
+static void epi__emat_chart(const epi__emat_problem *pb, const double R[9], const double t[3], double F[9],
+                            double dF[5][9])
 {
-    double E[9], F[9], dF[5][9], b1[3], b2[3], J = 0.0;
-    size_t i;
-    int a, b;
+    double E[9], b1[3], b2[3];
     epi__emat_tangent(t, b1, b2);
     epi__emat_e_from_pose(R, t, E);
     epi__emat_f_from_e(E, pb->Ki1, pb->Ki2, F);
     epi__emat_dF(pb, R, t, b1, b2, dF);
+}
+
+/* the distance d of point p (with corrections tl, 4 px, or zeros) and its
+ * gradient jd over the chart; @return 0, or -1 when it is not defined */
+static int epi__emat_point(const epi__emat_problem *pb, const double F[9], double dF[5][9], size_t p,
+                           const double *tl, double *d_out, double jd[5])
+{
+    /* u, v: the points x^ = x - x~ (the observed points without corrections) */
+    const double u[3] = { pb->x1[2 * p] - tl[0], pb->x1[2 * p + 1] - tl[1], 1.0 };
+    const double v[3] = { pb->x2[2 * p] - tl[2], pb->x2[2 * p + 1] - tl[3], 1.0 };
+    const double vo[3] = { pb->x2[2 * p], pb->x2[2 * p + 1], 1.0 };
+    double Fu[3], Ftv[3], e, g, sg, d, G[9];
+    int a, b, k;
+    epi__matvec(3, F, u, Fu);
+    Ftv[0] = F[0] * v[0] + F[3] * v[1] + F[6];
+    Ftv[1] = F[1] * v[0] + F[4] * v[1] + F[7];
+    /* e = x^2^T F x^1 + x~2^T (F x^1)_12 + x~1^T (F^T x^2)_12 = x2^T F x^1 + x^2^T F x~1,
+     * the first-order residual of 000 eq. (94) (xi^ . u) in pixels; x~ = 0: the Sampson residual */
+    e = epi__dot3(vo, Fu);
+    if (pb->tilde != NULL)
+        e += tl[0] * Ftv[0] + tl[1] * Ftv[1];
+    g = Fu[0] * Fu[0] + Fu[1] * Fu[1] + Ftv[0] * Ftv[0] + Ftv[1] * Ftv[1];
+    if (!(g > 0.0))
+        return -1;
+    sg = sqrt(g);
+    d = e / sg;
+    /* dd/dF_ab = v_a u_b / sqrt(g) - e / (2 g^1.5) dg/dF_ab,
+     * dg/dF_ab = 2 [a < 2] (F u)_a u_b + 2 [b < 2] (F^T v)_b v_a */
+    for (a = 0; a < 3; a++)
+        for (b = 0; b < 3; b++) {
+            double dg = 0.0;
+            if (a < 2)
+                dg += 2.0 * Fu[a] * u[b];
+            if (b < 2)
+                dg += 2.0 * Ftv[b] * v[a];
+            G[3 * a + b] = (vo[a] * u[b] + (b < 2 ? v[a] * tl[b] : 0.0)) / sg - 0.5 * d / g * dg;
+        }
+    for (k = 0; k < 5; k++)
+        jd[k] = epi__dot9(G, dF[k]);
+    *d_out = d;
+    return 0;
+}
+
+static const double epi__emat_no_tilde[4] = { 0.0, 0.0, 0.0, 0.0 };
+
+/* H = sum grad d grad d^T, grad = sum d grad d, J = sum d^2 at (R, t) */
+static epi_status epi__emat_normal(const epi__emat_problem *pb, const double R[9], const double t[3],
+                                   double H[25], double grad[5], double *J_out)
+{
+    double F[9], dF[5][9], J = 0.0;
+    size_t i;
+    int a, b;
+    epi__emat_chart(pb, R, t, F, dF);
     memset(H, 0, 25 * sizeof(double));
     memset(grad, 0, 5 * sizeof(double));
     for (i = 0; i < pb->m; i++) {
         const size_t p = pb->idx != NULL ? pb->idx[i] : i;
-        /* u, v: the points x^ = x - x~ (the observed points without corrections) */
-        static const double zero[4] = { 0.0, 0.0, 0.0, 0.0 };
-        const double *tl = pb->tilde != NULL ? pb->tilde + 4 * i : zero;
-        const double u[3] = { pb->x1[2 * p] - tl[0], pb->x1[2 * p + 1] - tl[1], 1.0 };
-        const double v[3] = { pb->x2[2 * p] - tl[2], pb->x2[2 * p + 1] - tl[3], 1.0 };
-        const double vo[3] = { pb->x2[2 * p], pb->x2[2 * p + 1], 1.0 };
-        double Fu[3], Ftv[3], e, g, sg, d, G[9], jd[5];
-        int k;
-        epi__matvec(3, F, u, Fu);
-        Ftv[0] = F[0] * v[0] + F[3] * v[1] + F[6];
-        Ftv[1] = F[1] * v[0] + F[4] * v[1] + F[7];
-        /* e = x^2^T F x^1 + x~2^T (F x^1)_12 + x~1^T (F^T x^2)_12 = x2^T F x^1 + x^2^T F x~1,
-         * the first-order residual of 000 eq. (94) (xi^ . u) in pixels; x~ = 0: the Sampson residual */
-        e = epi__dot3(vo, Fu);
-        if (pb->tilde != NULL)
-            e += tl[0] * Ftv[0] + tl[1] * Ftv[1];
-        g = Fu[0] * Fu[0] + Fu[1] * Fu[1] + Ftv[0] * Ftv[0] + Ftv[1] * Ftv[1];
-        if (!(g > 0.0))
+        const double *tl = pb->tilde != NULL ? pb->tilde + 4 * i : epi__emat_no_tilde;
+        double d, jd[5];
+        if (epi__emat_point(pb, F, dF, p, tl, &d, jd) != 0)
             return EPI_E_NUMERICAL;
-        sg = sqrt(g);
-        d = e / sg;
-        /* dd/dF_ab = v_a u_b / sqrt(g) - e / (2 g^1.5) dg/dF_ab,
-         * dg/dF_ab = 2 [a < 2] (F u)_a u_b + 2 [b < 2] (F^T v)_b v_a */
-        for (a = 0; a < 3; a++)
-            for (b = 0; b < 3; b++) {
-                double dg = 0.0;
-                if (a < 2)
-                    dg += 2.0 * Fu[a] * u[b];
-                if (b < 2)
-                    dg += 2.0 * Ftv[b] * v[a];
-                G[3 * a + b] = (vo[a] * u[b] + (b < 2 ? v[a] * tl[b] : 0.0)) / sg - 0.5 * d / g * dg;
-            }
-        for (k = 0; k < 5; k++)
-            jd[k] = epi__dot9(G, dF[k]);
         for (a = 0; a < 5; a++) {
             grad[a] += d * jd[a];
             for (b = a; b < 5; b++)
@@ -129,6 +150,40 @@ static epi_status epi__emat_normal(const epi__emat_problem *pb, const double R[9
     if (!isfinite(J) || !epi__all_finite(H, 25))
         return EPI_E_NUMERICAL;
     *J_out = J;
+    return EPI_OK;
+}
+
+epi_status epi__emat_leverages(const epi__emat_problem *pb, const double R[9], const double t[3], size_t n,
+                               double *d2_out, double *h_out)
+{
+    double H[25], g[5], J, F[9], dF[5][9], Hi[25];
+    size_t i;
+    int k;
+    EPI_TRY(epi__emat_normal(pb, R, t, H, g, &J));
+    for (k = 0; k < 5; k++) { /* H^-1, column by column */
+        double e[5] = { 0.0, 0.0, 0.0, 0.0, 0.0 }, c[5];
+        int j;
+        e[k] = 1.0;
+        if (epi__la_solve(5, H, e, c) != EPI_OK)
+            return EPI_E_NUMERICAL;
+        for (j = 0; j < 5; j++)
+            Hi[5 * j + k] = c[j];
+    }
+    epi__emat_chart(pb, R, t, F, dF);
+    for (i = 0; i < n; i++) {
+        double d, jd[5], h = 0.0;
+        int a, b;
+        if (epi__emat_point(pb, F, dF, i, epi__emat_no_tilde, &d, jd) != 0) {
+            d2_out[i] = HUGE_VAL; /* no distance: never an inlier */
+            h_out[i] = 0.0;
+            continue;
+        }
+        for (a = 0; a < 5; a++)
+            for (b = 0; b < 5; b++)
+                h += jd[a] * Hi[5 * a + b] * jd[b];
+        d2_out[i] = d * d;
+        h_out[i] = h;
+    }
     return EPI_OK;
 }
 
