@@ -119,6 +119,7 @@ typedef struct ctx {
     int method;
     double F[9];
     double M_ls[81], M8[64], N8[64]; /* the eigenproblems of LS and Taubin, scaled as the library scales them */
+    double M_ml[81], L_ml[81];       /* EFNS's M and L at u: the input of its 9x9 step */
 } ctx;
 
 static void st_check(void *p)
@@ -191,19 +192,18 @@ static void st_accum_results(void *p) /* the final pass: M of the covariance and
     sink += M[0] + J;
 }
 
-static void st_efns_iteration(void *p) /* one EFNS iteration: the pass, eqs. (58)-(66) */
+static void st_efns_step(void *p) /* the 9x9 part of an EFNS iteration: eqs. (58)-(66) from M and L */
 {
     ctx *c = (ctx *)p;
-    double u[9];
+    double u[9], step;
     epi__opts o;
-    epi__iterinfo it;
-    o.max_iter = 1;
-    o.tol = 0.0;
-    o.solver = 0;
-    o.trial = 1; /* the iteration alone: without the rank-2 projection of the start */
+    epi__efns_relax r;
+    int done;
+    memset(&o, 0, sizeof o); /* a plain fit's relaxation */
+    epi__efns_relax_init(&r, &o);
     memcpy(u, c->u, sizeof u);
-    epi__fmat_efns(NULL, &c->d, u, &o, &it);
-    sink += u[0];
+    (void)epi__efns_step(NULL, &r, c->M_ml, c->L_ml, u, 0.0, &step, &done);
+    sink += u[0] + step;
 }
 
 static void st_eig9(void *p)
@@ -402,7 +402,8 @@ static int run_n(size_t n, const rates *rt, double budget_s)
     t.acc_ml = time_us(st_accum_ml, &c, budget_s);
     t.gs = time_us(st_gs_pass, &c, budget_s);
     t.res = time_us(st_accum_results, &c, budget_s);
-    t.it = time_us(st_efns_iteration, &c, budget_s) - t.acc_ml;
+    epi__accum_ml(&c.d, c.u, c.M_ml, c.L_ml, NULL);
+    t.it = time_us(st_efns_step, &c, budget_s);
     t.svd = time_us(st_svd_correct, &c, budget_s);
 
     report(n, rt, &t);
