@@ -9,6 +9,7 @@ set(EPI_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "VGG data 
 add_library(epi_test_support STATIC
   support/synth.c
   support/planar.c
+  support/calib_scene.c
   support/vgg_truth.c)
 target_include_directories(epi_test_support PUBLIC support)
 target_compile_options(epi_test_support PRIVATE ${EPI_WARNINGS})
