@@ -10,9 +10,8 @@
 #
 # Usage: bench/calibrated/grid.sh BUILD DIR [JOBS]
 #   BUILD: the build tree (BUILD/bench/calibrated/calibrated); DIR: output.
-# Trials: 500 per N = 100 cell up to 50% mismatches, 100 with 70%; 100 per
-# N = 1000 outlier-free cell, 50 with mismatches; 2000 for the refit
-# against the bound.
+# Trials: 500 per cell; 2000 for the refit against the bound. About 45
+# minutes with 2 jobs on 2 cores.
 set -eu
 build=$1
 out=$2
@@ -23,15 +22,17 @@ mkdir -p "$out"
 cmds="$out/commands"
 : > "$cmds"
 # one command per sigma and group of cells, the longest (70% mismatches,
-# N = 1000) split so that the jobs finish together
+# N = 1000 with mismatches) one cell each so that the jobs finish together
 for s in 0.5 1 2; do
     echo "s$s-o0 --trials 500 --kcr-trials 2000 --n 100 --outliers 0 --sigma $s" >> "$cmds"
     echo "s$s-mis --trials 500 --n 100 --outliers 0.1,0.3,0.5 --sigma $s" >> "$cmds"
-    echo "s$s-o70 --trials 100 --n 100 --outliers 0.7 --sigma $s" >> "$cmds"
-    echo "n1000-s$s-mis --trials 50 --n 1000 --outliers 0.1,0.3,0.5 --sigma $s" >> "$cmds"
-    echo "n1000-s$s-o70 --trials 50 --n 1000 --outliers 0.7 --sigma $s" >> "$cmds"
+    echo "s$s-o70 --trials 500 --n 100 --outliers 0.7 --sigma $s" >> "$cmds"
+    for o in 0.1 0.3 0.5; do
+        echo "n1000-s$s-o$o --trials 500 --n 1000 --outliers $o --sigma $s" >> "$cmds"
+    done
+    echo "n1000-s$s-o70 --trials 500 --n 1000 --outliers 0.7 --sigma $s" >> "$cmds"
 done
-echo "n1000-o0 --trials 100 --kcr-trials 2000 --n 1000 --outliers 0 --sigma 0.5,1,2" >> "$cmds"
+echo "n1000-o0 --trials 500 --kcr-trials 2000 --n 1000 --outliers 0 --sigma 0.5,1,2" >> "$cmds"
 # one line per job: NAME ARGS...; each job saves its scenes in DIR/NAME
 while read -r name args; do
     echo "$name $args"
