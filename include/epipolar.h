@@ -103,9 +103,16 @@ enum epi_status_code {
     EPI_W_UNREFINED = 7,
     /** The equal-focal and the free focal-length models fit the data about
      *  equally well but their focal lengths disagree beyond their standard
-     *  deviations: the reported standard deviations are widened to cover
-     *  both, and the focal lengths are unreliable (@since 1.1). */
+     *  deviations: the reported standard deviations are widened by the part
+     *  of the disagreement the noise does not explain, and the focal lengths
+     *  are unreliable (@since 1.1). */
     EPI_W_FOCAL_AMBIGUOUS = 8,
+    /** f1 = f2 was imposed (focal method EQUALISED or FIXED) but the free
+     *  focal lengths fit the data better by the model-selection criterion
+     *  of EPI_FOCAL_AUTO: the f1 = f2 estimate is returned, its standard
+     *  deviations widened by the disagreement, and it is unreliable
+     *  (@since 1.1). */
+    EPI_W_FOCAL_MODEL_REJECTED = 9,
 
     /** NULL pointer, unknown key, or a value outside its bounds. */
     EPI_E_INVALID_ARG = -1,
@@ -207,7 +214,7 @@ EPI_API const char *epi_status_name(epi_status s);
  *   epi_recon_set_cameras ........... OK, INVALID_ARG, INVALID_CAMERA
  *   epi_recon_run ................... OK, W_NOT_CONVERGED, W_HOMOGRAPHY,
  *       W_FOCAL_UNCERTAIN, W_POINTS_BEHIND, W_PLANAR_SCENE, W_PURE_ROTATION, INVALID_ARG, NO_MEMORY,
- *       W_FOCAL_AMBIGUOUS,
+ *       W_FOCAL_AMBIGUOUS, W_FOCAL_MODEL_REJECTED,
  *       NONFINITE, OVERFLOW, NUMERICAL, TOO_FEW_POINTS, DEGENERATE,
  *       NO_PRINCIPAL_POINT, FOCAL_IMAGINARY, FIXATING, SYMMETRIC,
  *       PURE_ROTATION, PLANAR_SCENE, PURE_TRANSLATION, ADVANCING_CAMERA
@@ -931,11 +938,12 @@ typedef enum epi_recon_info {
     EPI_RECON_INFO_H_INLIERS = 426,        /* inliers of the robust H (0 without model selection) */
     EPI_RECON_INFO_EPIPOLAR_INLIERS = 427, /* inliers of the robust E or F (n when ROBUST is NONE) */
     /* the focal-length model selection and maximum likelihood (@since 1.1) */
-    EPI_RECON_INFO_FOCAL_CRITERION_FREE = 440,  /* criterion value of the free model, px^2 (AUTO; 0 otherwise) */
+    EPI_RECON_INFO_FOCAL_CRITERION_FREE = 440,  /* criterion value of the free model, px^2 (AUTO, and
+                                                   EQUALISED or FIXED without priors; 0 otherwise) */
     EPI_RECON_INFO_FOCAL_CRITERION_EQUAL = 441, /* ... of the f1 = f2 model, px^2; the smaller wins */
     EPI_RECON_INFO_FOCAL_LR = 442,              /* (E_equal - E_free) / sigma^2: likelihood-ratio statistic,
                                                    ~ chi^2(1) when f1 = f2 */
-    EPI_RECON_INFO_FOCAL_F1_FREE = 443,         /* f1 of the free model, px (AUTO; 0 if it failed) */
+    EPI_RECON_INFO_FOCAL_F1_FREE = 443,         /* f1 of the free model, px (as 440; 0 if it failed) */
     EPI_RECON_INFO_FOCAL_F2_FREE = 444,         /* f2 of the free model, px */
     EPI_RECON_INFO_FOCAL_F_EQUAL = 445,         /* f of the f1 = f2 model, px (0 if it failed) */
     EPI_RECON_INFO_FOCAL_F1_SD_NOISE = 446,     /* sd of f1 from the noise alone, px (F1_SD may be widened) */
@@ -1092,7 +1100,9 @@ EPI_API epi_status epi_recon_set_cameras(epi_recon *rec, const double K1[9], con
  *          EPI_W_PURE_ROTATION (answered through the homography, see
  *          EPI_RECON_HOMOGRAPHY_ANSWER), EPI_W_FOCAL_AMBIGUOUS (@since 1.1:
  *          f1 = f2 chosen by AUTO while the free focal lengths disagree;
- *          the sd are widened) (the most serious is returned,
+ *          the sd are widened), EPI_W_FOCAL_MODEL_REJECTED (@since 1.1:
+ *          f1 = f2 imposed by EQUALISED or FIXED while the free focal
+ *          lengths fit better; the sd are widened) (the most serious is returned,
  *          EPI_RECON_INFO_WARNINGS has them all);
  *          failures (the handle then holds no result): EPI_E_INVALID_ARG
  *          (NULL; EPI_FOCAL_KNOWN without F1, F2; POINT_I/J out of range),

@@ -146,45 +146,87 @@ START_TEST(joint_ml_sd_matches_monte_carlo)
 }
 END_TEST
 
+/* the free method's estimate and sd on the same data (AUTO's free
+ * hypothesis is that closed form) */
+static void free_estimate(const double *a, const double *b, double f[2], double sd[2])
+{
+    epi_recon *r = recon(EPI_FOCAL_FREE, 1);
+    ck_assert_int_ge(epi_recon_run(r, a, b, sc.n), 0);
+    f[0] = info(r, EPI_RECON_INFO_F1);
+    f[1] = info(r, EPI_RECON_INFO_F2);
+    sd[0] = info(r, EPI_RECON_INFO_F1_SD);
+    sd[1] = info(r, EPI_RECON_INFO_F2_SD);
+    epi_recon_free(r);
+}
+
+/* AUTO's sd on the last run against the rule of focal_select.c: widened
+ * by d^2 - v, d = f_free - f, v = sd_free^2 - sd_noise^2, when positive;
+ * returns how many of the two were widened */
+static int check_widening(const epi_recon *r, const double *a, const double *b)
+{
+    static const epi_recon_info fk[2] = { EPI_RECON_INFO_F1, EPI_RECON_INFO_F2 };
+    static const epi_recon_info sk[2] = { EPI_RECON_INFO_F1_SD, EPI_RECON_INFO_F2_SD };
+    static const epi_recon_info nk[2] = { EPI_RECON_INFO_FOCAL_F1_SD_NOISE, EPI_RECON_INFO_FOCAL_F2_SD_NOISE };
+    static const epi_recon_info ffk[2] = { EPI_RECON_INFO_FOCAL_F1_FREE, EPI_RECON_INFO_FOCAL_F2_FREE };
+    double ff[2], sdf[2];
+    int k, widened = 0;
+    free_estimate(a, b, ff, sdf);
+    for (k = 0; k < 2; k++) {
+        double f = info(r, fk[k]), sd = info(r, sk[k]), sdn = info(r, nk[k]), d = ff[k] - f;
+        double excess = d * d - fmax(sdf[k] * sdf[k] - sdn * sdn, 0.0);
+        ck_assert(ff[k] == info(r, ffk[k]));
+        if (excess > 1e-12 * f * f) {
+            widened++;
+            ck_assert_double_eq_tol(sd * sd, sdn * sdn + excess, 1e-9 * sd * sd);
+        } else {
+            ck_assert(sd == sdn);
+        }
+    }
+    return widened;
+}
+
 START_TEST(undecided_choice_warns_and_widens)
 {
     epi_synth_rng g;
     epi_recon *r;
-    double f, ff1, ff2, sd1, sdn1, sd2, sdn2;
     epi_status st;
+    int trial, widened = 0, quiet = 0;
     scene(800, 800);
     r = recon(EPI_FOCAL_AUTO, 1);
     /* noise-free: the models agree, nothing to warn about */
     ck_assert_int_eq(epi_recon_run(r, sc.x1, sc.x2, sc.n), EPI_OK);
     ck_assert(!has_warning(r, EPI_W_FOCAL_AMBIGUOUS));
-    /* with noise and a zero tolerance every disagreement is "beyond" it */
-    epi_synth_seed(&g, 5);
-    noisy(&g, 0.2);
+    /* a zero tolerance makes every choice undecided; the noise then
+     * explains some disagreements (no widening, no warning) and not others */
     ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_AMBIGUITY_Z, 0), EPI_OK);
+    epi_synth_seed(&g, 5);
+    for (trial = 0; trial < 40 && (widened == 0 || quiet == 0); trial++) {
+        int w;
+        noisy(&g, 0.2);
+        st = epi_recon_run(r, y1, y2, sc.n);
+        ck_assert_int_ge(st, 0);
+        ck_assert(info(r, EPI_RECON_INFO_FOCAL_METHOD_USED) != EPI_FOCAL_FREE);
+        ck_assert(info(r, EPI_RECON_INFO_F1) == info(r, EPI_RECON_INFO_FOCAL_F_EQUAL));
+        w = check_widening(r, y1, y2);
+        ck_assert_int_eq(has_warning(r, EPI_W_FOCAL_AMBIGUOUS), w > 0);
+        if (w > 0)
+            ck_assert_msg(st == EPI_W_FOCAL_AMBIGUOUS, "status %d: %s", st, epi_recon_last_message(r));
+        widened += w > 0;
+        quiet += w == 0;
+    }
+    ck_assert_int_gt(widened, 0);
+    ck_assert_int_gt(quiet, 0);
+    /* f2 = 1.0075 f1: LR about 9, between AIC's 2 and MDL's 14, so f1 = f2
+     * is kept while its f has moved by more than the noise explains: the
+     * default tolerance warns and widens */
+    scene(800, 806);
+    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_AMBIGUITY_Z, 2), EPI_OK);
+    noisy(&g, 0.2);
     st = epi_recon_run(r, y1, y2, sc.n);
     ck_assert_msg(st == EPI_W_FOCAL_AMBIGUOUS, "status %d: %s", st, epi_recon_last_message(r));
-    ck_assert(has_warning(r, EPI_W_FOCAL_AMBIGUOUS));
     ck_assert(info(r, EPI_RECON_INFO_FOCAL_METHOD_USED) != EPI_FOCAL_FREE);
-    f = info(r, EPI_RECON_INFO_F1);
-    ck_assert(f == info(r, EPI_RECON_INFO_FOCAL_F_EQUAL));
-    ff1 = info(r, EPI_RECON_INFO_FOCAL_F1_FREE);
-    ff2 = info(r, EPI_RECON_INFO_FOCAL_F2_FREE);
-    sd1 = info(r, EPI_RECON_INFO_F1_SD);
-    sd2 = info(r, EPI_RECON_INFO_F2_SD);
-    sdn1 = info(r, EPI_RECON_INFO_FOCAL_F1_SD_NOISE);
-    sdn2 = info(r, EPI_RECON_INFO_FOCAL_F2_SD_NOISE);
-    /* the sd covers the other model's estimate */
-    ck_assert_double_ge(sd1, fabs(ff1 - f) * (1 - 1e-12));
-    ck_assert_double_ge(sd2, fabs(ff2 - f) * (1 - 1e-12));
-    ck_assert_double_eq_tol(sd1 * sd1, sdn1 * sdn1 + (ff1 - f) * (ff1 - f), 1e-9 * sd1 * sd1);
-    ck_assert_double_eq_tol(sd2 * sd2, sdn2 * sdn2 + (ff2 - f) * (ff2 - f), 1e-9 * sd2 * sd2);
-    /* the default tolerance on the same data: no warning, sd = the noise's */
-    ck_assert_int_eq(epi_recon_set_param(r, EPI_RECON_FOCAL_AMBIGUITY_Z, 2), EPI_OK);
-    st = epi_recon_run(r, y1, y2, sc.n);
-    if (info(r, EPI_RECON_INFO_FOCAL_LR) <= 2) {
-        ck_assert_int_eq(st, EPI_OK);
-        ck_assert(info(r, EPI_RECON_INFO_F1_SD) == info(r, EPI_RECON_INFO_FOCAL_F1_SD_NOISE));
-    }
+    ck_assert_int_gt(check_widening(r, y1, y2), 0);
+    ck_assert_double_gt(info(r, EPI_RECON_INFO_F1_SD), 1.2 * info(r, EPI_RECON_INFO_FOCAL_F1_SD_NOISE));
     epi_recon_free(r);
 }
 END_TEST
@@ -271,6 +313,106 @@ START_TEST(prior_starts_where_the_closed_form_fails)
 }
 END_TEST
 
+START_TEST(imposed_f1_f2_kept_and_tested)
+{
+    /* EQUALISED imposes f1 = f2: the estimate stays the f1 = f2 one, and
+     * AUTO's criterion says whether the data reject it */
+    epi_synth_rng g;
+    epi_recon *r;
+    epi_status st;
+    int seed, rejected = 0, ambiguous = 0;
+    const int wr = 1 << (EPI_W_FOCAL_MODEL_REJECTED - 1);
+    scene(800, 864); /* f2 = 1.08 f1: the free model wins by far */
+    r = recon(EPI_FOCAL_EQUALISED, 1);
+    epi_synth_seed(&g, 5);
+    noisy(&g, 0.2);
+    st = epi_recon_run(r, y1, y2, sc.n);
+    ck_assert_msg(st == EPI_W_FOCAL_MODEL_REJECTED, "status %d: %s", st, epi_recon_last_message(r));
+    ck_assert_ptr_nonnull(strstr(epi_recon_last_message(r), "imposed"));
+    ck_assert(has_warning(r, EPI_W_FOCAL_MODEL_REJECTED));
+    ck_assert(!has_warning(r, EPI_W_FOCAL_AMBIGUOUS));
+    ck_assert(info(r, EPI_RECON_INFO_FOCAL_METHOD_USED) == EPI_FOCAL_EQUALISED);
+    ck_assert(info(r, EPI_RECON_INFO_F1) == info(r, EPI_RECON_INFO_F2));
+    ck_assert(info(r, EPI_RECON_INFO_F1) == info(r, EPI_RECON_INFO_FOCAL_F_EQUAL));
+    ck_assert_double_gt(info(r, EPI_RECON_INFO_FOCAL_CRITERION_EQUAL), info(r, EPI_RECON_INFO_FOCAL_CRITERION_FREE));
+    ck_assert_double_gt(info(r, EPI_RECON_INFO_FOCAL_LR), 14);
+    ck_assert_int_gt(check_widening(r, y1, y2), 0);
+    /* f1 = f2 true: the imposed model stands (LR > 2 alone is no ambiguity
+     * for it, unlike for AUTO) */
+    scene(800, 800);
+    for (seed = 0; seed < 20; seed++) {
+        epi_synth_seed(&g, 100 + (unsigned)seed);
+        noisy(&g, 0.2);
+        st = epi_recon_run(r, y1, y2, sc.n);
+        ck_assert_msg(st >= 0, "status %d: %s", st, epi_recon_last_message(r));
+        rejected += ((int)info(r, EPI_RECON_INFO_WARNINGS) & wr) != 0;
+        ambiguous += has_warning(r, EPI_W_FOCAL_AMBIGUOUS);
+        ck_assert_double_le(fabs(info(r, EPI_RECON_INFO_F1) - 800), 4 * info(r, EPI_RECON_INFO_F1_SD));
+    }
+    printf("f1 = f2 imposed on 20 f1 = f2 scenes: %d rejected, %d ambiguous\n", rejected, ambiguous);
+    ck_assert_int_eq(rejected, 0);
+    ck_assert_int_le(ambiguous, 2);
+    epi_recon_free(r);
+}
+END_TEST
+
+/* near-fixating: camera 2 at distance 16 from the point (0, 0, 10) that
+ * camera 1's optical axis meets, aimed 0.01 rad above it (bench/focal's
+ * scene "fixating"): the free focal lengths are barely measured, f1 = f2 is */
+static void near_fixating_scene(epi_synth_rng *g)
+{
+    const double th = 0.35, rot[3] = { 0.01, 0.35, 0 };
+    double C[3] = { 16 * sin(th), 0, 10 - 16 * cos(th) }, R[9], t[3];
+    int a;
+    epi_synth_make(&sc, EPI_SYNTH_RANDOM, 800);
+    epi_synth_project(&sc, rot, C); /* for R only */
+    memcpy(R, sc.R, sizeof R);
+    for (a = 0; a < 3; a++)
+        t[a] = -(R[3 * a] * C[0] + R[3 * a + 1] * C[1] + R[3 * a + 2] * C[2]);
+    epi_synth_project(&sc, rot, t);
+    noisy(g, 0.3);
+}
+
+START_TEST(auto_warns_when_the_free_focal_lengths_are_unmeasured)
+{
+    epi_synth_rng g;
+    epi_recon *r;
+    epi_status st;
+    double f, sd;
+    epi_synth_seed(&g, 31);
+    near_fixating_scene(&g);
+    double f_free, sd_free;
+    /* nothing in these data measures f1 and f2 apart */
+    r = recon(EPI_FOCAL_FREE, 1);
+    st = epi_recon_run(r, y1, y2, sc.n);
+    ck_assert_int_ge(st, 0);
+    f_free = info(r, EPI_RECON_INFO_F1);
+    sd_free = info(r, EPI_RECON_INFO_F1_SD);
+    ck_assert_double_gt(sd_free, 0.1 * f_free);
+    epi_recon_free(r);
+    /* AUTO keeps f1 = f2: the answer rests on the assumption, and says so;
+     * its sd is the one that holds if f1 = f2 */
+    r = recon(EPI_FOCAL_AUTO, 1);
+    st = epi_recon_run(r, y1, y2, sc.n);
+    ck_assert_msg(st == EPI_W_FOCAL_AMBIGUOUS, "status %d: %s", st, epi_recon_last_message(r));
+    ck_assert_ptr_nonnull(strstr(epi_recon_last_message(r), "rests on the assumption"));
+    ck_assert(info(r, EPI_RECON_INFO_FOCAL_METHOD_USED) != EPI_FOCAL_FREE);
+    ck_assert(info(r, EPI_RECON_INFO_F1_SD) == info(r, EPI_RECON_INFO_FOCAL_F1_SD_NOISE));
+    f = info(r, EPI_RECON_INFO_F1);
+    sd = info(r, EPI_RECON_INFO_F1_SD);
+    epi_recon_free(r);
+    /* the user who knows f1 = f2 gets the same f and sd, without a warning */
+    r = recon(EPI_FOCAL_EQUALISED, 1);
+    st = epi_recon_run(r, y1, y2, sc.n);
+    ck_assert_msg(st == EPI_OK, "status %d: %s", st, epi_recon_last_message(r));
+    ck_assert(info(r, EPI_RECON_INFO_F1) == f && info(r, EPI_RECON_INFO_F1_SD) == sd);
+    printf("near-fixating, f1 = f2 imposed: f = %.1f +- %.1f (truth 800)\n", f, sd);
+    ck_assert_double_le(fabs(f - 800), 3 * sd);
+    ck_assert_double_le(sd, 0.02 * f);
+    epi_recon_free(r);
+}
+END_TEST
+
 START_TEST(new_keys_and_bounds)
 {
     epi_recon *r = epi_recon_create();
@@ -281,6 +423,7 @@ START_TEST(new_keys_and_bounds)
     ck_assert_int_eq(epi_recon_get_info(r, EPI_RECON_INFO_FOCAL_LR, &v), EPI_E_NO_RESULT);
     ck_assert_int_eq(epi_recon_get_info(r, (epi_recon_info)439, &v), EPI_E_INVALID_ARG);
     ck_assert_str_eq(epi_status_name(EPI_W_FOCAL_AMBIGUOUS), "EPI_W_FOCAL_AMBIGUOUS");
+    ck_assert_str_eq(epi_status_name(EPI_W_FOCAL_MODEL_REJECTED), "EPI_W_FOCAL_MODEL_REJECTED");
     epi_recon_free(r);
 }
 END_TEST
@@ -298,6 +441,8 @@ int main(void)
     tcase_add_test(tc, undecided_choice_warns_and_widens);
     tcase_add_test(tc, priors_and_a_known_focal_length);
     tcase_add_test(tc, prior_starts_where_the_closed_form_fails);
+    tcase_add_test(tc, imposed_f1_f2_kept_and_tested);
+    tcase_add_test(tc, auto_warns_when_the_free_focal_lengths_are_unmeasured);
     tcase_add_test(tc, new_keys_and_bounds);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);

@@ -635,9 +635,11 @@ typedef struct failure_case {
 } failure_case;
 
 static const failure_case failure_cases[] = {
-    { SC_FIXATING, { 0, EPI_E_FIXATING, EPI_E_FIXATING, 0, 0 } },
+    /* AUTO answers f1 = f2 where the free focal lengths have no answer,
+     * and warns that the answer rests on that assumption */
+    { SC_FIXATING, { EPI_W_FOCAL_AMBIGUOUS, EPI_E_FIXATING, EPI_E_FIXATING, 0, 0 } },
     { SC_SYMMETRIC, { EPI_E_SYMMETRIC, EPI_E_SYMMETRIC, EPI_E_SYMMETRIC, EPI_E_SYMMETRIC, 0 } },
-    { SC_ADVANCING, { 0, EPI_E_ADVANCING_CAMERA, EPI_E_ADVANCING_CAMERA, 0, 0 } },
+    { SC_ADVANCING, { EPI_W_FOCAL_AMBIGUOUS, EPI_E_ADVANCING_CAMERA, EPI_E_ADVANCING_CAMERA, 0, 0 } },
     { SC_TRANSLATION,
       { EPI_E_PURE_TRANSLATION, EPI_E_PURE_TRANSLATION, EPI_E_PURE_TRANSLATION, EPI_E_PURE_TRANSLATION, 0 } },
     /* answered through the homography (a warning), except where the focal
@@ -716,11 +718,11 @@ START_TEST(failure_modes_noise_free)
     scene_make(&sc, fc->kind, 800.0, 800.0);
     r = recon_for(&sc, method);
     st = epi_recon_run(r, sc.x1, sc.x2, sc.n);
-    if (expect > 0) {
+    if (expect == EPI_W_PURE_ROTATION || expect == EPI_W_PLANAR_SCENE) {
         check_homography_answer(&sc, method, sc.x1, sc.x2, expect, 1e-8);
-    } else if (expect == 0) {
+    } else if (expect >= 0) {
         double R[9], t[3];
-        ck_assert_msg(st == EPI_OK, "scene %d method %d: %d %s", fc->kind, method, st, epi_recon_last_message(r));
+        ck_assert_msg(st == expect, "scene %d method %d: %d %s", fc->kind, method, st, epi_recon_last_message(r));
         ck_assert_double_le(fabs(info(r, EPI_RECON_INFO_F1) / 800 - 1), 1e-6);
         epi_recon_pose(r, R, t);
         ck_assert_double_le(rot_err(R, sc.R), 1e-8);
@@ -1055,7 +1057,7 @@ static int known_status(epi_status st)
                               EPI_E_DEGENERATE, EPI_E_FOCAL_IMAGINARY, EPI_E_FIXATING, EPI_E_SYMMETRIC,
                               EPI_E_PURE_ROTATION, EPI_E_PLANAR_SCENE, EPI_E_PURE_TRANSLATION,
                               EPI_E_ADVANCING_CAMERA, EPI_W_PLANAR_SCENE, EPI_W_PURE_ROTATION,
-                              EPI_W_FOCAL_AMBIGUOUS };
+                              EPI_W_FOCAL_AMBIGUOUS, EPI_W_FOCAL_MODEL_REJECTED };
     size_t k;
     for (k = 0; k < sizeof ok / sizeof ok[0]; k++)
         if (st == ok[k])

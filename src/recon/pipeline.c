@@ -50,7 +50,7 @@ typedef struct epi__rp {
     epi__cand cand[2];
     int ncand, best;
     double *refine_work;     /* EPI__REFINE_WORK n doubles for the refinements */
-    int has_choice;          /* AUTO: the model selection ran */
+    int has_choice;          /* AUTO, or f1 = f2 imposed: the model comparison ran */
     epi__focal_choice choice;
     /* points */
     size_t nfront;
@@ -274,7 +274,8 @@ static int epi__rp_auto(epi__rp *p, double *scratch)
     memcpy(h[2].sd, p->cand[w].sd, sizeof h[2].sd);
     h[2].E = p->cand[w].E;
     h[w].ok = 0; /* its slot now holds the free hypothesis */
-    if (epi__focal_select(h, 3, p->n, p->f0g, p->cfg->focal_criterion, p->cfg->focal_amb_z, &p->choice) < 0) {
+    if (epi__focal_select(h, 3, p->n, p->f0g, p->cfg->focal_criterion, p->cfg->focal_amb_z, 0, p->cfg->focal_sd_warn,
+                          &p->choice) < 0) {
         p->cand[w] = saved; /* every hypothesis failed: report the f1 = f2 ones */
         return 0;
     }
@@ -282,6 +283,34 @@ static int epi__rp_auto(epi__rp *p, double *scratch)
     p->best = p->choice.best == 2 ? w : p->choice.best;
     memcpy(p->cand[p->best].sd, p->choice.sd, sizeof p->choice.sd);
     return 1;
+}
+
+/* EQUALISED, FIXED: f1 = f2 imposed. The free hypothesis in the spare slot
+ * is compared with it by AUTO's criterion (focal_select.c): the f1 = f2
+ * estimate stays, and a preference for the free model warns. Without
+ * priors only (with a prior the free model is another MAP estimate). */
+static void epi__rp_test_imposed(epi__rp *p, double *scratch)
+{
+    const epi__recon_config *cfg = p->cfg;
+    epi__focal_hyp h[2];
+    int k;
+    if (cfg->prior.mu[0] > 0.0 || cfg->prior.mu[1] > 0.0)
+        return;
+    epi__rp_cand(p, 1, EPI_FOCAL_FREE, scratch);
+    for (k = 0; k < 2; k++) {
+        const epi__cand *c = &p->cand[k];
+        h[k].ok = c->st >= 0;
+        h[k].equal = k == 0;
+        memcpy(h[k].f, c->f, sizeof h[k].f);
+        memcpy(h[k].sd, c->sd, sizeof h[k].sd);
+        h[k].E = c->E;
+    }
+    if (!h[1].ok ||
+        epi__focal_select(h, 2, p->n, p->f0g, cfg->focal_criterion, cfg->focal_amb_z, 1, cfg->focal_sd_warn,
+                          &p->choice) < 0)
+        return;
+    p->has_choice = 1;
+    memcpy(p->cand[0].sd, p->choice.sd, sizeof p->choice.sd);
 }
 
 /* ---- focal lengths (4.4), motion (4.5.1), triangulation (4.5.2) */
@@ -305,8 +334,11 @@ static epi_status epi__rp_focal(epi__rp *p, double *scratch)
     }
     if (method == EPI_FOCAL_AUTO && epi__rp_auto(p, scratch))
         return EPI_OK;
-    if (p->best >= 0)
+    if (p->best >= 0) {
+        if ((method == EPI_FOCAL_EQUALISED || method == EPI_FOCAL_FIXED) && !p->cfg->has_cam)
+            epi__rp_test_imposed(p, scratch);
         return EPI_OK;
+    }
     if (p->ncand == 1)
         return epi__fail(p->msg, p->cand[0].st, "%s", p->cand[0].msg.text);
     /* both hypotheses failed: report the more specific diagnosis, then
@@ -414,7 +446,7 @@ static void epi__rp_results(const epi__rp *p)
     info[EPI_RECON_INFO_FOCAL_F2_SD_NOISE] = c->sd[1];
     info[EPI_RECON_INFO_FOCAL_COV12] = c->cov12;
     info[EPI_RECON_INFO_FOCAL_ML] = c->ml;
-    if (p->has_choice && p->choice.ambiguous) {
+    if (p->has_choice && (p->choice.ambiguous || p->choice.rejected)) {
         info[EPI_RECON_INFO_FOCAL_F1_SD_NOISE] = p->choice.sd_noise[0];
         info[EPI_RECON_INFO_FOCAL_F2_SD_NOISE] = p->choice.sd_noise[1];
     }
@@ -442,12 +474,29 @@ static epi_status epi__rp_warnings(const epi__rp *p)
     }
     if (p->has_choice && p->choice.ambiguous)
         warnings |= EPI__RP_WARN(EPI_W_FOCAL_AMBIGUOUS);
+    if (p->has_choice && p->choice.rejected)
+        warnings |= EPI__RP_WARN(EPI_W_FOCAL_MODEL_REJECTED);
     if (p->nfront < n)
         warnings |= EPI__RP_WARN(EPI_W_POINTS_BEHIND);
     if (p->st_f == EPI_W_NOT_CONVERGED || !c->tri_conv)
         warnings |= EPI__RP_WARN(EPI_W_NOT_CONVERGED);
     p->out->info[EPI_RECON_INFO_WARNINGS - EPI_RECON_INFO_F1] = warnings;
 
+    if (warnings & EPI__RP_WARN(EPI_W_FOCAL_MODEL_REJECTED))
+        return epi__fail(p->msg, EPI_W_FOCAL_MODEL_REJECTED,
+                         "focal lengths: f1 = f2 = %.6g px was imposed, but the free %.6g, %.6g px fit better "
+                         "(criterion %.4g against %.4g px^2, likelihood ratio %.3g); the sd is widened to %.3g, "
+                         "%.3g px (if the two cameras may differ, use the free or the automatic focal method)",
+                         p->choice.f_equal, p->choice.f_free[0], p->choice.f_free[1], p->choice.crit_equal,
+                         p->choice.crit_free, p->choice.lr, c->sd[0], c->sd[1]);
+    if ((warnings & EPI__RP_WARN(EPI_W_FOCAL_AMBIGUOUS)) && p->choice.unmeasured)
+        return epi__fail(p->msg, EPI_W_FOCAL_AMBIGUOUS,
+                         "focal lengths: f1 = f2 = %.6g px rests on the assumption f1 = f2: these data do not "
+                         "measure the free focal lengths (%s), so nothing tests it; the sd, %.3g px, holds if it "
+                         "is true (one camera at one zoom: use the equalised focal method; otherwise give the "
+                         "focal lengths, or priors)",
+                         p->choice.f_equal, p->choice.f_free[0] > 0.0 ? "their relative sd is above focal_sd_warn" :
+                         "the free method has no answer", c->sd[0]);
     if (warnings & EPI__RP_WARN(EPI_W_FOCAL_AMBIGUOUS))
         return epi__fail(p->msg, EPI_W_FOCAL_AMBIGUOUS,
                          "focal lengths: f1 = f2 = %.6g px fits as well as the free %.6g, %.6g px (criterion "

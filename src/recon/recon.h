@@ -180,18 +180,26 @@ typedef struct epi__focal_choice {
     int best;                 /* index of the chosen hypothesis */
     double crit_free, crit_equal, lr;
     double f_free[2], f_equal;
-    double sd[2];             /* the chosen hypothesis's sd, widened when ambiguous */
+    double sd[2];             /* the chosen hypothesis's sd, widened when ambiguous or rejected */
     double sd_noise[2];       /* ... before widening */
     int ambiguous;
+    int rejected;             /* f1 = f2 imposed, and the criterion prefers the free model */
+    int unmeasured;           /* AUTO kept f1 = f2, and the free focal lengths are not measured */
 } epi__focal_choice;
 
 /** Choose among nh hypotheses (the best f1 = f2 one against the free one)
  *  by @p criterion (enum epi_focal_criterion) for n points, image scale
  *  L (px); noise from the free model. A free estimate more than amb_z
- *  combined sd from a chosen f1 = f2 is an ambiguity. @return 0, or -1 if
- *  no hypothesis is ok. */
+ *  combined sd from a chosen f1 = f2 is an ambiguity; free focal lengths
+ *  with a relative sd above @p sd_max (or none) are not measured, and
+ *  AUTO's f1 = f2 then rests on the assumption (an ambiguity too). With
+ *  @p imposed (EQUALISED, FIXED: f1 = f2 imposed) the f1 = f2 hypothesis
+ *  is kept whatever the criterion says, a preference for the free one is
+ *  a rejection, and only measured free focal lengths can make an
+ *  ambiguity (focal_select.c).
+ *  @return 0, or -1 if no hypothesis is ok. */
 int epi__focal_select(const epi__focal_hyp *h, int nh, size_t n, double L, int criterion, double amb_z,
-                      epi__focal_choice *out);
+                      int imposed, double sd_max, epi__focal_choice *out);
 
 /* --- homography diagnosis (homography_diagnosis.c) ---------------------- */
 

@@ -564,7 +564,7 @@ END_TEST
 
 START_TEST(status_messages)
 {
-    static const int codes[] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, -1, -2, -3, -4, -5, -6, -7, -20, -21,
+    static const int codes[] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, -1, -2, -3, -4, -5, -6, -7, -20, -21,
                                  -40, -41, -42, -43, -44, -45, -46, -47, -48 };
     size_t i, j;
     for (i = 0; i < REL_COUNT(codes); i++) {
@@ -577,11 +577,11 @@ START_TEST(status_messages)
             ck_assert_str_ne(epi_status_name(codes[i]), epi_status_name(codes[j]));
         }
     }
-    ck_assert_str_eq(epi_status_name(9), "EPI_W_UNKNOWN");
+    ck_assert_str_eq(epi_status_name(10), "EPI_W_UNKNOWN");
     ck_assert_str_eq(epi_status_name(-8), "EPI_E_UNKNOWN");
     ck_assert_str_eq(epi_status_name(INT32_MIN), "EPI_E_UNKNOWN");
     ck_assert_str_eq(epi_status_name(INT32_MAX), "EPI_W_UNKNOWN");
-    ck_assert_str_eq(epi_status_message(9), "unknown status");
+    ck_assert_str_eq(epi_status_message(10), "unknown status");
     ck_assert_str_eq(epi_status_message(-8), "unknown status");
     ck_assert_str_eq(epi_status_message(INT32_MIN), "unknown status");
     ck_assert_str_eq(epi_status_message(INT32_MAX), "unknown status");

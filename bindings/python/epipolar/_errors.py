@@ -44,6 +44,7 @@ __all__ = [
     "PureRotationWarning",
     "UnrefinedWarning",
     "FocalAmbiguousWarning",
+    "FocalModelRejectedWarning",
     "status_message",
 ]
 
@@ -200,7 +201,14 @@ class UnrefinedWarning(EpipolarWarning):
 
 class FocalAmbiguousWarning(EpipolarWarning):
     """EPI_W_FOCAL_AMBIGUOUS: the equal-focal and free models fit about equally
-    well but disagree beyond their standard deviations (widened to cover both)."""
+    well but disagree beyond their standard deviations (widened by the part of
+    the disagreement the noise does not explain)."""
+
+
+class FocalModelRejectedWarning(EpipolarWarning):
+    """EPI_W_FOCAL_MODEL_REJECTED: f1 = f2 was imposed (focal_method "equalised"
+    or "fixed") but the free focal lengths fit the data better; the standard
+    deviations are widened and the f1 = f2 focal length is unreliable."""
 
 
 # C name -> class. Looked up by name so that the table needs no numbers;
@@ -233,6 +241,7 @@ _BY_NAME: Dict[str, type] = {
     "EPI_W_PURE_ROTATION": PureRotationWarning,
     "EPI_W_UNREFINED": UnrefinedWarning,
     "EPI_W_FOCAL_AMBIGUOUS": FocalAmbiguousWarning,
+    "EPI_W_FOCAL_MODEL_REJECTED": FocalModelRejectedWarning,
 }
 
 STATUS_NAMES: Dict[int, str] = {  # the library's names (epi_status_name) of the header's codes

@@ -66,6 +66,20 @@ def test_different_focal_lengths_by_the_free_method():
     assert f.f1_sd is None
 
 
+def test_imposed_equal_focal_lengths_rejected_by_the_data_warn():
+    # in this scene a 2% difference moves the f1 = f2 estimate by 12%
+    s = make_scene(n=100, noise=0.3, seed=11, f1=800.0, f2=816.0)
+    with pytest.warns(epipolar.FocalModelRejectedWarning, match="imposed"):
+        r = epipolar.reconstruct(s.x1, s.x2, principal_point=PP, focal_method="equalised")
+    assert r.f1 == r.f2 and r.info["f1_sd"] > r.info["focal_f1_sd_noise"]
+    assert r.info["focal_criterion_equal"] > r.info["focal_criterion_free"]
+    # the free model measures both, and AUTO picks it without that warning
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", epipolar.FocalModelRejectedWarning)
+        a = quiet(epipolar.reconstruct, s.x1, s.x2, principal_point=PP)
+    assert a.focal_method_used == "free" and a.f2 / a.f1 == pytest.approx(1.02, rel=0.01)
+
+
 def test_building_blocks_compose_to_the_pipeline(exact):
     f = epipolar.focal_lengths(exact.F, PP, method="fixed")
     assert f.f1 == f.f2 == pytest.approx(exact.f1, rel=1e-8)

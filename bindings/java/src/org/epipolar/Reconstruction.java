@@ -239,7 +239,8 @@ public final class Reconstruction implements AutoCloseable {
 
   /**
    * f1 = f2 chosen while a free focal length differs from it by more than {@code z} combined
-   * standard deviations raises W_FOCAL_AMBIGUOUS and widens the sd to cover both (default 2).
+   * standard deviations raises W_FOCAL_AMBIGUOUS and widens the sd by the part of the disagreement
+   * the noise does not explain (default 2).
    *
    * @since 1.1
    */

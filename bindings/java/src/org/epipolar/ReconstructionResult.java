@@ -190,13 +190,24 @@ public final class ReconstructionResult {
   }
 
   /**
-   * @return true if W_FOCAL_AMBIGUOUS was raised: f1 = f2 was chosen while a free focal length
-   *     differs from it by more than the tolerance (focal_ambiguity_z); the sd then covers both
-   *     models ({@link #getF1Sd} against {@link #getF1SdNoise})
+   * @return true if W_FOCAL_AMBIGUOUS was raised: AUTO chose f1 = f2 while the data do not tell
+   *     the free model apart (a free focal length beyond focal_ambiguity_z combined sd, or the
+   *     free focal lengths not measured at all); the sd is then widened ({@link #getF1Sd} against
+   *     {@link #getF1SdNoise})
    * @since 1.1
    */
   public boolean isFocalAmbiguous() {
     return getWarnings().contains(StatusCode.W_FOCAL_AMBIGUOUS);
+  }
+
+  /**
+   * @return true if W_FOCAL_MODEL_REJECTED was raised: f1 = f2 was imposed (EQUALISED, FIXED)
+   *     but the free focal lengths fit the data better; the f1 = f2 estimate is returned with a
+   *     widened sd
+   * @since 1.1
+   */
+  public boolean isFocalModelRejected() {
+    return getWarnings().contains(StatusCode.W_FOCAL_MODEL_REJECTED);
   }
 
   /** @return true if W_FOCAL_UNCERTAIN was raised (a relative sd above focal_sd_warn). @since 1.1 */

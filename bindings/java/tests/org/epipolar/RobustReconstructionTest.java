@@ -371,22 +371,53 @@ class RobustReconstructionTest {
       double[] free = r.getFocalFree();
       assertTrue(Math.abs(free[0] - 800) < 0.1 * 800 && Math.abs(free[1] - 800) < 0.1 * 800,
           free[0] + ", " + free[1]);
-      // with a zero tolerance any disagreement of the two models is ambiguous
-      ReconstructionResult amb = rec.setFocalAmbiguityZ(0).run(s.x1, s.x2);
-      assertEquals(StatusCode.W_FOCAL_AMBIGUOUS, amb.getStatusCode());
-      assertTrue(amb.isFocalAmbiguous());
-      assertTrue(amb.getWarning() != null && !amb.getWarning().isEmpty());
-      double f = amb.getF1();
-      double[] ff = amb.getFocalFree();
-      // the sd covers the free model's estimate: sd^2 = sd_noise^2 + (f_free - f)^2
-      double sd1 = amb.getF1Sd();
-      double sdn1 = amb.getF1SdNoise();
-      assertTrue(sd1 >= Math.abs(ff[0] - f) * (1 - 1e-12));
-      assertEquals(sd1 * sd1, sdn1 * sdn1 + (ff[0] - f) * (ff[0] - f), 1e-9 * sd1 * sd1);
-      double sd2 = amb.getF2Sd();
-      double sdn2 = amb.getF2SdNoise();
-      assertEquals(sd2 * sd2, sdn2 * sdn2 + (ff[1] - f) * (ff[1] - f), 1e-9 * sd2 * sd2);
-      assertTrue(sdn1 < sd1);
+      // with a zero tolerance every choice is undecided; the sd is widened by
+      // d^2 - v (d = f_free - f, v = sd_free^2 - sd_noise^2) where that is
+      // positive, and only then is the result ambiguous
+      rec.setFocalAmbiguityZ(0);
+      int widened = 0;
+      int quiet = 0;
+      for (long seed = 5; seed < 45 && (widened == 0 || quiet == 0); seed++) {
+        Scene t = equalFocal(800, 800, 0.2, seed);
+        ReconstructionResult fr = rec.setFocalMethod(FocalMethod.FREE).run(t.x1, t.x2);
+        ReconstructionResult amb = rec.setFocalMethod(FocalMethod.AUTO).run(t.x1, t.x2);
+        double f = amb.getF1();
+        double[] ff = amb.getFocalFree();
+        double[] sd = {amb.getF1Sd(), amb.getF2Sd()};
+        double[] sdn = {amb.getF1SdNoise(), amb.getF2SdNoise()};
+        double[] sdf = {fr.getF1Sd(), fr.getF2Sd()};
+        assertEquals(fr.getF1(), ff[0], 0);
+        assertEquals(fr.getF2(), ff[1], 0);
+        boolean any = false;
+        for (int k = 0; k < 2; k++) {
+          double d = ff[k] - f;
+          double excess = d * d - Math.max(sdf[k] * sdf[k] - sdn[k] * sdn[k], 0);
+          if (excess > 1e-12 * f * f) {
+            any = true;
+            assertEquals(sd[k] * sd[k], sdn[k] * sdn[k] + excess, 1e-9 * sd[k] * sd[k]);
+          } else {
+            assertEquals(sdn[k], sd[k], 0);
+          }
+        }
+        assertEquals(any, amb.isFocalAmbiguous());
+        if (any) {
+          assertEquals(StatusCode.W_FOCAL_AMBIGUOUS, amb.getStatusCode());
+          assertTrue(amb.getWarning() != null && !amb.getWarning().isEmpty());
+          widened++;
+        } else {
+          quiet++;
+        }
+      }
+      assertTrue(widened > 0 && quiet > 0, widened + " widened, " + quiet + " not");
+      // f1 = f2 imposed on cameras 8% apart: kept, and rejected by the data
+      Scene u = equalFocal(800, 864, 0.2, 5);
+      ReconstructionResult imp = rec.setFocalMethod(FocalMethod.EQUALISED).run(u.x1, u.x2);
+      assertEquals(StatusCode.W_FOCAL_MODEL_REJECTED, imp.getStatusCode(), imp.getWarning());
+      assertTrue(imp.isFocalModelRejected());
+      assertFalse(imp.isFocalAmbiguous());
+      assertEquals(imp.getF1(), imp.getF2(), 0);
+      assertTrue(imp.getFocalCriterionEqual() > imp.getFocalCriterionFree());
+      assertTrue(imp.getF1Sd() > imp.getF1SdNoise());
       // the free method reports no model evidence
       ReconstructionResult fr = rec.setFocalMethod(FocalMethod.FREE).run(s.x1, s.x2);
       assertEquals(FocalMethod.FREE, fr.getFocalMethodUsed());
