@@ -8,25 +8,33 @@
  * likelihood of the f1 = f2 model (equalised start, focal_ml = 1) and AUTO
  * (the geometric-MDL choice between free and f1 = f2, focal_ml = 1).
  *
- * synth: generic scenes, 1280 x 960 px, N points in a box filling the view
- * of camera 1 at distance 10, camera 2 at 20-35 degrees around the box,
- * its optical axis aimed off camera 1's (not fixating), random roll; noise
- * N(0, sigma^2) on every coordinate. For each (f, sigma, f2/f1): per
- * method the RMS relative focal error, the first-order bound (the
- * reported sd rescaled to the true sigma, RMS), the reported sd's RMS over
- * the Monte Carlo RMS, the median error, and for AUTO how often it picks
- * the true model (f1 = f2 or free) among the trials where it succeeded.
+ * synth: two scene families, 1280 x 960 px, N points in a box filling the
+ * view of camera 1 at distance 10, camera 2 at 20-35 degrees around the
+ * box, random roll; noise N(0, sigma^2) on every coordinate. "generic":
+ * camera 2 at distance 10 from the box centre, its optical axis aimed
+ * 1-2 units off it (not fixating); "fixating": camera 2 at distance 16,
+ * aimed within 0.2 units of the box centre, so that the optical axes
+ * nearly meet (the free model's degeneracy, not the equal-focal one's,
+ * which needs equal distances). For each (f, sigma, f2/f1): per method
+ * the RMS relative focal error, the first-order bound (the reported noise
+ * sd, FOCAL_F*_SD_NOISE, rescaled to the true sigma, RMS), the reported
+ * sd's and the noise sd's RMS over the Monte Carlo RMS, the same over the
+ * answers without a focal warning, the median error, the share of
+ * answers with a warning and of those without one but more than 3 sd
+ * off, and for AUTO how often it picks the true model (f1 = f2 or free)
+ * among the trials where it succeeded; for f1 = f2 scenes the median
+ * errors of the closed forms over the joint ML's.
  *
  * vgg: every pair of Merton I and Model House with >= 20 common tracks,
  * each image first mapped to the ideal square-pixel camera of its ground
  * truth (x <- K_ideal K^-1 x, f = sqrt(fx fy)); per pair and method the
  * focal errors, whether the truth is within 3 reported sd, and whether a
- * warning (EPI_W_FOCAL_UNCERTAIN or EPI_W_FOCAL_AMBIGUOUS) says the focal
+ * warning (EPI_W_FOCAL_UNCERTAIN, _AMBIGUOUS or _MODEL_REJECTED) says the focal
  * length is unreliable; medians per method. --save DIR writes each pair
  * (points, principal points, truth, our Gold Standard F) for
  * bench/focal/run_poselib.py.
  *
- * Usage: focal [synth] [vgg] [--trials T] [--n N] [--save DIR]
+ * Usage: focal [synth] [vgg] [--trials T] [--n N] [--save DIR] [--scene generic|fixating]
  */
 #include <math.h>
 #include <stdio.h>
@@ -49,6 +57,7 @@ typedef struct method {
     int prior; /* 1: AUTO with a Gaussian prior per camera, mean 1.1 f_true, sd 0.2 f_true (an EXIF-like guess) */
 } method;
 
+enum { M_FREE, M_EQUALISED, M_FIXED, M_JOINT_ML }; /* indices into methods[] */
 static const method methods[NMETH_VGG] = {
     { "free", EPI_FOCAL_FREE, 0, 0 },     { "equalised", EPI_FOCAL_EQUALISED, 0, 0 },
     { "fixed", EPI_FOCAL_FIXED, 0, 0 },   { "joint-ML", EPI_FOCAL_EQUALISED, 1, 0 },
@@ -57,7 +66,7 @@ static const method methods[NMETH_VGG] = {
 
 typedef struct outcome {
     epi_status st;
-    double f[2], sd[2], sigma, used, warnings, F[9], lr;
+    double f[2], sd[2], sdn[2], sigma, used, warnings, F[9], lr;
 } outcome;
 
 static void run_method(epi_recon *r, const method *m, const double *x1, const double *x2, size_t n,
@@ -77,6 +86,8 @@ static void run_method(epi_recon *r, const method *m, const double *x1, const do
     epi_recon_get_info(r, EPI_RECON_INFO_F2, &o->f[1]);
     epi_recon_get_info(r, EPI_RECON_INFO_F1_SD, &o->sd[0]);
     epi_recon_get_info(r, EPI_RECON_INFO_F2_SD, &o->sd[1]);
+    epi_recon_get_info(r, EPI_RECON_INFO_FOCAL_F1_SD_NOISE, &o->sdn[0]);
+    epi_recon_get_info(r, EPI_RECON_INFO_FOCAL_F2_SD_NOISE, &o->sdn[1]);
     epi_recon_get_info(r, EPI_RECON_INFO_SIGMA, &o->sigma);
     epi_recon_get_info(r, EPI_RECON_INFO_FOCAL_METHOD_USED, &o->used);
     epi_recon_get_info(r, EPI_RECON_INFO_WARNINGS, &o->warnings);
@@ -87,7 +98,8 @@ static void run_method(epi_recon *r, const method *m, const double *x1, const do
 static int warned(const outcome *o)
 {
     int w = (int)o->warnings;
-    return (w & (1 << (EPI_W_FOCAL_UNCERTAIN - 1))) || (w & (1 << (EPI_W_FOCAL_AMBIGUOUS - 1)));
+    return (w & (1 << (EPI_W_FOCAL_UNCERTAIN - 1))) || (w & (1 << (EPI_W_FOCAL_AMBIGUOUS - 1))) ||
+           (w & (1 << (EPI_W_FOCAL_MODEL_REJECTED - 1)));
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -138,20 +150,30 @@ static int project(const double R[9], const double t[3], double f, const double 
     return x[0] >= 0.0 && x[0] < IMG_W && x[1] >= 0.0 && x[1] < IMG_H;
 }
 
-/* a generic scene (header comment); x1, x2 noise-free */
-static void make_scene(epi_synth_rng *g, double f1, double f2, size_t n, double *x1, double *x2)
+/* The scene families (header comment): camera 2's distance from the box
+ * centre in units of DIST and the range of its aim's offset from that
+ * centre (so from camera 1's optical axis), in units of DIST. */
+enum { SCENE_GENERIC, SCENE_FIXATING, NSCENES };
+static const struct { const char *name; double radius, off_min, off_max; } scenes[NSCENES] = {
+    { "generic", 1.0, 0.1, 0.2 },
+    { "fixating", 1.6, 0.0, 0.02 },
+};
+
+/* one scene of a family; x1, x2 noise-free */
+static void make_scene(epi_synth_rng *g, int scene, double f1, double f2, size_t n, double *x1, double *x2)
 {
     const double pp[2] = { IMG_W / 2, IMG_H / 2 }, I[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }, zero[3] = { 0, 0, 0 };
-    const double deg = 3.14159265358979323846 / 180.0;
+    const double deg = 3.14159265358979323846 / 180.0, rad = scenes[scene].radius * DIST;
     double th = (20.0 + 15.0 * epi_synth_uniform(g)) * deg * (epi_synth_uniform(g) < 0.5 ? -1 : 1);
-    double off = (0.1 + 0.1 * epi_synth_uniform(g)) * DIST * (epi_synth_uniform(g) < 0.5 ? -1 : 1);
+    double off = (scenes[scene].off_min + (scenes[scene].off_max - scenes[scene].off_min) * epi_synth_uniform(g)) *
+                 DIST * (epi_synth_uniform(g) < 0.5 ? -1 : 1);
     double roll = (epi_synth_uniform(g) - 0.5) * 0.6, C[3], z[3], xa[3], ya[3], up[3] = { 0, 1, 0 }, R[9], t[3];
     double hw = 0.8 * DIST * (IMG_W / 2) / f1, hh = 0.8 * DIST * (IMG_H / 2) / f1;
     size_t i = 0;
     int k, tries = 0;
-    C[0] = DIST * sin(th);
+    C[0] = rad * sin(th);
     C[1] = 0.0;
-    C[2] = DIST - DIST * cos(th);
+    C[2] = DIST - rad * cos(th);
     z[0] = -C[0];
     z[1] = off - C[1];
     z[2] = DIST - C[2];
@@ -179,11 +201,11 @@ static void make_scene(epi_synth_rng *g, double f1, double f2, size_t n, double 
 /* ------------------------------------------------------------- synth */
 
 typedef struct acc {
-    double se, sd2, bound2, *abs, cpu;
-    size_t m, ok, picked, runs, nd_ok, nd_picked;
+    double se, sd2, sdn2, bound2, se_quiet, sd2_quiet, *abs, cpu;
+    size_t m, ok, warned, missed, picked, runs, nd_ok, nd_picked;
 } acc;
 
-static void synth(int trials, size_t n)
+static void synth(int scene, int trials, size_t n)
 {
     static const double fs[3] = { 600, 1500, 3000 }, sigmas[3] = { 0.5, 1, 2 }, ratios[2] = { 1.0, 1.3 };
     const double pp[2] = { IMG_W / 2, IMG_H / 2 };
@@ -196,27 +218,35 @@ static void synth(int trials, size_t n)
         exit(1);
     }
     epi_recon_set_principal_points(r, pp, pp);
-    printf("synthetic scenes: %d trials, n = %zu, image %.0f x %.0f px, principal point known\n", trials, n, IMG_W,
+    printf("synthetic scenes '%s' (camera 2 at %.1f x the distance of camera 1 from the box, aimed %.2f-%.2f x it "
+           "off the box centre): %d trials, n = %zu, image %.0f x %.0f px, principal point known\n",
+           scenes[scene].name, scenes[scene].radius, scenes[scene].off_min, scenes[scene].off_max, trials, n, IMG_W,
            IMG_H);
     printf("pick%%: AUTO chose the true model (f1 = f2 or free), in the trials it answered; pick-nd%%: in the "
            "non-degenerate ones (the free method's sd < 10%% of f), their count in parentheses\n");
+    printf("sd/rms: the reported sd's RMS over the Monte Carlo RMS; sdn/rms: the same for the noise part "
+           "(FOCAL_F*_SD_NOISE: before widening); quiet: the sd/rms of the answers without a focal warning "
+           "(uncertain, ambiguous, model rejected), warn%%: the share with one, miss%%: the share without one "
+           "but more than 3 sd off\n");
     printf("ms: CPU time of one epi_recon_run (this machine, shared: compare methods within a run)\n");
-    printf("%6s %5s %5s %-10s %8s %8s %8s %8s %6s %6s %7s %7s\n", "f1", "sigma", "f2/f1", "method", "rms%", "bound%",
-           "sd/rms", "median%", "ok%", "ms", "pick%", "pick-nd%");
+    printf("%6s %5s %5s %-10s %8s %8s %8s %8s %8s %8s %6s %6s %6s %6s %7s %7s\n", "f1", "sigma", "f2/f1", "method",
+           "rms%", "bound%", "sd/rms", "sdn/rms", "quiet", "median%", "ok%", "warn%", "miss%", "ms", "pick%",
+           "pick-nd%");
     for (a = 0; a < 3; a++)
         for (c = 0; c < 2; c++)
             for (b = 0; b < 3; b++) {
                 acc ac[NMETH];
+                double med[NMETH];
                 epi_synth_rng g;
                 memset(ac, 0, sizeof ac);
                 for (k = 0; k < NMETH; k++)
                     ac[k].abs = malloc(2 * (size_t)trials * sizeof(double));
-                epi_synth_seed(&g, 1000u + 100u * (unsigned)a + 10u * (unsigned)c + (unsigned)b);
+                epi_synth_seed(&g, 10000u * (unsigned)scene + 1000u + 100u * (unsigned)a + 10u * (unsigned)c + (unsigned)b);
                 for (tr = 0; tr < trials; tr++) {
                     double f1 = fs[a], f2 = fs[a] * ratios[c];
                     int nondegenerate = 0; /* the free method answers with sd < 10% for both */
                     size_t i;
-                    make_scene(&g, f1, f2, n, x1, x2);
+                    make_scene(&g, scene, f1, f2, n, x1, x2);
                     for (i = 0; i < 2 * n; i++) {
                         y1[i] = x1[i] + sigmas[b] * epi_synth_gauss(&g);
                         y2[i] = x2[i] + sigmas[b] * epi_synth_gauss(&g);
@@ -232,6 +262,7 @@ static void synth(int trials, size_t n)
                         if (o.st < 0)
                             continue;
                         ac[k].ok++;
+                        ac[k].warned += warned(&o) != 0;
                         if (k == 0)
                             nondegenerate = o.sd[0] < 0.1 * o.f[0] && o.sd[1] < 0.1 * o.f[1];
                         if (methods[k].focal_method == EPI_FOCAL_AUTO) {
@@ -242,27 +273,46 @@ static void synth(int trials, size_t n)
                             nf = 2;
                         }
                         /* the f1 = f2 models have no error to report on unequal scenes */
+                        for (j = 0; j < nf; j++)
+                            if (!warned(&o) && fabs(o.f[j] - ft[j]) > 3.0 * o.sd[j]) {
+                                ac[k].missed++;
+                                break;
+                            }
                         for (j = 0; j < nf; j++) {
-                            double e = o.f[j] / ft[j] - 1.0, s = o.sd[j] / ft[j];
+                            double e = o.f[j] / ft[j] - 1.0, s = o.sd[j] / ft[j], sn = o.sdn[j] / ft[j];
                             if (!isfinite(s))
                                 s = 1e3;
+                            if (!isfinite(sn))
+                                sn = 1e3;
                             ac[k].se += e * e;
                             ac[k].sd2 += s * s;
-                            ac[k].bound2 += o.sigma > 0 ? s * s * sigmas[b] * sigmas[b] / (o.sigma * o.sigma) : 0;
+                            ac[k].sdn2 += sn * sn;
+                            if (!warned(&o)) {
+                                ac[k].se_quiet += e * e;
+                                ac[k].sd2_quiet += s * s;
+                            }
+                            ac[k].bound2 += o.sigma > 0 ? sn * sn * sigmas[b] * sigmas[b] / (o.sigma * o.sigma) : 0;
                             ac[k].abs[ac[k].m++] = fabs(e);
                         }
                     }
                 }
                 for (k = 0; k < NMETH; k++) {
                     double m = (double)ac[k].m;
+                    med[k] = NAN;
                     if (ac[k].m == 0) {
-                        printf("%6.0f %5.1f %5.2f %-10s %8s %8s %8s %8s %6.1f\n", fs[a], sigmas[b], ratios[c],
-                               methods[k].name, "-", "-", "-", "-", 100.0 * (double)ac[k].ok / (double)ac[k].runs);
+                        printf("%6.0f %5.1f %5.2f %-10s %8s %8s %8s %8s %8s %8s %6.1f\n", fs[a], sigmas[b],
+                               ratios[c], methods[k].name, "-", "-", "-", "-", "-", "-",
+                               100.0 * (double)ac[k].ok / (double)ac[k].runs);
                     } else {
-                        printf("%6.0f %5.1f %5.2f %-10s %8.3f %8.3f %8.3f %8.3f %6.1f %6.2f", fs[a], sigmas[b],
-                               ratios[c], methods[k].name, 100 * sqrt(ac[k].se / m), 100 * sqrt(ac[k].bound2 / m),
-                               sqrt(ac[k].sd2 / ac[k].se), 100 * median(ac[k].abs, ac[k].m),
-                               100.0 * (double)ac[k].ok / (double)ac[k].runs, 1e3 * ac[k].cpu / (double)ac[k].runs);
+                        printf("%6.0f %5.1f %5.2f %-10s %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %6.1f %6.1f %6.2f %6.2f",
+                               fs[a],
+                               sigmas[b], ratios[c], methods[k].name, 100 * sqrt(ac[k].se / m),
+                               100 * sqrt(ac[k].bound2 / m), sqrt(ac[k].sd2 / ac[k].se), sqrt(ac[k].sdn2 / ac[k].se),
+                               ac[k].se_quiet > 0 ? sqrt(ac[k].sd2_quiet / ac[k].se_quiet) : NAN,
+                               100 * (med[k] = median(ac[k].abs, ac[k].m)),
+                               100.0 * (double)ac[k].ok / (double)ac[k].runs,
+                               100.0 * (double)ac[k].warned / (double)ac[k].ok,
+                               100.0 * (double)ac[k].missed / (double)ac[k].ok, 1e3 * ac[k].cpu / (double)ac[k].runs);
                         if (methods[k].focal_method == EPI_FOCAL_AUTO)
                             printf(" %7.1f %7.1f (%zu)",
                                    ac[k].ok ? 100.0 * (double)ac[k].picked / (double)ac[k].ok : 0.0,
@@ -272,6 +322,11 @@ static void synth(int trials, size_t n)
                     }
                     free(ac[k].abs);
                 }
+                if (c == 0) /* f1 = f2: the joint ML against the closed forms from F */
+                    printf("%6.0f %5.1f %5.2f median error of the closed forms / joint-ML: free %.2f, equalised %.2f, "
+                           "fixed %.2f\n",
+                           fs[a], sigmas[b], ratios[c], med[M_FREE] / med[M_JOINT_ML], med[M_EQUALISED] / med[M_JOINT_ML],
+                           med[M_FIXED] / med[M_JOINT_ML]);
                 fflush(stdout);
             }
     epi_recon_free(r);
@@ -400,7 +455,7 @@ static void vgg(const char *save)
 
 int main(int argc, char **argv)
 {
-    int trials = 200, do_synth = 0, do_vgg = 0, i;
+    int trials = 200, do_synth = 0, do_vgg = 0, scene = -1, i, k;
     size_t n = 100;
     const char *save = NULL;
     for (i = 1; i < argc; i++) {
@@ -414,10 +469,20 @@ int main(int argc, char **argv)
             n = (size_t)atoi(argv[++i]);
         else if (strcmp(argv[i], "--save") == 0 && i + 1 < argc)
             save = argv[++i];
-        else {
-            fprintf(stderr, "usage: focal [synth] [vgg] [--trials T] [--n N] [--save DIR]\n");
+        else if (strcmp(argv[i], "--scene") == 0 && i + 1 < argc) {
+            for (scene = NSCENES - 1; scene >= 0 && strcmp(argv[i + 1], scenes[scene].name) != 0; scene--)
+                ;
+            if (scene < 0)
+                break;
+            i++;
+        } else {
+            fprintf(stderr, "usage: focal [synth] [vgg] [--trials T] [--n N] [--save DIR] [--scene generic|fixating]\n");
             return 2;
         }
+    }
+    if (i < argc) {
+        fprintf(stderr, "focal: --scene generic or fixating\n");
+        return 2;
     }
     if (trials < 1 || n < 8 || n > MAXN) {
         fprintf(stderr, "focal: --trials >= 1, 8 <= --n <= %d\n", MAXN);
@@ -428,6 +493,8 @@ int main(int argc, char **argv)
     if (do_vgg)
         vgg(save);
     if (do_synth)
-        synth(trials, n);
+        for (k = 0; k < NSCENES; k++)
+            if (scene < 0 || scene == k)
+                synth(k, trials, n);
     return 0;
 }

@@ -13,10 +13,13 @@ focal lengths are not. Methods:
   ours free       the same with focal_method="free" (modified Bougnoux)
   ours f1=f2 ML   the same with focal_method="equalised" (joint ML of the
                   f1 = f2 model from the equalised start)
+  ours f1=f2 cf   the same with focal_ml=0: the equalised closed form from F
   ours shared     epipolar.reconstruct(x1, x2, robust="lo_ransac",
                   focal_method="equalised") on all matches: the robust
                   shared-focal search (6-DOF hypotheses f, R, t), then the
                   f1 = f2 joint ML on its inliers
+  ours shared cf  the same search, then the equalised closed form from the
+                  F of its inliers (focal_ml=0)
   ours shared auto  the same search (robust_focal="shared") with
                   focal_method="auto" on its inliers
   PoseLib shared  poselib.estimate_shared_focal_relative_pose (6-point shared
@@ -51,11 +54,11 @@ def inner(args: argparse.Namespace) -> int:
     import epipolar
     from realpairs import pose_auc, pose_errors
 
-    def ours(method):
+    def ours(method, **kw):
         def run(x1, x2, p):
             m = epipolar.find_fundamental(x1, x2, robust="lo_ransac").inlier_mask
             r = epipolar.reconstruct(x1[m], x2[m], principal_point=[p.a.K[:2, 2], p.b.K[:2, 2]],
-                                     focal_method=method)
+                                     focal_method=method, **kw)
             return (r.f1, r.f2), r.R, r.t
         return run
 
@@ -76,7 +79,9 @@ def inner(args: argparse.Namespace) -> int:
         return (c1.focal(), c2.focal()), None, None
 
     methods = {"ours auto": ours("auto"), "ours free": ours("free"), "ours f1=f2 ML": ours("equalised"),
-               "ours shared": ours_robust("equalised"), "ours shared auto": ours_robust("auto", robust_focal="shared"),
+               "ours f1=f2 cf": ours("equalised", focal_ml=0), "ours shared": ours_robust("equalised"),
+               "ours shared cf": ours_robust("equalised", focal_ml=0),
+               "ours shared auto": ours_robust("auto", robust_focal="shared"),
                "PoseLib shared": shared, "PoseLib Bougnoux": bougnoux}
     plist = data.pairs(args.data, args.sets.split(","), args.gap)
     matcher = data.Matcher(os.path.join(args.build, "bench-realpairs", "cache"))
