@@ -118,7 +118,14 @@ add_jar(epipolar_java_tests
 get_target_property(_epi_tests_jar epipolar_java_tests JAR_FILE)
 
 foreach(_cls IN LISTS _epi_junit_classes _epi_junit_data_classes)
-  set(_cmd ${Java_JAVA_EXECUTABLE} -Xcheck:jni
+  # CleanerTest measures the process's resident memory: a fixed Java heap
+  # keeps the JVM's own growth (which depends on the machine's memory and
+  # load) out of what it measures, the C handles that are not freed
+  set(_epi_heap)
+  if(_cls STREQUAL "CleanerTest")
+    set(_epi_heap -Xms64m -Xmx64m)
+  endif()
+  set(_cmd ${Java_JAVA_EXECUTABLE} -Xcheck:jni ${_epi_heap}
     -Depipolar.test.reference=$<TARGET_FILE:epi_java_reference>
     -Depipolar.test.data=${EPI_SHARED_DATA}
     -jar ${_epi_junit} execute --disable-banner --details=tree --fail-if-no-tests
