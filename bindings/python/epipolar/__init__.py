@@ -26,6 +26,8 @@ from ._hmat import *  # noqa: F401,F403
 from ._hmat import __all__ as _hmat_all
 from ._recon import *  # noqa: F401,F403
 from ._recon import __all__ as _recon_all
+from ._geometry import *  # noqa: F401,F403
+from ._geometry import __all__ as _geometry_all
 from ._emat import *  # noqa: F401,F403
 from ._emat import __all__ as _emat_all
 from ._batch import *  # noqa: F401,F403
@@ -39,6 +41,7 @@ __version__ = "%d.%d.%d" % (lib.EPI_VERSION_MAJOR, lib.EPI_VERSION_MINOR, lib.EP
 library_version = ffi.string(lib.epi_version_string()).decode("ascii")
 
 __all__ = ["ffi", "lib", "library_version"] + list(_errors_all) + list(_fmat_all) + list(_recon_all)
+__all__ += list(_geometry_all)
 __all__ += list(_emat_all)
 __all__ += list(_batch_all)
 __all__ += list(_hmat_all)

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Camera matrices as input to the reconstruction (``epi_recon_set_cameras``).
+"""Camera arguments: principal points, focal lengths and camera matrices
+(``epi_recon_set_cameras``).
 
 A camera matrix is OpenCV's cameraMatrix: a (3, 3) array-like (or its 9
 row-major entries) ``[[fx, s, cx], [0, fy, cy], [0, 0, 1]]`` in px, fx, fy > 0.
@@ -41,3 +42,21 @@ def set_cameras(h: Any, cameras: Optional[Cameras]) -> None:
         st = lib.epi_recon_set_cameras(h, _arrays.c_in(cameras[0]), _arrays.c_in(cameras[1]))
     if st < 0:
         raise_error(st, lib.epi_recon_last_message(h), "K1, K2")
+
+
+def principal_points(value: Any, name: str = "principal_point") -> Tuple[np.ndarray, np.ndarray]:
+    """A principal point argument: (cx, cy) for both images, or
+    [(cx1, cy1), (cx2, cy2)]; the two as float64 arrays."""
+    arr = _arrays._numeric(value, name)
+    if arr.shape == (2,):
+        return arr, arr
+    if arr.shape == (2, 2):
+        return np.ascontiguousarray(arr[0]), np.ascontiguousarray(arr[1])
+    raise ValueError("%s must be (cx, cy) or [(cx1, cy1), (cx2, cy2)], got shape %s" % (name, arr.shape))
+
+
+def focal_pair(value: Any, name: str = "focal_lengths") -> np.ndarray:
+    """A focal-length argument: one number (both cameras) or (f1, f2)."""
+    pair = _arrays.optional_pair(value, name)
+    assert pair is not None
+    return np.array(pair, dtype=np.float64)

@@ -110,8 +110,8 @@ def test_example_passes_mypy_strict() -> None:
     assert out.returncode == 0, out.stdout + out.stderr
 
 
-TYPED_MODULES = ["epipolar._epipolar", "epipolar._fmat", "epipolar._recon", "epipolar._emat", "epipolar._batch",
-                 "epipolar._errors"]
+TYPED_MODULES = ["epipolar._epipolar", "epipolar._fmat", "epipolar._recon", "epipolar._geometry", "epipolar._emat",
+                 "epipolar._batch", "epipolar._errors"]
 
 
 def test_stubs_match_runtime(tmp_path: Any) -> None:
