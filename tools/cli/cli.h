@@ -232,10 +232,14 @@ int epi_cli_param_option(const char *handle, const char *option, const char *val
 void epi_cli_params_print(const char *handle);
 /** epipolar essential / homography (argv[0] is the command). @return an exit code. */
 int epi_cli_essential(int argc, char **argv);
+int epi_cli_homography(int argc, char **argv);
 /** The usage lines and the main --help text (help.c). */
 extern const char epi_cli_usage[];
 extern const char epi_cli_help_main[];
-int epi_cli_homography(int argc, char **argv);
+/** The --help texts of fundamental, reconstruct and demo (help.c). */
+extern const char epi_cli_help_fundamental[];
+extern const char epi_cli_help_reconstruct[];
+extern const char epi_cli_help_demo[];
 
 /** Write the --svg plot for an input and its F (frames from --image-size,
  *  the images' own size, or the points' extent); inlier (NULL: all) marks
