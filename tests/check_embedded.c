@@ -391,9 +391,7 @@ END_TEST
  * deepest byte it changed is its whole stack use, LAPACK and libc included
  * (tests/stack/stack_report.py bounds the library's own frames statically).
  * docs/embedded.md asks for a 32 KiB stack, 48 KiB for a thread that calls
- * epi_emat_estimate or epi_five_point (the 5-point solver's 10 x 10
- * eigenproblem: reference LAPACK's dgeev reaches dhseqr, whose frame keeps a
- * 49 x 49 local matrix, 19 KiB): this is the check. */
+ * epi_emat_estimate or epi_five_point: this is the check. */
 #define STACK_BYTES (256u << 10)
 #define STACK_ASKED (32u << 10)
 #define STACK_ASKED_FIVE_POINT (48u << 10)

@@ -176,28 +176,3 @@ epi_status epi__la_solve(int n, const double *A, const double *b, double *x_out)
     memcpy(x_out, x, sizeof(double) * (size_t)n);
     return EPI_OK;
 }
-
-/* dgeev needs lwork >= 4n with eigenvectors; (2 + block size 32) * n is ample */
-#define EPI__LA_GE_LWORK (34 * EPI__LA_GE_MAX_N)
-
-epi_status epi__la_eig_general(int n, const double *A, double *wr_out, double *wi_out, double *vec_out)
-{
-    double a[EPI__LA_GE_MAX_N * EPI__LA_GE_MAX_N], vr[EPI__LA_GE_MAX_N * EPI__LA_GE_MAX_N];
-    double wr[EPI__LA_GE_MAX_N], wi[EPI__LA_GE_MAX_N], work[EPI__LA_GE_LWORK], dummy[1];
-    lapack_int info;
-    int i, j;
-    if (n < 1 || n > EPI__LA_GE_MAX_N || !epi__all_finite(A, (size_t)(n * n)))
-        return EPI_E_NUMERICAL;
-    for (i = 0; i < n; i++) /* to column-major */
-        for (j = 0; j < n; j++)
-            a[j * n + i] = A[i * n + j];
-    info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'V', n, a, n, wr, wi, dummy, 1, vr, n, work,
-                              EPI__LA_GE_LWORK);
-    if (info != 0)
-        return EPI_E_NUMERICAL;
-    /* the eigenvectors come back as columns: contiguous rows of our output */
-    memcpy(wr_out, wr, sizeof(double) * (size_t)n);
-    memcpy(wi_out, wi, sizeof(double) * (size_t)n);
-    memcpy(vec_out, vr, sizeof(double) * (size_t)(n * n));
-    return EPI_OK;
-}

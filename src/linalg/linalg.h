@@ -54,12 +54,6 @@ epi_status epi__la_sym_pinv(int n, const double *A, int r, double *out);
 /** Solve A x = b for a general n x n A (LU with pivoting). */
 epi_status epi__la_solve(int n, const double *A, const double *b, double *x_out);
 
-#define EPI__LA_GE_MAX_N 10
-/** Eigenvalues wr + i wi (LAPACK's order) and right eigenvectors of the
- *  general n x n A, n <= EPI__LA_GE_MAX_N. Eigenvector j is row j of
- *  vec_out for a real eigenvalue; a complex pair (wi[j] > 0, wi[j+1] < 0)
- *  holds the real and imaginary parts in rows j and j + 1 (dgeev). */
-epi_status epi__la_eig_general(int n, const double *A, double *wr_out, double *wi_out, double *vec_out);
 /** Real roots of c[3] x^3 + c[2] x^2 + c[1] x + c[0] (c[3] != 0) into r,
  *  ascending, a multiple root once (poly.c). @return their number, 1..3
  *  (0 when c[3] = 0 or the coefficients are not finite). */
