@@ -101,11 +101,12 @@ enum epi_status_code {
     /** A robust search found a model but its refit on the inliers could not
      *  be trusted: the best consistent hypothesis is returned (@since 1.1). */
     EPI_W_UNREFINED = 7,
-    /** The equal-focal and the free focal-length models fit the data about
-     *  equally well but their focal lengths disagree beyond their standard
-     *  deviations: the reported standard deviations are widened by the part
-     *  of the disagreement the noise does not explain, and the focal lengths
-     *  are unreliable (@since 1.1). */
+    /** EPI_FOCAL_AUTO kept f1 = f2 but the data do not confirm it: the free
+     *  focal lengths fit about as well and disagree beyond their standard
+     *  deviations (which are then widened by the part of the disagreement
+     *  the noise does not explain), or the data do not measure the free
+     *  focal lengths at all and the answer rests on f1 = f2 alone. The
+     *  focal lengths are unreliable (@since 1.1). */
     EPI_W_FOCAL_AMBIGUOUS = 8,
     /** f1 = f2 was imposed (focal method EQUALISED or FIXED) but the free
      *  focal lengths fit the data better by the model-selection criterion

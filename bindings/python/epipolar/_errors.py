@@ -200,9 +200,10 @@ class UnrefinedWarning(EpipolarWarning):
 
 
 class FocalAmbiguousWarning(EpipolarWarning):
-    """EPI_W_FOCAL_AMBIGUOUS: the equal-focal and free models fit about equally
-    well but disagree beyond their standard deviations (widened by the part of
-    the disagreement the noise does not explain)."""
+    """EPI_W_FOCAL_AMBIGUOUS: focal_method="auto" kept f1 = f2 but the data do
+    not confirm it: the free focal lengths fit about as well and disagree
+    beyond their standard deviations (widened by the part of the disagreement
+    the noise does not explain), or they are not measured at all."""
 
 
 class FocalModelRejectedWarning(EpipolarWarning):
