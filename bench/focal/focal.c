@@ -8,9 +8,12 @@
  * likelihood of the f1 = f2 model (equalised start, focal_ml = 1) and AUTO
  * (the geometric-MDL choice between free and f1 = f2, focal_ml = 1).
  *
- * synth: two scene families, 1280 x 960 px, N points in a box filling the
- * view of camera 1 at distance 10, camera 2 at 20-35 degrees around the
- * box, random roll; noise N(0, sigma^2) on every coordinate. "generic":
+ * synth: three scene families; noise N(0, sigma^2) on every coordinate.
+ * "papers": the two planar grids (Fig. 3) or the sphere (Fig. 9) of
+ * tests/support/synth.c, at random, camera 2 at its pose (the geometry is
+ * fixed, only the noise varies). The other two: 1280 x 960 px, N points in
+ * a box filling the view of camera 1 at distance 10, camera 2 at 20-35
+ * degrees around the box, random roll. "generic":
  * camera 2 at distance 10 from the box centre, its optical axis aimed
  * 1-2 units off it (not fixating); "fixating": camera 2 at distance 16,
  * aimed within 0.2 units of the box centre, so that the optical axes
@@ -34,7 +37,7 @@
  * (points, principal points, truth, our Gold Standard F) for
  * bench/focal/run_poselib.py.
  *
- * Usage: focal [synth] [vgg] [--trials T] [--n N] [--save DIR] [--scene generic|fixating]
+ * Usage: focal [synth] [vgg] [--trials T] [--n N] [--save DIR] [--scene generic|fixating|papers]
  */
 #include <math.h>
 #include <stdio.h>
@@ -95,11 +98,20 @@ static void run_method(epi_recon *r, const method *m, const double *x1, const do
     epi_recon_fundamental(r, o->F);
 }
 
+/* answered through the homography (a planar scene or a pure rotation):
+ * the focal length then rests on that model */
+static int via_homography(const outcome *o)
+{
+    int w = (int)o->warnings;
+    return (w & (1 << (EPI_W_PLANAR_SCENE - 1))) || (w & (1 << (EPI_W_PURE_ROTATION - 1)));
+}
+
+/* a warning that the focal length is unreliable or rests on a model */
 static int warned(const outcome *o)
 {
     int w = (int)o->warnings;
     return (w & (1 << (EPI_W_FOCAL_UNCERTAIN - 1))) || (w & (1 << (EPI_W_FOCAL_AMBIGUOUS - 1))) ||
-           (w & (1 << (EPI_W_FOCAL_MODEL_REJECTED - 1)));
+           (w & (1 << (EPI_W_FOCAL_MODEL_REJECTED - 1))) || via_homography(o);
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -153,14 +165,35 @@ static int project(const double R[9], const double t[3], double f, const double 
 /* The scene families (header comment): camera 2's distance from the box
  * centre in units of DIST and the range of its aim's offset from that
  * centre (so from camera 1's optical axis), in units of DIST. */
-enum { SCENE_GENERIC, SCENE_FIXATING, NSCENES };
+enum { SCENE_GENERIC, SCENE_FIXATING, SCENE_PAPERS, NSCENES };
 static const struct { const char *name; double radius, off_min, off_max; } scenes[NSCENES] = {
     { "generic", 1.0, 0.1, 0.2 },
     { "fixating", 1.6, 0.0, 0.02 },
+    { "papers", 0.0, 0.0, 0.0 }, /* tests/support/synth.c's scenes, not these parameters */
 };
 
-/* one scene of a family; x1, x2 noise-free */
-static void make_scene(epi_synth_rng *g, int scene, double f1, double f2, size_t n, double *x1, double *x2)
+/* the papers' scenes (tests/support/synth.c): the two planar grids of Fig. 3
+ * or the sphere of Fig. 9, at random, 600 x 600 px, principal point
+ * (300, 300), camera 2 at synth.c's pose with focal length f2; noise-free.
+ * @return the number of points */
+static size_t make_papers_scene(epi_synth_rng *g, double f1, double f2, double *x1, double *x2)
+{
+    static epi_synth_scene s; /* large: not on the stack */
+    double t[3];
+    epi_synth_make(&s, epi_synth_uniform(g) < 0.5 ? EPI_SYNTH_TWO_PLANES : EPI_SYNTH_SPHERE, f1);
+    memcpy(t, s.t, sizeof t);
+    s.f2 = f2;
+    {
+        const double rot[3] = { 0.02, 0.25, 0.03 }; /* synth.c's pose */
+        epi_synth_project(&s, rot, t);
+    }
+    memcpy(x1, s.x1, 2 * s.n * sizeof(double));
+    memcpy(x2, s.x2, 2 * s.n * sizeof(double));
+    return s.n;
+}
+
+/* one scene of a family; x1, x2 noise-free. @return the number of points */
+static size_t make_scene(epi_synth_rng *g, int scene, double f1, double f2, size_t n, double *x1, double *x2)
 {
     const double pp[2] = { IMG_W / 2, IMG_H / 2 }, I[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }, zero[3] = { 0, 0, 0 };
     const double deg = 3.14159265358979323846 / 180.0, rad = scenes[scene].radius * DIST;
@@ -171,6 +204,8 @@ static void make_scene(epi_synth_rng *g, int scene, double f1, double f2, size_t
     double hw = 0.8 * DIST * (IMG_W / 2) / f1, hh = 0.8 * DIST * (IMG_H / 2) / f1;
     size_t i = 0;
     int k, tries = 0;
+    if (scene == SCENE_PAPERS)
+        return make_papers_scene(g, f1, f2, x1, x2);
     C[0] = rad * sin(th);
     C[1] = 0.0;
     C[2] = DIST - rad * cos(th);
@@ -196,19 +231,21 @@ static void make_scene(epi_synth_rng *g, int scene, double f1, double f2, size_t
         if (project(I, zero, f1, pp, X, x1 + 2 * i) && project(R, t, f2, pp, X, x2 + 2 * i))
             i++;
     }
+    return i;
 }
 
 /* ------------------------------------------------------------- synth */
 
 typedef struct acc {
     double se, sd2, sdn2, bound2, se_quiet, sd2_quiet, *abs, cpu;
-    size_t m, ok, warned, missed, picked, runs, nd_ok, nd_picked;
+    size_t m, ok, warned, via_h, missed, picked, runs, nd_ok, nd_picked;
 } acc;
 
 static void synth(int scene, int trials, size_t n)
 {
     static const double fs[3] = { 600, 1500, 3000 }, sigmas[3] = { 0.5, 1, 2 }, ratios[2] = { 1.0, 1.3 };
-    const double pp[2] = { IMG_W / 2, IMG_H / 2 };
+    const int papers = scene == SCENE_PAPERS;
+    const double pp[2] = { papers ? 300.0 : IMG_W / 2, papers ? 300.0 : IMG_H / 2 };
     double *x1 = malloc(2 * MAXN * sizeof(double)), *x2 = malloc(2 * MAXN * sizeof(double));
     double *y1 = malloc(2 * MAXN * sizeof(double)), *y2 = malloc(2 * MAXN * sizeof(double));
     epi_recon *r = epi_recon_create();
@@ -218,20 +255,26 @@ static void synth(int scene, int trials, size_t n)
         exit(1);
     }
     epi_recon_set_principal_points(r, pp, pp);
-    printf("synthetic scenes '%s' (camera 2 at %.1f x the distance of camera 1 from the box, aimed %.2f-%.2f x it "
-           "off the box centre): %d trials, n = %zu, image %.0f x %.0f px, principal point known\n",
-           scenes[scene].name, scenes[scene].radius, scenes[scene].off_min, scenes[scene].off_max, trials, n, IMG_W,
-           IMG_H);
+    if (papers)
+        printf("synthetic scenes 'papers' (the two planar grids of Fig. 3 or the sphere of Fig. 9, at random; camera 2 "
+               "at tests/support/synth.c's pose): %d trials, 95 or 99 points, principal point (300, 300) known\n",
+               trials);
+    else
+        printf("synthetic scenes '%s' (camera 2 at %.1f x the distance of camera 1 from the box, aimed %.2f-%.2f x "
+               "it off the box centre): %d trials, n = %zu, image %.0f x %.0f px, principal point known\n",
+               scenes[scene].name, scenes[scene].radius, scenes[scene].off_min, scenes[scene].off_max, trials, n,
+               IMG_W, IMG_H);
     printf("pick%%: AUTO chose the true model (f1 = f2 or free), in the trials it answered; pick-nd%%: in the "
            "non-degenerate ones (the free method's sd < 10%% of f), their count in parentheses\n");
     printf("sd/rms: the reported sd's RMS over the Monte Carlo RMS; sdn/rms: the same for the noise part "
            "(FOCAL_F*_SD_NOISE: before widening); quiet: the sd/rms of the answers without a focal warning "
-           "(uncertain, ambiguous, model rejected), warn%%: the share with one, miss%%: the share without one "
-           "but more than 3 sd off\n");
+           "(uncertain, ambiguous, model rejected, or the answer through a homography: planar scene, pure "
+           "rotation), warn%%: the share with one, H%%: through a homography, miss%%: the share without a "
+           "warning but more than 3 sd off\n");
     printf("ms: CPU time of one epi_recon_run (this machine, shared: compare methods within a run)\n");
-    printf("%6s %5s %5s %-10s %8s %8s %8s %8s %8s %8s %6s %6s %6s %6s %7s %7s\n", "f1", "sigma", "f2/f1", "method",
-           "rms%", "bound%", "sd/rms", "sdn/rms", "quiet", "median%", "ok%", "warn%", "miss%", "ms", "pick%",
-           "pick-nd%");
+    printf("%6s %5s %5s %-10s %8s %8s %8s %8s %8s %8s %6s %6s %6s %6s %6s %7s %7s\n", "f1", "sigma", "f2/f1",
+           "method", "rms%", "bound%", "sd/rms", "sdn/rms", "quiet", "median%", "ok%", "warn%", "H%", "miss%", "ms",
+           "pick%", "pick-nd%");
     for (a = 0; a < 3; a++)
         for (c = 0; c < 2; c++)
             for (b = 0; b < 3; b++) {
@@ -241,13 +284,13 @@ static void synth(int scene, int trials, size_t n)
                 memset(ac, 0, sizeof ac);
                 for (k = 0; k < NMETH; k++)
                     ac[k].abs = malloc(2 * (size_t)trials * sizeof(double));
-                epi_synth_seed(&g, 10000u * (unsigned)scene + 1000u + 100u * (unsigned)a + 10u * (unsigned)c + (unsigned)b);
+                epi_synth_seed(&g, 10000u * (unsigned)scene + 1000u + 100u * (unsigned)a + 10u * (unsigned)c +
+                                       (unsigned)b);
                 for (tr = 0; tr < trials; tr++) {
                     double f1 = fs[a], f2 = fs[a] * ratios[c];
                     int nondegenerate = 0; /* the free method answers with sd < 10% for both */
-                    size_t i;
-                    make_scene(&g, scene, f1, f2, n, x1, x2);
-                    for (i = 0; i < 2 * n; i++) {
+                    size_t i, m = make_scene(&g, scene, f1, f2, n, x1, x2);
+                    for (i = 0; i < 2 * m; i++) {
                         y1[i] = x1[i] + sigmas[b] * epi_synth_gauss(&g);
                         y2[i] = x2[i] + sigmas[b] * epi_synth_gauss(&g);
                     }
@@ -256,13 +299,14 @@ static void synth(int scene, int trials, size_t n)
                         const double ft[2] = { f1, f2 };
                         int j, nf = (methods[k].focal_method == EPI_FOCAL_FREE || c == 0) ? 2 : 0;
                         clock_t t0 = clock();
-                        run_method(r, &methods[k], y1, y2, n, ft, &o);
+                        run_method(r, &methods[k], y1, y2, m, ft, &o);
                         ac[k].cpu += (double)(clock() - t0) / CLOCKS_PER_SEC;
                         ac[k].runs++;
                         if (o.st < 0)
                             continue;
                         ac[k].ok++;
                         ac[k].warned += warned(&o) != 0;
+                        ac[k].via_h += via_homography(&o) != 0;
                         if (k == 0)
                             nondegenerate = o.sd[0] < 0.1 * o.f[0] && o.sd[1] < 0.1 * o.f[1];
                         if (methods[k].focal_method == EPI_FOCAL_AUTO) {
@@ -304,7 +348,8 @@ static void synth(int scene, int trials, size_t n)
                                ratios[c], methods[k].name, "-", "-", "-", "-", "-", "-",
                                100.0 * (double)ac[k].ok / (double)ac[k].runs);
                     } else {
-                        printf("%6.0f %5.1f %5.2f %-10s %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %6.1f %6.1f %6.2f %6.2f",
+                        printf("%6.0f %5.1f %5.2f %-10s %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %6.1f %6.1f %6.1f %6.2f "
+                               "%6.2f",
                                fs[a],
                                sigmas[b], ratios[c], methods[k].name, 100 * sqrt(ac[k].se / m),
                                100 * sqrt(ac[k].bound2 / m), sqrt(ac[k].sd2 / ac[k].se), sqrt(ac[k].sdn2 / ac[k].se),
@@ -312,6 +357,7 @@ static void synth(int scene, int trials, size_t n)
                                100 * (med[k] = median(ac[k].abs, ac[k].m)),
                                100.0 * (double)ac[k].ok / (double)ac[k].runs,
                                100.0 * (double)ac[k].warned / (double)ac[k].ok,
+                               100.0 * (double)ac[k].via_h / (double)ac[k].ok,
                                100.0 * (double)ac[k].missed / (double)ac[k].ok, 1e3 * ac[k].cpu / (double)ac[k].runs);
                         if (methods[k].focal_method == EPI_FOCAL_AUTO)
                             printf(" %7.1f %7.1f (%zu)",
@@ -325,7 +371,8 @@ static void synth(int scene, int trials, size_t n)
                 if (c == 0) /* f1 = f2: the joint ML against the closed forms from F */
                     printf("%6.0f %5.1f %5.2f median error of the closed forms / joint-ML: free %.2f, equalised %.2f, "
                            "fixed %.2f\n",
-                           fs[a], sigmas[b], ratios[c], med[M_FREE] / med[M_JOINT_ML], med[M_EQUALISED] / med[M_JOINT_ML],
+                           fs[a], sigmas[b], ratios[c], med[M_FREE] / med[M_JOINT_ML],
+                           med[M_EQUALISED] / med[M_JOINT_ML],
                            med[M_FIXED] / med[M_JOINT_ML]);
                 fflush(stdout);
             }
@@ -476,12 +523,13 @@ int main(int argc, char **argv)
                 break;
             i++;
         } else {
-            fprintf(stderr, "usage: focal [synth] [vgg] [--trials T] [--n N] [--save DIR] [--scene generic|fixating]\n");
+            fprintf(stderr, "usage: focal [synth] [vgg] [--trials T] [--n N] [--save DIR] "
+                            "[--scene generic|fixating|papers]\n");
             return 2;
         }
     }
     if (i < argc) {
-        fprintf(stderr, "focal: --scene generic or fixating\n");
+        fprintf(stderr, "focal: --scene generic, fixating or papers\n");
         return 2;
     }
     if (trials < 1 || n < 8 || n > MAXN) {
