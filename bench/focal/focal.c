@@ -32,8 +32,9 @@
  * each image first mapped to the ideal square-pixel camera of its ground
  * truth (x <- K_ideal K^-1 x, f = sqrt(fx fy)); per pair and method the
  * focal errors, whether the truth is within 3 reported sd, and whether a
- * warning (EPI_W_FOCAL_UNCERTAIN, _AMBIGUOUS or _MODEL_REJECTED) says the focal
- * length is unreliable; medians per method. --save DIR writes each pair
+ * warning (EPI_W_FOCAL_UNCERTAIN, _AMBIGUOUS or _MODEL_REJECTED, or an
+ * answer through a homography) says the focal length is unreliable;
+ * medians per method. --save DIR writes each pair
  * (points, principal points, truth, our Gold Standard F) for
  * bench/focal/run_poselib.py.
  *
