@@ -390,11 +390,10 @@ END_TEST
  * Each heavy entry point runs on a thread whose stack is painted first; the
  * deepest byte it changed is its whole stack use, LAPACK and libc included
  * (tests/stack/stack_report.py bounds the library's own frames statically).
- * docs/embedded.md asks for a 32 KiB stack, 48 KiB for a thread that calls
- * epi_emat_estimate or epi_five_point: this is the check. */
+ * docs/embedded.md asks for a 32 KiB stack for a thread that calls the
+ * library: this is the check. */
 #define STACK_BYTES (256u << 10)
 #define STACK_ASKED (32u << 10)
-#define STACK_ASKED_FIVE_POINT (48u << 10)
 static union {
     unsigned char b[STACK_BYTES];
     double align;
@@ -459,8 +458,6 @@ START_TEST(stack_measured)
     static const char *names[5] = { "epi_fmat_* (every method, robust and not)", "epi_recon_* (every focal method)",
                                     "epi_emat_* (every robust mode)", "epi_hmat_* (every method and robust mode)",
                                     "the functions without a handle" };
-    static const unsigned asked[5] = { STACK_ASKED, STACK_ASKED, STACK_ASKED_FIVE_POINT, STACK_ASKED,
-                                       STACK_ASKED_FIVE_POINT };
     stack_job j;
     pthread_attr_t at;
     pthread_t th;
@@ -482,8 +479,8 @@ START_TEST(stack_measured)
 #ifdef SANITIZED
     used = 0; /* sanitizers enlarge every frame: the budget is for the library as shipped */
 #endif
-    ck_assert_msg(used <= asked[_i], "%s used %zu bytes of stack, docs/embedded.md asks for %u", names[_i], used,
-                  asked[_i]);
+    ck_assert_msg(used <= STACK_ASKED, "%s used %zu bytes of stack, docs/embedded.md asks for %u", names[_i], used,
+                  STACK_ASKED);
 }
 END_TEST
 
