@@ -19,12 +19,11 @@ static double y1[2 * 512], y2[2 * 512];
 /* the random box with focal lengths f1, f2 (synth.c's pose) */
 static void scene(double f1, double f2)
 {
-    const double rot[3] = { 0.02, 0.25, 0.03 };
     double t[3];
     epi_synth_make(&sc, EPI_SYNTH_RANDOM, f1);
     memcpy(t, sc.t, sizeof t);
     sc.f2 = f2;
-    epi_synth_project(&sc, rot, t);
+    epi_synth_project(&sc, epi_synth_rot2, t);
 }
 
 static double info(const epi_recon *r, epi_recon_info k)
@@ -276,17 +275,14 @@ START_TEST(priors_and_a_known_focal_length)
 }
 END_TEST
 
-START_TEST(prior_starts_where_the_closed_form_fails)
+/* the random box, f = 800, camera 2 at distance dist from the point
+ * (0, 0, 10) that camera 1's optical axis meets, in the direction
+ * (sin 0.35, 0, -cos 0.35), turned by 0.35 rad about y (so aimed at that
+ * point) and tilted by tilt rad about x */
+static void facing_scene(double dist, double tilt)
 {
-    /* fixating, not isosceles: camera 2 at 6 (sin th, 0, -cos th) from the
-     * point (0, 0, 10) that camera 1's axis meets, aimed at it. The free
-     * and equalised closed forms fail (EPI_E_FIXATING); with priors the
-     * joint MAP estimate starts at their means */
-    const double th = 0.35, rot[3] = { 0, 0.35, 0 };
-    double C[3] = { 6 * sin(th), 0, 10 - 6 * cos(th) }, R[9], t[3], f, sd;
-    epi_synth_rng g;
-    epi_recon *r;
-    epi_status st;
+    const double th = 0.35, rot[3] = { tilt, th, 0 };
+    double C[3] = { dist * sin(th), 0, 10 - dist * cos(th) }, R[9], t[3];
     int a;
     epi_synth_make(&sc, EPI_SYNTH_RANDOM, 800);
     epi_synth_project(&sc, rot, C); /* for R only */
@@ -294,6 +290,19 @@ START_TEST(prior_starts_where_the_closed_form_fails)
     for (a = 0; a < 3; a++)
         t[a] = -(R[3 * a] * C[0] + R[3 * a + 1] * C[1] + R[3 * a + 2] * C[2]);
     epi_synth_project(&sc, rot, t);
+}
+
+START_TEST(prior_starts_where_the_closed_form_fails)
+{
+    /* fixating, not isosceles: camera 2 at distance 6 from the point that
+     * camera 1's axis meets, aimed at it. The free and equalised closed
+     * forms fail (EPI_E_FIXATING); with priors the joint MAP estimate
+     * starts at their means */
+    double f, sd;
+    epi_synth_rng g;
+    epi_recon *r;
+    epi_status st;
+    facing_scene(6, 0);
     epi_synth_seed(&g, 21);
     noisy(&g, 0.3);
     r = recon(EPI_FOCAL_EQUALISED, 1);
@@ -356,31 +365,17 @@ START_TEST(imposed_f1_f2_kept_and_tested)
 }
 END_TEST
 
-/* near-fixating: camera 2 at distance 16 from the point (0, 0, 10) that
- * camera 1's optical axis meets, aimed 0.01 rad above it (bench/focal's
- * scene "fixating"): the free focal lengths are barely measured, f1 = f2 is */
-static void near_fixating_scene(epi_synth_rng *g)
-{
-    const double th = 0.35, rot[3] = { 0.01, 0.35, 0 };
-    double C[3] = { 16 * sin(th), 0, 10 - 16 * cos(th) }, R[9], t[3];
-    int a;
-    epi_synth_make(&sc, EPI_SYNTH_RANDOM, 800);
-    epi_synth_project(&sc, rot, C); /* for R only */
-    memcpy(R, sc.R, sizeof R);
-    for (a = 0; a < 3; a++)
-        t[a] = -(R[3 * a] * C[0] + R[3 * a + 1] * C[1] + R[3 * a + 2] * C[2]);
-    epi_synth_project(&sc, rot, t);
-    noisy(g, 0.3);
-}
-
 START_TEST(auto_warns_when_the_free_focal_lengths_are_unmeasured)
 {
     epi_synth_rng g;
     epi_recon *r;
     epi_status st;
     double f, sd;
+    /* near-fixating: camera 2 at distance 16, aimed 0.01 rad above the
+     * point where the axes would meet (bench/focal's scene "fixating") */
     epi_synth_seed(&g, 31);
-    near_fixating_scene(&g);
+    facing_scene(16, 0.01);
+    noisy(&g, 0.3);
     double f_free, sd_free;
     /* nothing in these data measures f1 and f2 apart */
     r = recon(EPI_FOCAL_FREE, 1);

@@ -184,10 +184,7 @@ static size_t make_papers_scene(epi_synth_rng *g, double f1, double f2, double *
     epi_synth_make(&s, epi_synth_uniform(g) < 0.5 ? EPI_SYNTH_TWO_PLANES : EPI_SYNTH_SPHERE, f1);
     memcpy(t, s.t, sizeof t);
     s.f2 = f2;
-    {
-        const double rot[3] = { 0.02, 0.25, 0.03 }; /* synth.c's pose */
-        epi_synth_project(&s, rot, t);
-    }
+    epi_synth_project(&s, epi_synth_rot2, t);
     memcpy(x1, s.x1, 2 * s.n * sizeof(double));
     memcpy(x2, s.x2, 2 * s.n * sizeof(double));
     return s.n;

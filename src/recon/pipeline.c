@@ -250,29 +250,29 @@ static void epi__rp_cand(epi__rp *p, int k, int method, double *scratch)
     }
 }
 
+/* a hypothesis as the model selection sees it */
+static void epi__rp_hyp(const epi__cand *c, int equal, epi__focal_hyp *h)
+{
+    h->ok = c->st >= 0;
+    h->equal = equal;
+    memcpy(h->f, c->f, sizeof h->f);
+    memcpy(h->sd, c->sd, sizeof h->sd);
+    h->E = c->E;
+}
+
 /* AUTO: the free hypothesis in the slot of the worse f1 = f2 one, then the
  * model selection (focal_select.c). @return 1 if a hypothesis is chosen. */
 static int epi__rp_auto(epi__rp *p, double *scratch)
 {
     epi__focal_hyp h[3];
     epi__cand saved;
-    int k, w;
-    for (k = 0; k < 2; k++) {
-        const epi__cand *c = &p->cand[k];
-        h[k].ok = c->st >= 0;
-        h[k].equal = 1;
-        memcpy(h[k].f, c->f, sizeof h[k].f);
-        memcpy(h[k].sd, c->sd, sizeof h[k].sd);
-        h[k].E = c->E;
-    }
+    int w;
+    epi__rp_hyp(&p->cand[0], 1, &h[0]);
+    epi__rp_hyp(&p->cand[1], 1, &h[1]);
     w = (!h[1].ok || (h[0].ok && h[1].E >= h[0].E)) ? 1 : 0;
     saved = p->cand[w];
     epi__rp_cand(p, w, EPI_FOCAL_FREE, scratch);
-    h[2].ok = p->cand[w].st >= 0;
-    h[2].equal = 0;
-    memcpy(h[2].f, p->cand[w].f, sizeof h[2].f);
-    memcpy(h[2].sd, p->cand[w].sd, sizeof h[2].sd);
-    h[2].E = p->cand[w].E;
+    epi__rp_hyp(&p->cand[w], 0, &h[2]);
     h[w].ok = 0; /* its slot now holds the free hypothesis */
     if (epi__focal_select(h, 3, p->n, p->f0g, p->cfg->focal_criterion, p->cfg->focal_amb_z, 0, p->cfg->focal_sd_warn,
                           &p->choice) < 0) {
@@ -293,18 +293,11 @@ static void epi__rp_test_imposed(epi__rp *p, double *scratch)
 {
     const epi__recon_config *cfg = p->cfg;
     epi__focal_hyp h[2];
-    int k;
     if (cfg->prior.mu[0] > 0.0 || cfg->prior.mu[1] > 0.0)
         return;
     epi__rp_cand(p, 1, EPI_FOCAL_FREE, scratch);
-    for (k = 0; k < 2; k++) {
-        const epi__cand *c = &p->cand[k];
-        h[k].ok = c->st >= 0;
-        h[k].equal = k == 0;
-        memcpy(h[k].f, c->f, sizeof h[k].f);
-        memcpy(h[k].sd, c->sd, sizeof h[k].sd);
-        h[k].E = c->E;
-    }
+    epi__rp_hyp(&p->cand[0], 1, &h[0]);
+    epi__rp_hyp(&p->cand[1], 0, &h[1]);
     if (!h[1].ok ||
         epi__focal_select(h, 2, p->n, p->f0g, cfg->focal_criterion, cfg->focal_amb_z, 1, cfg->focal_sd_warn,
                           &p->choice) < 0)

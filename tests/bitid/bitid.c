@@ -66,7 +66,6 @@ enum { SC_PLANES, SC_SPHERE, SC_RANDOM, SC_ONE_PLANE, N_FMAT_SCENES };
  * points onto one tilted plane (the homography warning's case) */
 static void make_scene(epi_synth_scene *s, int kind)
 {
-    static const double rot[3] = { 0.02, 0.25, 0.03 };
     double t[3];
     size_t i;
     if (kind == SC_PLANES)
@@ -79,7 +78,7 @@ static void make_scene(epi_synth_scene *s, int kind)
         memcpy(t, s->t, sizeof t);
         for (i = 0; i < s->n; i++)
             s->X[3 * i + 2] = 4.0 + 0.3 * s->X[3 * i] - 0.2 * s->X[3 * i + 1];
-        epi_synth_project(s, rot, t);
+        epi_synth_project(s, epi_synth_rot2, t);
     }
 }
 

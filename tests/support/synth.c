@@ -98,6 +98,8 @@ void epi_synth_project(epi_synth_scene *s, const double rot[3], const double t[3
             s->F[a] = -s->F[a];
 }
 
+const double epi_synth_rot2[3] = { 0.02, 0.25, 0.03 };
+
 void epi_synth_make(epi_synth_scene *s, int kind, double f)
 {
     size_t n = 0;
@@ -142,7 +144,7 @@ void epi_synth_make(epi_synth_scene *s, int kind, double f)
     }
     s->n = n;
     /* camera 2: moved to the side and turned back towards the scene */
-    rot[0] = 0.02; rot[1] = 0.25; rot[2] = 0.03; /* turned left, towards the scene */
+    memcpy(rot, epi_synth_rot2, sizeof rot);
     {
         /* centre C2 = (2.5, 0.2, 0.4) in camera-1 frame: t = -R C2 */
         double C2[3] = { 2.5, 0.2, 0.4 }, R[9];

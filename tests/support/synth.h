@@ -35,6 +35,9 @@ enum { EPI_SYNTH_TWO_PLANES = 0, EPI_SYNTH_SPHERE = 1, EPI_SYNTH_RANDOM = 2 };
 
 /** R = exp([w]x): the rotation by |w| radians about w (Rodrigues' formula). */
 void epi_synth_rotation(const double w[3], double R[9]);
+/** Camera 2's rotation (angle-axis, radians) in epi_synth_make: turned
+ *  left, towards the scene. */
+extern const double epi_synth_rot2[3];
 /** Build a scene: kind as above, 600 x 600 px images, focal length f. */
 void epi_synth_make(epi_synth_scene *s, int kind, double f);
 /** General camera set-up: camera 2 is rotated by the angle-axis vector
